@@ -1,0 +1,242 @@
+"""Compiled inner loops: the sequential tree walks that decode a shape-space point.
+
+Everything that does not depend on t is prepared by the morph objects in numpy; these
+kernels only run the walks, which are inherently sequential (each placement needs its
+parent's). They are compiled by numba once per machine (`cache=True`), not per request.
+"""
+
+from __future__ import annotations
+
+import numpy as np
+from numba import njit
+
+_EPS = 1e-300
+
+
+@njit(cache=True)
+def skeleton_frames(times, root0, root1, len0, len1, dir_a, dir_tangent, dir_theta, bones, bone_parent, root,
+                    mats, center0, shift):
+    """Joint positions (T, n, 3) for each time: SLERP the bone directions, lerp lengths and
+    root, add bones in depth-first order, then apply the per-time rigid motion.
+
+    bones (b,) child joints in depth-first order, bone_parent (b,) their parents;
+    mats (T, 3, 3) and shift (T, 3): x -> mats[t] (x - center0) + shift[t].
+    """
+    n_t = times.shape[0]
+    n_b = bones.shape[0]
+    n = n_b + 1
+    out = np.empty((n_t, n, 3))
+    local = np.empty((n, 3))
+    for k in range(n_t):
+        t = times[k]
+        for c in range(3):
+            local[root, c] = (1.0 - t) * root0[c] + t * root1[c]
+        for i in range(n_b):
+            length = (1.0 - t) * len0[i] + t * len1[i]
+            ang = t * dir_theta[i]
+            ca = np.cos(ang)
+            sa = np.sin(ang)
+            j = bones[i]
+            p = bone_parent[i]
+            for c in range(3):
+                local[j, c] = local[p, c] + length * (ca * dir_a[i, c] + sa * dir_tangent[i, c])
+        m = mats[k]
+        for j in range(n):
+            x = local[j, 0] - center0[0]
+            y = local[j, 1] - center0[1]
+            z = local[j, 2] - center0[2]
+            for c in range(3):
+                out[k, j, c] = m[c, 0] * x + m[c, 1] * y + m[c, 2] * z + shift[k, c]
+    return out
+
+
+@njit(cache=True, inline="always")
+def _apex(px, py, pz, qx, qy, qz, luw, lux, lwx, nx, ny, nz):
+    """Third vertex x of a triangle (u, w, x) with u at p, w at q, target lengths |uw| = luw,
+    |ux| = lux, |wx| = lwx and target unit normal n (right-hand rule over u, w, x)."""
+    ex = qx - px
+    ey = qy - py
+    ez = qz - pz
+    d = np.sqrt(ex * ex + ey * ey + ez * ez)
+    if d < _EPS:
+        ex, ey, ez = 1.0, 0.0, 0.0
+    else:
+        ex /= d
+        ey /= d
+        ez /= d
+    s = (lux * lux - lwx * lwx + luw * luw) / (2.0 * luw) if luw > _EPS else 0.0
+    h2 = lux * lux - s * s
+    h = np.sqrt(h2) if h2 > 0.0 else 0.0
+    dot = nx * ex + ny * ey + nz * ez
+    mx = nx - dot * ex
+    my = ny - dot * ey
+    mz = nz - dot * ez
+    mn = np.sqrt(mx * mx + my * my + mz * mz)
+    if mn < 1e-12:
+        ax, ay, az = abs(ex), abs(ey), abs(ez)
+        if ax <= ay and ax <= az:
+            mx, my, mz = 0.0, -ez, ey
+        elif ay <= az:
+            mx, my, mz = ez, 0.0, -ex
+        else:
+            mx, my, mz = -ey, ex, 0.0
+        mn = np.sqrt(mx * mx + my * my + mz * mz)
+    mx /= mn
+    my /= mn
+    mz /= mn
+    # in-plane perpendicular: m x e, so that e x (x - p) points along n
+    vx = my * ez - mz * ey
+    vy = mz * ex - mx * ez
+    vz = mx * ey - my * ex
+    return px + s * ex + h * vx, py + s * ey + h * vy, pz + s * ez + h * vz
+
+
+@njit(cache=True)
+def walk_averaging(n, root_u, root_w, root_pos, root_dir, root_len, comp_start,
+                   arc_u, arc_w, arc_x, arc_face, arc_euw, arc_eux, arc_ewx, lengths, normals, k_max):
+    """The averaging algorithm (paper Section 6) with a budget of k_max candidates.
+
+    For each component c: its first vertex root_u[c] at root_pos[c], the second root_w[c] at
+    root_pos[c] + root_len[c] root_dir[c]; then the arcs comp_start[c]:comp_start[c+1] in
+    depth-first order, the first being the root face's own third vertex. Each arc places
+    vertex arc_x from arc_u and arc_w: the most recent candidate of whichever of the two was
+    updated more recently, paired with up to k_max most recent candidates of the other.
+    Returns (sums (n, 3), counts (n,)): the mean of every candidate computed is sums/counts.
+    """
+    ring = np.zeros((n, k_max, 3))
+    total = np.zeros(n, dtype=np.int64)
+    stamp = np.zeros(n, dtype=np.int64)
+    sums = np.zeros((n, 3))
+    clock = 0
+    n_comp = root_u.shape[0]
+    for c in range(n_comp):
+        u = root_u[c]
+        w = root_w[c]
+        for v, scale in ((u, 0.0), (w, root_len[c])):
+            slot = total[v] % k_max
+            for k in range(3):
+                val = root_pos[c, k] + scale * root_dir[c, k]
+                ring[v, slot, k] = val
+                sums[v, k] += val
+            total[v] += 1
+            clock += 1
+            stamp[v] = clock
+        for a in range(comp_start[c], comp_start[c + 1]):
+            u = arc_u[a]
+            w = arc_w[a]
+            x = arc_x[a]
+            f = arc_face[a]
+            luw = lengths[arc_euw[a]]
+            lux = lengths[arc_eux[a]]
+            lwx = lengths[arc_ewx[a]]
+            nx, ny, nz = normals[f, 0], normals[f, 1], normals[f, 2]
+            u_newer = stamp[u] >= stamp[w]
+            newer = u if u_newer else w
+            older = w if u_newer else u
+            ns = (total[newer] - 1) % k_max
+            m = min(total[older], k_max)
+            for r in range(m):
+                os_ = (total[older] - 1 - r) % k_max
+                if u_newer:
+                    px, py, pz = ring[u, ns, 0], ring[u, ns, 1], ring[u, ns, 2]
+                    qx, qy, qz = ring[w, os_, 0], ring[w, os_, 1], ring[w, os_, 2]
+                else:
+                    px, py, pz = ring[u, os_, 0], ring[u, os_, 1], ring[u, os_, 2]
+                    qx, qy, qz = ring[w, ns, 0], ring[w, ns, 1], ring[w, ns, 2]
+                xx, xy, xz = _apex(px, py, pz, qx, qy, qz, luw, lux, lwx, nx, ny, nz)
+                slot = total[x] % k_max
+                ring[x, slot, 0] = xx
+                ring[x, slot, 1] = xy
+                ring[x, slot, 2] = xz
+                sums[x, 0] += xx
+                sums[x, 1] += xy
+                sums[x, 2] += xz
+                total[x] += 1
+            clock += 1
+            stamp[x] = clock
+    return sums, total
+
+
+@njit(cache=True)
+def walk_exponential(n, root_u, root_w, root_pos, root_dir, root_len, comp_start,
+                     arc_u, arc_w, arc_x, arc_face, arc_euw, arc_eux, arc_ewx, lengths, normals, offsets):
+    """The exponential algorithm (paper Section 5): every arc pairs all candidates of its two
+    shared vertices. offsets (n + 1,) are the prefix sums of each vertex's final candidate
+    count (computed beforehand from the topology alone, to enforce the budget).
+    Returns (sums (n, 3), counts (n,)).
+    """
+    pool = np.empty((offsets[n], 3))
+    fill = np.zeros(n, dtype=np.int64)
+    n_comp = root_u.shape[0]
+    for c in range(n_comp):
+        u = root_u[c]
+        w = root_w[c]
+        for v, scale in ((u, 0.0), (w, root_len[c])):
+            slot = offsets[v] + fill[v]
+            for k in range(3):
+                pool[slot, k] = root_pos[c, k] + scale * root_dir[c, k]
+            fill[v] += 1
+        for a in range(comp_start[c], comp_start[c + 1]):
+            u = arc_u[a]
+            w = arc_w[a]
+            x = arc_x[a]
+            f = arc_face[a]
+            luw = lengths[arc_euw[a]]
+            lux = lengths[arc_eux[a]]
+            lwx = lengths[arc_ewx[a]]
+            nx, ny, nz = normals[f, 0], normals[f, 1], normals[f, 2]
+            nu = fill[u]
+            nw = fill[w]
+            for i in range(nu):
+                pu = offsets[u] + i
+                for j in range(nw):
+                    pw = offsets[w] + j
+                    xx, xy, xz = _apex(pool[pu, 0], pool[pu, 1], pool[pu, 2], pool[pw, 0], pool[pw, 1], pool[pw, 2],
+                                       luw, lux, lwx, nx, ny, nz)
+                    slot = offsets[x] + fill[x]
+                    pool[slot, 0] = xx
+                    pool[slot, 1] = xy
+                    pool[slot, 2] = xz
+                    fill[x] += 1
+    sums = np.zeros((n, 3))
+    for v in range(n):
+        for i in range(fill[v]):
+            for k in range(3):
+                sums[v, k] += pool[offsets[v] + i, k]
+    return sums, fill
+
+
+@njit(cache=True)
+def walk_faces(root_face, root_pos, root_dir, root_len, comp_start, arc_face, arc_parent,
+               arc_cu, arc_cw, arc_cx, parent_cu, parent_cw, arc_euw, arc_eux, arc_ewx, lengths, normals, n_faces):
+    """Place every tree face on its own (the corners of each face, (F, 3, 3)): each child face
+    copies the shared edge from its parent face's placement and adds its third corner. Used
+    by the least-squares reconstruction, which then reconciles the per-face copies.
+
+    arc_cu/cw/cx: corner slots (0..2) in the child face of u, w and x; parent_cu/cw: slots of
+    u and w in the parent face. The first arc of each component is the root face itself
+    (arc_parent = -1), with u, w placed from the root position and direction.
+    """
+    corners = np.zeros((n_faces, 3, 3))
+    n_comp = root_face.shape[0]
+    for c in range(n_comp):
+        for a in range(comp_start[c], comp_start[c + 1]):
+            f = arc_face[a]
+            p = arc_parent[a]
+            cu, cw, cx = arc_cu[a], arc_cw[a], arc_cx[a]
+            if p < 0:
+                for k in range(3):
+                    corners[f, cu, k] = root_pos[c, k]
+                    corners[f, cw, k] = root_pos[c, k] + root_len[c] * root_dir[c, k]
+            else:
+                for k in range(3):
+                    corners[f, cu, k] = corners[p, parent_cu[a], k]
+                    corners[f, cw, k] = corners[p, parent_cw[a], k]
+            xx, xy, xz = _apex(corners[f, cu, 0], corners[f, cu, 1], corners[f, cu, 2],
+                               corners[f, cw, 0], corners[f, cw, 1], corners[f, cw, 2],
+                               lengths[arc_euw[a]], lengths[arc_eux[a]], lengths[arc_ewx[a]],
+                               normals[f, 0], normals[f, 1], normals[f, 2])
+            corners[f, cx, 0] = xx
+            corners[f, cx, 1] = xy
+            corners[f, cx, 2] = xz
+    return corners

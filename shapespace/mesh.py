@@ -1,0 +1,319 @@
+"""Mesh shape space (paper Sections 3, 5 and 6) and the morph object built on it.
+
+A point of the space holds, per connected piece of the dual graph, the first vertex and the
+direction of the first edge; and, for the whole mesh, every edge length and every face's unit
+normal. Morphing lerps lengths and first vertices and SLERPs directions. Decoding walks a
+spanning tree of the dual graph, placing each face's third vertex from its shared edge, its
+two target lengths and its target normal:
+
+- ``polygon``: the mesh is a triangulated polygon, the dual graph is a tree, every vertex is
+  placed once and the morph is exactly isometric (Theorem 1).
+- ``averaging``: the paper's Section 6 rule with a candidate budget ``candidates`` (K): pair
+  the newest candidate of the more recently updated shared vertex with at most the K newest
+  of the other, keep at most K per vertex, and average every candidate computed.
+- ``exponential``: pair every candidate with every candidate (Section 5); refused beyond an
+  explicit candidate budget, computed from the topology before any geometry.
+- ``linear``: plain vertex interpolation, the baseline.
+
+Messy assets are repaired rather than refused: optional welding of coincident vertices,
+duplicate faces dropped, zero-area faces and faces with a repeated index left out of the dual
+graph, non-manifold edges cut. Vertices no valid face holds move linearly.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+from functools import cached_property
+
+import numpy as np
+
+from . import kernels, topology, validation
+from .alignment import RigidAlignment
+from .errors import BudgetExceededError, TopologyError, UnknownMethodError
+from .sphere import DirectionSlerp, normalize, to_spherical
+
+METHODS = ("auto", "polygon", "averaging", "exponential", "linear")
+DEFAULT_CANDIDATES = 4
+DEFAULT_EXPONENTIAL_BUDGET = 2_000_000
+
+
+@dataclass(frozen=True)
+class MeshPoint:
+    """A point of the mesh shape space.
+
+    Attributes
+    ----------
+    first_vertices : (C, 3) float64, the first vertex of each dual component
+    first_directions : (C, 3) float64, unit direction of each component's first edge
+    edge_lengths : (E,) float64, length of every edge (`MeshSpace.edges` order)
+    normals : (m, 3) float64, unit normal of every face; zero for faces outside the dual graph
+    """
+
+    first_vertices: np.ndarray
+    first_directions: np.ndarray
+    edge_lengths: np.ndarray
+    normals: np.ndarray
+
+    @property
+    def spherical_directions(self) -> np.ndarray:
+        """(C, 2) first-edge directions as (polar, azimuth) angles, as the paper stores them."""
+        return to_spherical(self.first_directions)
+
+    @property
+    def spherical_normals(self) -> np.ndarray:
+        """(m, 2) face normals as (polar, azimuth) angles."""
+        return to_spherical(self.normals)
+
+
+class MeshSpace:
+    """The pose-independent structure of one mesh: edges, repairs, dual graph, spanning forest
+    and the depth-first placement schedule. Built once per morph.
+
+    Parameters
+    ----------
+    faces : (m, 3) int64, validated
+    poses : one or two (n, 3) float64 poses (used for repairs and the spanning-tree weights)
+    roots : optional root face per dual component (for order-invariance experiments)
+    """
+
+    def __init__(self, faces: np.ndarray, poses: tuple[np.ndarray, ...], roots: np.ndarray | None = None):
+        self.faces = faces
+        self.n_vertices = poses[0].shape[0]
+        self.repair = topology.repair_faces(faces, poses)
+        self.valid = self.repair.valid
+        self.edges, self.face_edges = topology.unique_edges(faces)
+        self.graph = topology.dual_graph(self.face_edges, self.valid, self.edges.shape[0])
+        normals = [topology.face_normals(faces, p)[0] for p in poses]
+        weights = (topology.dihedral_change(self.graph.arcs, normals[0], normals[-1])
+                   if len(poses) > 1 else np.zeros(self.graph.arcs.shape[0]))
+        self.forest = topology.spanning_forest(faces.shape[0], self.valid, self.graph, weights, roots)
+        self._schedule()
+
+    def _schedule(self) -> None:
+        """Per tree arc (root faces included): the face, its shared vertices u, w, the placed
+        vertex x, their corner slots, the parent's slots of u and w, and the three edge ids."""
+        f = self.faces
+        order, parent = self.forest.order, self.forest.parent
+        p = parent[order]
+        is_root = p < 0
+        fe_child = self.face_edges[order]
+        fe_parent = self.face_edges[np.where(is_root, order, p)]
+        match = (fe_child[:, :, None] == fe_parent[:, None, :]).any(axis=2)
+        cx = np.where(is_root, 2, np.argmax(match, axis=1))
+        cu = (cx + 1) % 3
+        cw = (cx + 2) % 3
+        rows = np.arange(order.size)
+        child = f[order]
+        u, w, x = child[rows, cu], child[rows, cw], child[rows, cx]
+        par = f[np.where(is_root, order, p)]
+        self.arc_face = order
+        self.arc_parent = np.where(is_root, -1, p)
+        self.arc_u, self.arc_w, self.arc_x = u, w, x
+        self.arc_cu, self.arc_cw, self.arc_cx = cu, cw, cx
+        self.parent_cu = np.argmax(par == u[:, None], axis=1)
+        self.parent_cw = np.argmax(par == w[:, None], axis=1)
+        self.arc_euw = self.face_edges[order, cx]
+        self.arc_eux = self.face_edges[order, cw]
+        self.arc_ewx = self.face_edges[order, cu]
+        roots = self.forest.roots
+        self.root_u = f[roots, 0]
+        self.root_w = f[roots, 1]
+        self.root_edge = self.face_edges[roots, 2]
+
+    @property
+    def n_components(self) -> int:
+        return int(self.forest.roots.size)
+
+    @cached_property
+    def is_polygon(self) -> bool:
+        """A triangulated polygon with nothing repaired: the polygon algorithm applies."""
+        if not self.valid.all():
+            return False
+        return topology.is_triangulated_polygon(self.faces, self.edges, self.face_edges, self.n_vertices)
+
+    @cached_property
+    def placed(self) -> np.ndarray:
+        """(n,) bool: vertices that some valid face places; the rest move linearly."""
+        out = np.zeros(self.n_vertices, dtype=bool)
+        out[self.faces[self.valid].ravel()] = True
+        return out
+
+    def encode(self, pose: np.ndarray) -> MeshPoint:
+        """The shape-space point of an (n, 3) pose."""
+        lengths = np.linalg.norm(pose[self.edges[:, 1]] - pose[self.edges[:, 0]], axis=1)
+        normals, _ = topology.face_normals(self.faces, pose)
+        normals[~self.valid] = 0.0
+        first = pose[self.root_u]
+        direction, _ = normalize(pose[self.root_w] - first)
+        return MeshPoint(first, direction, lengths, normals)
+
+    def candidate_counts(self, budget: int) -> np.ndarray:
+        """Final candidate count per vertex under the exponential algorithm, from the topology
+        alone; raises BudgetExceededError as soon as the total passes `budget`."""
+        count = np.zeros(self.n_vertices, dtype=object)
+        total = 0
+        starts = self.forest.comp_start
+        for c in range(self.n_components):
+            for v in (self.root_u[c], self.root_w[c]):
+                count[v] += 1
+                total += 1
+            for a in range(starts[c], starts[c + 1]):
+                new = count[self.arc_u[a]] * count[self.arc_w[a]]
+                count[self.arc_x[a]] += new
+                total += new
+                if total > budget:
+                    raise BudgetExceededError(
+                        f"the exponential algorithm needs more than {budget:,} candidate coordinates on this "
+                        f"mesh ({self.faces.shape[0]} faces); use method 'averaging' or raise the budget",
+                        field="method",
+                    )
+        return count.astype(np.int64)
+
+
+class MeshMorph:
+    """Morph of a triangle mesh between two poses in shape space; built once, evaluated at any t.
+
+    Parameters
+    ----------
+    faces : (m, 3) int, vertex indices per triangle (any winding; need not be consistent)
+    pose0, pose1 : (n, 3) float, vertex positions with one correspondence
+    method : 'auto' | 'polygon' | 'averaging' | 'exponential' | 'linear'
+        'auto' is 'polygon' for a triangulated polygon, else 'averaging'.
+    align : bool, rigidly align pose1 onto pose0 first and map frames back along the motion
+    weld : bool or float
+        Merge vertices coincident in both poses (UV seams) before building the dual graph;
+        a float is the tolerance, True means 1e-9 of the bounding-box diagonal. Frames are
+        always returned in the caller's vertex order.
+    candidates : int, the averaging budget K (candidates kept per vertex and paired per arc)
+    budget : int, most candidate coordinates the exponential algorithm may compute
+
+    Examples
+    --------
+    >>> faces = [[0, 1, 2], [0, 2, 3]]
+    >>> flat = [[0, 0, 0], [1, 0, 0], [1, 1, 0], [0, 1, 0]]
+    >>> folded = [[0, 0, 0], [1, 0, 0], [1, 1, 0], [0, 0, 1]]
+    >>> m = MeshMorph(faces, flat, folded, align=False)
+    >>> m.method
+    'polygon'
+    >>> float(np.round(np.linalg.norm(m(0.5)[3] - m(0.5)[0]), 12))
+    1.0
+    """
+
+    def __init__(self, faces, pose0, pose1, *, method: str = "auto", align: bool = True,
+                 weld: bool | float = False, candidates: int = DEFAULT_CANDIDATES,
+                 budget: int = DEFAULT_EXPONENTIAL_BUDGET, roots=None):
+        if method not in METHODS:
+            raise UnknownMethodError(f"unknown method {method!r}; expected one of {', '.join(METHODS)}",
+                                     field="method")
+        if not isinstance(candidates, (int, np.integer)) or isinstance(candidates, bool) or candidates < 1:
+            raise validation.InputShapeError(f"candidates must be an integer >= 1, got {candidates!r}",
+                                             field="candidates")
+        self.pose0 = validation.points("pose0", pose0)
+        n = self.pose0.shape[0]
+        self.pose1 = validation.points("pose1", pose1, n)
+        self.faces = validation.faces(faces, n)
+        self.keep, self.inverse = self._weld(weld)
+        p0, p1 = self.pose0[self.keep], self.pose1[self.keep]
+        faces_w = self.inverse[self.faces]
+        self.space = MeshSpace(faces_w, (p0, p1), roots)
+        placed = self.space.placed
+        if align:
+            self.alignment = RigidAlignment.fit(p0[placed], p1[placed]) if placed.any() else RigidAlignment.fit(p0, p1)
+        else:
+            self.alignment = RigidAlignment.identity()
+        self._p0, self._p1 = p0, self.alignment.apply(p1)
+        self.point0 = self.space.encode(self._p0)
+        self.point1 = self.space.encode(self._p1)
+        self.method = self._resolve(method)
+        self.candidates = int(candidates)
+        if self.method == "exponential":
+            counts = self.space.candidate_counts(budget)
+            self._offsets = np.concatenate([[0], np.cumsum(counts)]).astype(np.int64)
+        self._normals = DirectionSlerp(self.point0.normals, self.point1.normals)
+        self._directions = DirectionSlerp(self.point0.first_directions, self.point1.first_directions)
+
+    def _weld(self, weld) -> tuple[np.ndarray, np.ndarray]:
+        n = self.pose0.shape[0]
+        if weld is False or weld is None:
+            return np.arange(n), np.arange(n)
+        if weld is True:
+            diag = float(np.linalg.norm(np.ptp(np.concatenate([self.pose0, self.pose1]), axis=0)))
+            tol = 1e-9 * diag if diag > 0 else 1e-12
+        else:
+            tol = float(weld)
+            if not np.isfinite(tol) or tol <= 0:
+                raise validation.InputShapeError(f"weld tolerance must be a positive number, got {weld!r}",
+                                                 field="weld")
+        return topology.weld((self.pose0, self.pose1), tol)
+
+    def _resolve(self, method: str) -> str:
+        if method == "auto":
+            return "polygon" if self.space.is_polygon else "averaging"
+        if method == "polygon" and not self.space.is_polygon:
+            raise TopologyError(
+                "method 'polygon' needs a triangulated polygon (every vertex on one boundary, "
+                "n - 2 faces, 2n - 3 edges, a dual tree); use 'averaging' or 'auto'", field="method")
+        return method
+
+    @property
+    def diagnostics(self) -> dict:
+        """Counts of what was repaired, and how the mesh was decoded."""
+        s = self.space
+        return {
+            "method": self.method,
+            "vertices": int(self.pose0.shape[0]),
+            "faces": int(self.faces.shape[0]),
+            "welded_vertices": int(self.pose0.shape[0] - self.keep.size),
+            "duplicate_faces": int(s.repair.duplicate.sum()),
+            "degenerate_faces": int(s.repair.degenerate.sum()),
+            "nonmanifold_edges": int(s.graph.nonmanifold_edges),
+            "components": s.n_components,
+            "unplaced_vertices": int((~s.placed).sum()),
+        }
+
+    def target_lengths(self, t: float) -> np.ndarray:
+        """Interpolated edge lengths (E,) at scalar t, in `space.edges` order."""
+        return (1.0 - t) * self.point0.edge_lengths + t * self.point1.edge_lengths
+
+    def target_normals(self, t: float) -> np.ndarray:
+        """Interpolated unit face normals (m, 3) at scalar t (zero for faces outside the graph)."""
+        return self._normals(np.array([float(t)]))[0]
+
+    def __call__(self, times) -> np.ndarray:
+        """Vertex positions at `times`, in the caller's vertex order: (T, n, 3), or (n, 3) for a scalar."""
+        t, scalar = validation.times(times)
+        frames = np.stack([self._decode(float(tk)) for tk in t])
+        frames = self.alignment.unalign(frames, t)[:, self.inverse]
+        return frames[0] if scalar else frames
+
+    def _decode(self, t: float) -> np.ndarray:
+        """Vertex positions (k, 3) at t in the aligned frame, for the welded vertices."""
+        linear = (1.0 - t) * self._p0 + t * self._p1
+        if self.method == "linear":
+            return linear
+        s = self.space
+        lengths = self.target_lengths(t)
+        normals = self.target_normals(t)
+        first = (1.0 - t) * self.point0.first_vertices + t * self.point1.first_vertices
+        direction = self._directions(np.array([t]))[0]
+        root_len = lengths[s.root_edge]
+        args = (s.n_vertices, s.root_u, s.root_w, first, direction, root_len, s.forest.comp_start,
+                s.arc_u, s.arc_w, s.arc_x, s.arc_face, s.arc_euw, s.arc_eux, s.arc_ewx, lengths, normals)
+        if self.method == "exponential":
+            sums, counts = kernels.walk_exponential(*args, self._offsets)
+        else:
+            k = 1 if self.method == "polygon" else self.candidates
+            sums, counts = kernels.walk_averaging(*args, k)
+        has = counts > 0
+        out = linear
+        out[has] = sums[has] / counts[has, None]
+        return out
+
+
+def morph_mesh(faces, pose0, pose1, times, *, method: str = "auto", align: bool = True, **options) -> np.ndarray:
+    """Vertex positions (len(times), n, 3) of the shape-space morph of a mesh between two poses.
+
+    A one-call convenience around `MeshMorph` (which takes the same keyword options).
+    """
+    t, _ = validation.times(times)
+    return MeshMorph(faces, pose0, pose1, method=method, align=align, **options)(t)

@@ -1,0 +1,197 @@
+"""Skeleton shape space (paper Section 4): root position, bone lengths, bone directions.
+
+A skeleton is a tree of n joints given by a parent array (one root, parent -1). Its point
+in shape space lists the root position, then the n - 1 bone lengths and unit directions in
+a fixed depth-first order, every bone pointing away from the root. Morphing interpolates the
+root and the lengths linearly and the directions by SLERP; decoding adds the bones up the
+tree. Theorem 2: every bone length at t is (1 - t) l0 + t l1, exactly.
+
+Decoding is vectorised over many times at once and over all joints of one depth, so a frame
+costs O(depth) numpy operations rather than O(n) Python steps.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass, field
+from functools import cached_property
+
+import numpy as np
+
+from . import kernels, validation
+from .alignment import RigidAlignment
+from .sphere import DirectionSlerp, normalize, to_spherical
+
+DEFAULT_DIRECTION = np.array([0.0, 0.0, 1.0])
+
+
+@dataclass(frozen=True)
+class SkeletonTopology:
+    """Derived, pose-independent structure of a parent array.
+
+    Attributes
+    ----------
+    parents : (n,) int64, -1 at the root
+    root : int
+    bones : (n - 1,) int64, the child joint of each bone in depth-first (pre-)order
+    """
+
+    parents: np.ndarray
+    root: int = field(init=False)
+    bones: np.ndarray = field(init=False)
+
+    def __post_init__(self):
+        parents = self.parents
+        n = parents.shape[0]
+        root = int(np.flatnonzero(parents == -1)[0])
+        children: list[list[int]] = [[] for _ in range(n)]
+        for j in range(n):
+            if parents[j] >= 0:
+                children[parents[j]].append(j)
+        order: list[int] = []
+        stack = [root]
+        while stack:
+            j = stack.pop()
+            order.append(j)
+            stack.extend(reversed(children[j]))
+        object.__setattr__(self, "root", root)
+        object.__setattr__(self, "bones", np.asarray(order[1:], dtype=np.int64))
+
+    @classmethod
+    def from_parents(cls, parents) -> "SkeletonTopology":
+        """Validate a parent array (one root, no cycle, indices in range) and derive the order."""
+        return cls(validation.parents(parents))
+
+    @property
+    def n_joints(self) -> int:
+        return int(self.parents.shape[0])
+
+    @cached_property
+    def levels(self) -> list[tuple[np.ndarray, np.ndarray]]:
+        """(bone indices, child joints) grouped by depth, shallowest first, for decoding."""
+        depth = validation._depths(self.parents)
+        child_depth = depth[self.bones]
+        out = []
+        for d in range(1, int(depth.max()) + 1 if self.bones.size else 1):
+            idx = np.flatnonzero(child_depth == d)
+            out.append((idx, self.bones[idx]))
+        return out
+
+
+@dataclass(frozen=True)
+class SkeletonPoint:
+    """A point of the skeleton shape space.
+
+    Attributes
+    ----------
+    root : (3,) float64, root joint position
+    lengths : (n - 1,) float64, bone lengths in depth-first order (`SkeletonTopology.bones`)
+    directions : (n - 1, 3) float64, unit bone directions, pointing away from the root
+    """
+
+    root: np.ndarray
+    lengths: np.ndarray
+    directions: np.ndarray
+
+    @property
+    def spherical(self) -> np.ndarray:
+        """(n - 1, 2) bone directions as the paper stores them: (polar v, azimuth u)."""
+        return to_spherical(self.directions)
+
+
+def encode_skeleton(topology: SkeletonTopology, pose: np.ndarray) -> SkeletonPoint:
+    """Shape-space point of one (n, 3) pose. A zero-length bone gets the default direction +z."""
+    bones = topology.bones
+    offsets = pose[bones] - pose[topology.parents[bones]]
+    directions, lengths = normalize(offsets)
+    zero = lengths <= _zero_length(lengths)
+    directions[zero] = DEFAULT_DIRECTION
+    lengths = np.where(zero, 0.0, lengths)
+    return SkeletonPoint(pose[topology.root].copy(), lengths, directions)
+
+
+def decode_skeleton(topology: SkeletonTopology, root, lengths, directions) -> np.ndarray:
+    """Joint positions (T, n, 3) from stacked roots (T, 3), lengths (T, n-1), directions (T, n-1, 3)."""
+    offsets = lengths[..., None] * directions
+    out = np.empty((root.shape[0], topology.n_joints, 3))
+    out[:, topology.root] = root
+    parents = topology.parents
+    for bone_idx, joints in topology.levels:
+        out[:, joints] = out[:, parents[joints]] + offsets[:, bone_idx]
+    return out
+
+
+def _zero_length(lengths: np.ndarray) -> float:
+    """Lengths at or below this are zero-length bones (scale-relative, so units do not matter)."""
+    scale = float(lengths.max()) if lengths.size else 0.0
+    return 1e-12 * scale
+
+
+class SkeletonMorph:
+    """Isometric morph of a skeleton between two poses; built once, evaluated at any times.
+
+    Parameters
+    ----------
+    parents : (n,) int, parent joint of each joint, -1 for the one root
+    pose0, pose1 : (n, 3) float, joint positions
+    align : bool
+        Rigidly align pose1 onto pose0 before encoding (paper Section 3) and map frames back
+        along the interpolated rigid motion, so frame 0 is pose0 and frame 1 is pose1 as given.
+
+    Examples
+    --------
+    >>> m = SkeletonMorph([-1, 0], [[0, 0, 0], [1, 0, 0]], [[0, 0, 0], [0, 2, 0]])
+    >>> float(np.linalg.norm(m(0.5)[1] - m(0.5)[0]))
+    1.5
+    """
+
+    def __init__(self, parents, pose0, pose1, *, align: bool = True):
+        self.topology = SkeletonTopology.from_parents(parents)
+        n = self.topology.n_joints
+        self.pose0 = validation.points("pose0", pose0)
+        if self.pose0.shape[0] != n:
+            raise validation.InputShapeError(
+                f"expected pose0 to have {n} joints (one per parent entry), got {self.pose0.shape[0]}", field="pose0"
+            )
+        self.pose1 = validation.points("pose1", pose1, n)
+        self.alignment = RigidAlignment.fit(self.pose0, self.pose1) if align else RigidAlignment.identity()
+        self.point0 = encode_skeleton(self.topology, self.pose0)
+        self.point1 = encode_skeleton(self.topology, self.alignment.apply(self.pose1))
+        d0, d1 = self.point0.directions.copy(), self.point1.directions.copy()
+        zero0 = self.point0.lengths == 0.0
+        zero1 = self.point1.lengths == 0.0
+        d0[zero0 & ~zero1] = d1[zero0 & ~zero1]
+        d1[zero1 & ~zero0] = d0[zero1 & ~zero0]
+        self.zero_length_bones = int((zero0 | zero1).sum())
+        self._slerp = DirectionSlerp(d0, d1)
+
+    @property
+    def diagnostics(self) -> dict:
+        """What was repaired or special-cased while encoding."""
+        return {"joints": self.topology.n_joints, "zero_length_bones": self.zero_length_bones}
+
+    def lengths(self, times) -> np.ndarray:
+        """Target bone lengths (T, n-1) at the given times, in `topology.bones` order."""
+        t, _ = validation.times(times)
+        return (1.0 - t)[:, None] * self.point0.lengths + t[:, None] * self.point1.lengths
+
+    def __call__(self, times) -> np.ndarray:
+        """Joint positions at `times`: (T, n, 3) for 1-D times, (n, 3) for a scalar."""
+        t, scalar = validation.times(times)
+        topo, slerp, a = self.topology, self._slerp, self.alignment
+        shift = a.center0[None, :] + t[:, None] * (a.center1 - a.center0)[None, :]
+        frames = kernels.skeleton_frames(
+            t, self.point0.root, self.point1.root, self.point0.lengths, self.point1.lengths,
+            slerp.a, slerp.tangent, slerp.theta, topo.bones, topo.parents[topo.bones], topo.root,
+            a.rotations(t).as_matrix(), a.center0, shift,
+        )
+        return frames[0] if scalar else frames
+
+
+def morph_skeleton(parents, pose0, pose1, times, *, align: bool = True) -> np.ndarray:
+    """Joint positions (len(times), n, 3) of the shape-space morph between two poses.
+
+    A one-call convenience around `SkeletonMorph`; build the object instead to evaluate
+    the same pair at many times.
+    """
+    t, _ = validation.times(times)
+    return SkeletonMorph(parents, pose0, pose1, align=align)(t)

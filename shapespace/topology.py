@@ -1,0 +1,198 @@
+"""Mesh connectivity as arrays: edges, dual graph, repairs, spanning forest, outer-planarity.
+
+Conventions (libigl's): a face (i, j, k) has its edges numbered by the opposite corner,
+column 0 = edge (j, k), column 1 = edge (k, i), column 2 = edge (i, j). Everything here
+depends on the faces (and, for the spanning tree weights, on the two poses) but never on t.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+import numpy as np
+from scipy.sparse import coo_matrix
+from scipy.sparse.csgraph import connected_components, depth_first_order, minimum_spanning_tree
+
+from .sphere import normalize
+
+
+def face_normals(faces: np.ndarray, vertices: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+    """(unit normals (m, 3), doubled areas (m,)) by the right-hand rule over each face's order."""
+    v0, v1, v2 = (vertices[faces[:, c]] for c in range(3))
+    return normalize(np.cross(v1 - v0, v2 - v0))
+
+
+def unique_edges(faces: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+    """(edges (E, 2) sorted pairs, face_edges (m, 3) edge id opposite each corner)."""
+    m = faces.shape[0]
+    half = np.stack([faces[:, [1, 2]], faces[:, [2, 0]], faces[:, [0, 1]]], axis=1).reshape(-1, 2)
+    half = np.sort(half, axis=1)
+    edges, inverse = np.unique(half, axis=0, return_inverse=True)
+    return edges, inverse.reshape(m, 3)
+
+
+@dataclass(frozen=True)
+class Repair:
+    """What `repair_faces` left out of the dual graph, as masks over the caller's faces.
+
+    duplicate : (m,) bool, same vertex set as an earlier face (dropped)
+    degenerate : (m,) bool, a repeated index or zero area in either pose (kept for Q, no normal)
+    """
+
+    duplicate: np.ndarray
+    degenerate: np.ndarray
+
+    @property
+    def valid(self) -> np.ndarray:
+        return ~(self.duplicate | self.degenerate)
+
+
+def repair_faces(faces: np.ndarray, poses: tuple[np.ndarray, ...], rel_area: float = 1e-12) -> Repair:
+    """Find duplicate faces and degenerate ones (repeated index, zero area in any pose)."""
+    key = np.sort(faces, axis=1)
+    _, first = np.unique(key, axis=0, return_index=True)
+    duplicate = np.ones(faces.shape[0], dtype=bool)
+    duplicate[first] = False
+    repeated = (key[:, 0] == key[:, 1]) | (key[:, 1] == key[:, 2])
+    degenerate = repeated.copy()
+    for pose in poses:
+        _, area2 = face_normals(faces, pose)
+        edge = pose[faces[:, [1, 2, 0]]] - pose[faces]
+        scale = np.einsum("mcd,mcd->", edge, edge) / max(edge.shape[0] * 3, 1)
+        degenerate |= area2 <= rel_area * max(scale, 1e-300)
+    return Repair(duplicate, degenerate & ~duplicate)
+
+
+@dataclass(frozen=True)
+class DualGraph:
+    """Arcs between valid faces that share a manifold edge (an edge of exactly two valid faces).
+
+    arcs : (a, 2) int64 face pairs; arc_edges : (a,) the shared edge ids
+    nonmanifold_edges : number of edges held by more than two valid faces (cut)
+    """
+
+    arcs: np.ndarray
+    arc_edges: np.ndarray
+    nonmanifold_edges: int
+
+
+def dual_graph(face_edges: np.ndarray, valid: np.ndarray, n_edges: int) -> DualGraph:
+    """Dual graph over manifold edges only; non-manifold edges cut the graph."""
+    fids = np.flatnonzero(valid)
+    fe = face_edges[fids].ravel()
+    ff = np.repeat(fids, 3)
+    count = np.bincount(fe, minlength=n_edges)
+    order = np.argsort(fe, kind="stable")
+    fe_sorted, ff_sorted = fe[order], ff[order]
+    two = count[fe_sorted] == 2
+    fe2, ff2 = fe_sorted[two], ff_sorted[two]
+    arcs = np.stack([ff2[0::2], ff2[1::2]], axis=1)
+    keep = arcs[:, 0] != arcs[:, 1]
+    return DualGraph(arcs[keep], fe2[0::2][keep], int((count > 2).sum()))
+
+
+def dihedral_change(arcs: np.ndarray, normals0: np.ndarray, normals1: np.ndarray) -> np.ndarray:
+    """|angle(n_f, n_g) in pose0 - the same in pose1| per arc; invariant to each face's winding."""
+    def angle(normals):
+        a, b = normals[arcs[:, 0]], normals[arcs[:, 1]]
+        return np.arctan2(np.linalg.norm(np.cross(a, b), axis=1), np.einsum("ij,ij->i", a, b))
+
+    return np.abs(angle(normals0) - angle(normals1))
+
+
+@dataclass(frozen=True)
+class SpanningForest:
+    """A spanning tree of each dual component, as depth-first arc lists.
+
+    roots : (C,) root face of each component (its lowest-numbered face, or a chosen one)
+    order : (F_valid,) faces in depth-first preorder, components one after another
+    parent : (m,) parent face in the tree, -1 at roots and for faces outside the graph
+    comp_start : (C + 1,) offsets of each component in `order`
+    """
+
+    roots: np.ndarray
+    order: np.ndarray
+    parent: np.ndarray
+    comp_start: np.ndarray
+
+
+def spanning_forest(n_faces: int, valid: np.ndarray, graph: DualGraph, weights: np.ndarray,
+                    roots: np.ndarray | None = None) -> SpanningForest:
+    """Minimum spanning forest of the dual graph, walked depth-first from each component's root.
+
+    scipy drops zero-weight entries, so every weight is shifted by 1 (all spanning trees of a
+    component have the same arc count, so the minimum is unchanged). One virtual node joined
+    to every root lets a single depth-first walk cover the forest, component by component.
+    """
+    a = graph.arcs
+    mat = coo_matrix((weights + 1.0, (a[:, 0], a[:, 1])), shape=(n_faces, n_faces)).tocsr()
+    tree = minimum_spanning_tree(mat)
+    tree = (tree + tree.T).tocsr()
+    n_comp, labels = connected_components(tree, directed=False)
+    fids = np.flatnonzero(valid)
+    if roots is None:
+        first = np.full(n_comp, n_faces, dtype=np.int64)
+        np.minimum.at(first, labels[fids], fids)
+        roots = first[np.unique(labels[fids])]
+    roots = np.asarray(roots, dtype=np.int64)
+    tree = tree.tocoo()
+    virtual = n_faces
+    rows = np.concatenate([tree.row, np.full(roots.size, virtual), roots])
+    cols = np.concatenate([tree.col, roots, np.full(roots.size, virtual)])
+    vals = np.concatenate([tree.data, np.ones(2 * roots.size)])
+    full = coo_matrix((vals, (rows, cols)), shape=(n_faces + 1,) * 2).tocsr()
+    nodes, pred = depth_first_order(full, virtual, directed=False, return_predecessors=True)
+    order = nodes[1:].astype(np.int64)
+    parent = np.full(n_faces, -1, dtype=np.int64)
+    parent[order] = pred[order]
+    parent[parent == virtual] = -1
+    is_root = np.zeros(n_faces + 1, dtype=bool)
+    is_root[roots] = True
+    starts = np.flatnonzero(is_root[order])
+    comp_roots = order[starts]
+    return SpanningForest(comp_roots, order, parent, np.append(starts, order.size).astype(np.int64))
+
+
+def is_triangulated_polygon(faces: np.ndarray, edges: np.ndarray, face_edges: np.ndarray, n_vertices: int) -> bool:
+    """True when the mesh is an outer-planar triangulation of one polygon: every vertex on the
+    single boundary cycle, 2n - 3 edges, n - 2 faces, and a dual graph that is a tree."""
+    m = faces.shape[0]
+    if n_vertices < 3 or m != n_vertices - 2 or edges.shape[0] != 2 * n_vertices - 3:
+        return False
+    if np.unique(faces).size != n_vertices:
+        return False
+    count = np.bincount(face_edges.ravel(), minlength=edges.shape[0])
+    if (count > 2).any():
+        return False
+    boundary = edges[count == 1]
+    if boundary.shape[0] != n_vertices:
+        return False
+    if (np.bincount(boundary.ravel(), minlength=n_vertices) != 2).any():
+        return False
+    adj = coo_matrix((np.ones(boundary.shape[0]), (boundary[:, 0], boundary[:, 1])), shape=(n_vertices,) * 2)
+    n_cycles, _ = connected_components(adj, directed=False)
+    if n_cycles != 1:
+        return False
+    interior = np.flatnonzero(count == 2)
+    if interior.size != m - 1:
+        return False
+    g = dual_graph(face_edges, np.ones(m, dtype=bool), edges.shape[0])
+    mat = coo_matrix((np.ones(g.arcs.shape[0]), (g.arcs[:, 0], g.arcs[:, 1])), shape=(m, m))
+    n_comp, _ = connected_components(mat, directed=False)
+    return n_comp == 1
+
+
+def weld(poses: tuple[np.ndarray, ...], tolerance: float) -> tuple[np.ndarray, np.ndarray]:
+    """Merge vertices that coincide (within `tolerance`) in every pose.
+
+    Returns (keep, inverse): keep (k,) the caller's index of each welded vertex (its first
+    occurrence) and inverse (n,) the welded index of each caller vertex, so that
+    welded = pose[keep] and pose ~= welded[inverse].
+    """
+    stacked = np.concatenate(poses, axis=1)
+    key = np.round(stacked / tolerance).astype(np.int64)
+    _, keep, inverse = np.unique(key, axis=0, return_index=True, return_inverse=True)
+    order = np.argsort(keep)
+    rank = np.empty_like(order)
+    rank[order] = np.arange(order.size)
+    return keep[order], rank[inverse.ravel()]
