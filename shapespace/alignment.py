@@ -8,6 +8,7 @@ rotation by quaternion SLERP, translation linearly.
 
 from __future__ import annotations
 
+import warnings
 from dataclasses import dataclass
 
 import numpy as np
@@ -43,7 +44,10 @@ class RigidAlignment:
         c1 = w @ pose1
         if pose0.shape[0] < 2:
             return cls(Rotation.identity(), c0, c1)
-        rot, _ = Rotation.align_vectors(pose0 - c0, pose1 - c1, weights=w)
+        with warnings.catch_warnings():
+            # collinear or coincident points: any of the optimal rotations will do
+            warnings.simplefilter("ignore", UserWarning)
+            rot, _ = Rotation.align_vectors(pose0 - c0, pose1 - c1, weights=w)
         return cls(rot, c0, c1)
 
     def apply(self, pose1: np.ndarray) -> np.ndarray:

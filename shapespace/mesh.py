@@ -147,6 +147,28 @@ class MeshSpace:
         direction, _ = normalize(pose[self.root_w] - first)
         return MeshPoint(first, direction, lengths, normals)
 
+    def decode(self, point: MeshPoint, method: str = "averaging", *, candidates: int = DEFAULT_CANDIDATES,
+               fallback: np.ndarray | None = None, offsets: np.ndarray | None = None) -> np.ndarray:
+        """Vertex positions (n, 3) of a shape-space point by a walk of the spanning forest.
+
+        method 'polygon' (one candidate per vertex), 'averaging' (budget `candidates`) or
+        'exponential' (`offsets` from `candidate_counts`, computed when not given). Vertices
+        that no valid face places take `fallback` (zeros when not given).
+        """
+        args = (self.n_vertices, self.root_u, self.root_w, point.first_vertices, point.first_directions,
+                point.edge_lengths[self.root_edge], self.forest.comp_start, self.arc_u, self.arc_w, self.arc_x,
+                self.arc_face, self.arc_euw, self.arc_eux, self.arc_ewx, point.edge_lengths, point.normals)
+        if method == "exponential":
+            if offsets is None:
+                offsets = np.concatenate([[0], np.cumsum(self.candidate_counts(DEFAULT_EXPONENTIAL_BUDGET))])
+            sums, counts = kernels.walk_exponential(*args, offsets.astype(np.int64))
+        else:
+            sums, counts = kernels.walk_averaging(*args, 1 if method == "polygon" else int(candidates))
+        out = np.zeros((self.n_vertices, 3)) if fallback is None else fallback.copy()
+        has = counts > 0
+        out[has] = sums[has] / counts[has, None]
+        return out
+
     def candidate_counts(self, budget: int) -> np.ndarray:
         """Final candidate count per vertex under the exponential algorithm, from the topology
         alone; raises BudgetExceededError as soon as the total passes `budget`."""
@@ -291,23 +313,11 @@ class MeshMorph:
         linear = (1.0 - t) * self._p0 + t * self._p1
         if self.method == "linear":
             return linear
-        s = self.space
-        lengths = self.target_lengths(t)
-        normals = self.target_normals(t)
         first = (1.0 - t) * self.point0.first_vertices + t * self.point1.first_vertices
         direction = self._directions(np.array([t]))[0]
-        root_len = lengths[s.root_edge]
-        args = (s.n_vertices, s.root_u, s.root_w, first, direction, root_len, s.forest.comp_start,
-                s.arc_u, s.arc_w, s.arc_x, s.arc_face, s.arc_euw, s.arc_eux, s.arc_ewx, lengths, normals)
-        if self.method == "exponential":
-            sums, counts = kernels.walk_exponential(*args, self._offsets)
-        else:
-            k = 1 if self.method == "polygon" else self.candidates
-            sums, counts = kernels.walk_averaging(*args, k)
-        has = counts > 0
-        out = linear
-        out[has] = sums[has] / counts[has, None]
-        return out
+        point = MeshPoint(first, direction, self.target_lengths(t), self.target_normals(t))
+        return self.space.decode(point, self.method, candidates=self.candidates, fallback=linear,
+                                 offsets=getattr(self, "_offsets", None))
 
 
 def morph_mesh(faces, pose0, pose1, times, *, method: str = "auto", align: bool = True, **options) -> np.ndarray:
