@@ -27,7 +27,9 @@ def unique_edges(faces: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
     m = faces.shape[0]
     half = np.stack([faces[:, [1, 2]], faces[:, [2, 0]], faces[:, [0, 1]]], axis=1).reshape(-1, 2)
     half = np.sort(half, axis=1)
-    edges, inverse = np.unique(half, axis=0, return_inverse=True)
+    n = int(half.max()) + 1 if half.size else 1
+    keys, inverse = np.unique(half[:, 0] * n + half[:, 1], return_inverse=True)
+    edges = np.stack([keys // n, keys % n], axis=1)
     return edges, inverse.reshape(m, 3)
 
 
@@ -50,7 +52,11 @@ class Repair:
 def repair_faces(faces: np.ndarray, poses: tuple[np.ndarray, ...], rel_area: float = 1e-12) -> Repair:
     """Find duplicate faces and degenerate ones (repeated index, zero area in any pose)."""
     key = np.sort(faces, axis=1)
-    _, first = np.unique(key, axis=0, return_index=True)
+    n = int(key.max()) + 1
+    if n < 2_000_000:
+        _, first = np.unique((key[:, 0] * n + key[:, 1]) * n + key[:, 2], return_index=True)
+    else:
+        _, first = np.unique(key, axis=0, return_index=True)
     duplicate = np.ones(faces.shape[0], dtype=bool)
     duplicate[first] = False
     repeated = (key[:, 0] == key[:, 1]) | (key[:, 1] == key[:, 2])

@@ -1,0 +1,470 @@
+"""Write morph results as animated glTF 2.0 (GLB or embedded .gltf) in memory.
+
+A mesh morph becomes one morph target per frame stepped through by a weights
+animation; a skeleton morph becomes a joint hierarchy with per-joint TRS
+animation and a skin. This is the only module that uses gltflib. gltflib
+serialises with json.dumps, so every number handed to it is a plain Python
+float or int computed from the float32 data actually written, and non-finite
+input is refused up front rather than written as invalid JSON.
+"""
+
+from __future__ import annotations
+
+import io
+from collections.abc import Sequence
+
+import numpy as np
+from gltflib import (
+    GLTF,
+    Accessor,
+    AccessorType,
+    Animation,
+    AnimationSampler,
+    AnimationTargetPath,
+    Asset,
+    Attributes,
+    Base64Resource,
+    Buffer,
+    BufferTarget,
+    BufferView,
+    Channel,
+    ComponentType,
+    GLBResource,
+    GLTFModel,
+    Interpolation,
+    Mesh,
+    Node,
+    Primitive,
+    Scene,
+    Skin,
+    Target,
+)
+from scipy.spatial.transform import Rotation
+
+__all__ = ["mesh_animation", "skeleton_animation"]
+
+GENERATOR = "shapespace gltf_writer"
+
+_COMPONENT_TYPES = {
+    np.dtype("<f4"): ComponentType.FLOAT,
+    np.dtype("u1"): ComponentType.UNSIGNED_BYTE,
+    np.dtype("<u2"): ComponentType.UNSIGNED_SHORT,
+    np.dtype("<u4"): ComponentType.UNSIGNED_INT,
+}
+_COMPONENTS = {"SCALAR": 1, "VEC3": 3, "VEC4": 4, "MAT4": 16}
+
+
+def mesh_animation(faces, base, frames, *, fps=30.0, times=None, binary=True, name="shapespace") -> bytes:
+    """Encode a vertex animation of a triangle mesh as morph targets.
+
+    faces (m,3) int, base (n,3) = pose0 vertex positions, frames (k,n,3) = positions per frame.
+    The mesh has POSITION = base, an indices accessor, and one morph target per frame whose
+    POSITION is the float32 displacement frames[i] - base; mesh.weights are all zero and a
+    STEP 'weights' animation with keys at i/fps (or `times`, in seconds) turns target i fully
+    on at key i. Returns GLB bytes if binary else glTF JSON bytes (UTF-8) with the buffer
+    embedded as a data URI.
+    """
+    name = str(name)
+    base = _float_array("base", base, (None, 3))
+    n = base.shape[0]
+    if n == 0:
+        raise ValueError("base must have at least one vertex")
+    frames = _float_array("frames", frames, (None, n, 3))
+    k = frames.shape[0]
+    if k == 0:
+        raise ValueError("frames must have at least one frame")
+    indices = _indices("faces", faces, n)
+    key_times = _key_times(k, fps, times)
+
+    doc = _Document()
+    position = doc.add_accessor(_float32("base", base), "VEC3", BufferTarget.ARRAY_BUFFER)
+    index_accessor = doc.add_accessor(indices, "SCALAR", BufferTarget.ELEMENT_ARRAY_BUFFER)
+    displacements = _float32("frames - base", frames - base[None])
+    targets = [
+        Attributes(POSITION=doc.add_accessor(displacements[i], "VEC3", BufferTarget.ARRAY_BUFFER))
+        for i in range(k)
+    ]
+    time_accessor = doc.add_accessor(key_times, "SCALAR")
+    weights_accessor = doc.add_accessor(np.eye(k, dtype="<f4").reshape(-1), "SCALAR")
+
+    mesh = Mesh(
+        name=name,
+        primitives=[Primitive(attributes=Attributes(POSITION=position), indices=index_accessor, targets=targets)],
+        weights=[0.0] * k,
+    )
+    animation = Animation(
+        name=name,
+        samplers=[
+            AnimationSampler(input=time_accessor, output=weights_accessor, interpolation=Interpolation.STEP.value)
+        ],
+        channels=[Channel(sampler=0, target=Target(node=0, path=AnimationTargetPath.WEIGHTS.value))],
+    )
+    return doc.finish(
+        nodes=[Node(name=name, mesh=0)],
+        scene_nodes=[0],
+        meshes=[mesh],
+        animations=[animation],
+        binary=binary,
+        name=name,
+    )
+
+
+def skeleton_animation(
+    parents,
+    names,
+    frames_positions,
+    frames_rotations=None,
+    *,
+    fps=30.0,
+    binary=True,
+    bone_mesh=True,
+    name="shapespace",
+) -> bytes:
+    """Encode a skeleton animation as a glTF joint hierarchy with TRS animation and a skin.
+
+    parents (n,) int with -1 for the single root; names: n joint names, or None for
+    'joint_<i>'; frames_positions (k,n,3) world joint positions per frame;
+    frames_rotations optional (k,n,4) world joint orientations as quaternions xyzw
+    (scipy convention), identity when None. Node i is joint i; its local translation and
+    rotation per frame are inv(parent world rotation) applied to (p - p_parent) and
+    inv(parent world rotation) * world rotation, animated LINEAR at keys i/fps. The skin
+    joins all joint nodes with inverse bind matrices from frame 0 and the root as skeleton.
+    With bone_mesh, a scene-root mesh node shows each bone as a thin octahedron skinned
+    rigidly to the joints at its two ends. Returns GLB bytes or embedded glTF JSON bytes.
+    """
+    name = str(name)
+    parents, root, children = _hierarchy(parents)
+    n = parents.shape[0]
+    names = _joint_names(names, n)
+    positions = _float_array("frames_positions", frames_positions, (None, n, 3))
+    k = positions.shape[0]
+    if k == 0:
+        raise ValueError("frames_positions must have at least one frame")
+    world_rot = _world_rotations(frames_rotations, k, n)
+    key_times = _key_times(k, fps, None)
+
+    parent_or_self = np.where(parents < 0, np.arange(n), parents)
+    is_root = parents < 0
+    parent_pos = np.where(is_root[None, :, None], 0.0, positions[:, parent_or_self])
+    flat_rot = Rotation.from_quat(world_rot.reshape(-1, 4))
+    parent_quat = world_rot[:, parent_or_self]
+    parent_quat[:, is_root] = (0.0, 0.0, 0.0, 1.0)
+    parent_inv = Rotation.from_quat(parent_quat.reshape(-1, 4)).inv()
+    local_t = parent_inv.apply((positions - parent_pos).reshape(-1, 3)).reshape(k, n, 3)
+    local_q = (parent_inv * flat_rot).as_quat().reshape(k, n, 4)
+    translations = _float32("local joint translations", local_t)
+    rotations = _continuous_unit_quaternions(local_q)
+
+    nodes = [
+        Node(
+            name=names[j],
+            children=children[j] or None,
+            translation=_floats(translations[0, j]),
+            rotation=_floats(rotations[0, j]),
+        )
+        for j in range(n)
+    ]
+
+    doc = _Document()
+    bind_rot = flat_rot[:n].as_matrix()
+    inverse_bind = _inverse_bind_matrices(bind_rot, positions[0])
+    ibm_accessor = doc.add_accessor(inverse_bind, "MAT4")
+    skin = Skin(name=name, joints=list(range(n)), skeleton=root, inverseBindMatrices=ibm_accessor)
+
+    time_accessor = doc.add_accessor(key_times, "SCALAR")
+    translation_accessors = doc.add_accessor_block(np.ascontiguousarray(translations.transpose(1, 0, 2)), "VEC3")
+    rotation_accessors = doc.add_accessor_block(np.ascontiguousarray(rotations.transpose(1, 0, 2)), "VEC4")
+    samplers = []
+    channels = []
+    linear = Interpolation.LINEAR.value
+    for j in range(n):
+        for path, output in (
+            (AnimationTargetPath.TRANSLATION, translation_accessors[j]),
+            (AnimationTargetPath.ROTATION, rotation_accessors[j]),
+        ):
+            channels.append(Channel(sampler=len(samplers), target=Target(node=j, path=path.value)))
+            samplers.append(AnimationSampler(input=time_accessor, output=output, interpolation=linear))
+    animation = Animation(name=name, samplers=samplers, channels=channels)
+
+    meshes = None
+    scene_nodes = [root]
+    if bone_mesh:
+        vertices, joints, triangles = _bone_geometry(parents, root, positions[0])
+        mesh_attributes = Attributes(
+            POSITION=doc.add_accessor(_float32("bone mesh positions", vertices), "VEC3", BufferTarget.ARRAY_BUFFER),
+            JOINTS_0=doc.add_accessor(_joint_indices(joints, n), "VEC4", BufferTarget.ARRAY_BUFFER),
+            WEIGHTS_0=doc.add_accessor(_rigid_weights(len(joints)), "VEC4", BufferTarget.ARRAY_BUFFER),
+        )
+        bone_indices = doc.add_accessor(
+            _indices("bone mesh faces", triangles, len(vertices)), "SCALAR", BufferTarget.ELEMENT_ARRAY_BUFFER
+        )
+        meshes = [Mesh(name=f"{name}_bones", primitives=[Primitive(attributes=mesh_attributes, indices=bone_indices)])]
+        nodes.append(Node(name=f"{name}_bones", mesh=0, skin=0))
+        scene_nodes.append(n)
+
+    return doc.finish(
+        nodes=nodes,
+        scene_nodes=scene_nodes,
+        meshes=meshes,
+        animations=[animation],
+        skins=[skin],
+        binary=binary,
+        name=name,
+    )
+
+
+class _Document:
+    """One binary buffer being filled with buffer views and their accessors."""
+
+    def __init__(self) -> None:
+        self.blob = bytearray()
+        self.buffer_views: list[BufferView] = []
+        self.accessors: list[Accessor] = []
+
+    def _add_view(self, data: np.ndarray, target: BufferTarget | None) -> int:
+        self.blob.extend(b"\x00" * (-len(self.blob) % 4))
+        offset = len(self.blob)
+        self.blob.extend(data.tobytes())
+        self.buffer_views.append(
+            BufferView(
+                buffer=0,
+                byteOffset=offset,
+                byteLength=int(data.nbytes),
+                target=None if target is None else int(target),
+            )
+        )
+        return len(self.buffer_views) - 1
+
+    def _accessor(self, view: int, byte_offset: int, data: np.ndarray, type_: str) -> int:
+        width = _COMPONENTS[type_]
+        rows = data.reshape(-1, width)
+        to_number = float if data.dtype.kind == "f" else int
+        self.accessors.append(
+            Accessor(
+                bufferView=view,
+                byteOffset=byte_offset or None,
+                componentType=int(_COMPONENT_TYPES[data.dtype]),
+                count=int(rows.shape[0]),
+                type=AccessorType[type_].value,
+                min=[to_number(v) for v in rows.min(axis=0)],
+                max=[to_number(v) for v in rows.max(axis=0)],
+            )
+        )
+        return len(self.accessors) - 1
+
+    def add_accessor(self, data: np.ndarray, type_: str, target: BufferTarget | None = None) -> int:
+        """Store data in a view of its own; min/max come from the stored values."""
+        return self._accessor(self._add_view(data, target), 0, data, type_)
+
+    def add_accessor_block(self, data: np.ndarray, type_: str) -> list[int]:
+        """Store data (j, ...) in one view without target, with one accessor per data[j]."""
+        view = self._add_view(data, None)
+        step = data[0].nbytes
+        return [self._accessor(view, j * step, data[j], type_) for j in range(data.shape[0])]
+
+    def finish(self, *, nodes, scene_nodes, meshes, animations, binary, name, skins=None) -> bytes:
+        self.blob.extend(b"\x00" * (-len(self.blob) % 4))
+        data = bytes(self.blob)
+        if binary:
+            buffer = Buffer(byteLength=len(data))
+            resources = [GLBResource(data)]
+        else:
+            resource = Base64Resource(data, "application/octet-stream")
+            buffer = Buffer(uri=resource.uri, byteLength=len(data))
+            resources = [resource]
+        model = GLTFModel(
+            asset=Asset(version="2.0", generator=GENERATOR),
+            scene=0,
+            scenes=[Scene(name=name, nodes=list(scene_nodes))],
+            nodes=nodes,
+            meshes=meshes,
+            skins=skins,
+            animations=animations,
+            accessors=self.accessors,
+            bufferViews=self.buffer_views,
+            buffers=[buffer],
+        )
+        # gltflib's own dumps allows NaN and would emit invalid JSON; fail here instead.
+        model.to_json(allow_nan=False)
+        stream = io.BytesIO()
+        gltf = GLTF(model=model, resources=resources)
+        if binary:
+            gltf.write_glb(stream, save_file_resources=False)
+        else:
+            gltf.write_gltf(stream, save_file_resources=False)
+        return stream.getvalue()
+
+
+def _float_array(label: str, value, shape: tuple[int | None, ...]) -> np.ndarray:
+    try:
+        array = np.asarray(value, dtype=np.float64)
+    except (TypeError, ValueError) as exc:
+        raise ValueError(f"{label} must be a numeric array: {exc}") from None
+    if array.ndim != len(shape) or any(want is not None and got != want for got, want in zip(array.shape, shape)):
+        expected = "(" + ", ".join("*" if s is None else str(s) for s in shape) + ")"
+        raise ValueError(f"{label} must have shape {expected}, got {array.shape}")
+    if not np.isfinite(array).all():
+        raise ValueError(f"{label} contains non-finite values (NaN or infinity)")
+    return array
+
+
+def _float32(label: str, array: np.ndarray) -> np.ndarray:
+    with np.errstate(over="ignore"):
+        result = np.ascontiguousarray(array, dtype="<f4")
+    if not np.isfinite(result).all():
+        raise ValueError(f"{label} exceeds the float32 range")
+    return result
+
+
+def _floats(values: np.ndarray) -> list[float]:
+    return [float(v) for v in values]
+
+
+def _indices(label: str, value, vertex_count: int) -> np.ndarray:
+    """Triangle indices as the smallest unsigned type that avoids the primitive restart value."""
+    array = np.asarray(value)
+    if array.size and array.dtype.kind not in "iu":
+        raise ValueError(f"{label} must be an integer array, got dtype {array.dtype}")
+    if array.ndim != 2 or array.shape[1] != 3 or array.shape[0] == 0:
+        raise ValueError(f"{label} must have shape (m, 3) with m >= 1, got {array.shape}")
+    if array.min() < 0 or array.max() >= vertex_count:
+        raise ValueError(f"{label} refers to vertices outside 0..{vertex_count - 1}")
+    for dtype in ("u1", "<u2", "<u4"):
+        if vertex_count - 1 < np.iinfo(dtype).max:
+            return np.ascontiguousarray(array.reshape(-1), dtype=dtype)
+    raise ValueError(f"{label}: too many vertices ({vertex_count}) for 32-bit indices")
+
+
+def _key_times(k: int, fps, times) -> np.ndarray:
+    if times is None:
+        fps = float(fps)
+        if not np.isfinite(fps) or fps <= 0.0:
+            raise ValueError(f"fps must be a positive finite number, got {fps}")
+        seconds = np.arange(k, dtype=np.float64) / fps
+        label = "key times i/fps"
+    else:
+        seconds = _float_array("times", times, (k,))
+        label = "times"
+    result = _float32(label, seconds)
+    if result[0] < 0.0 or (k > 1 and not (np.diff(result) > 0.0).all()):
+        raise ValueError(f"{label} must be non-negative and strictly increasing in float32")
+    return result
+
+
+def _hierarchy(value) -> tuple[np.ndarray, int, list[list[int]]]:
+    """Check parents describes one tree; return it, its root and each joint's children."""
+    parents = np.asarray(value)
+    if parents.ndim != 1 or parents.shape[0] == 0:
+        raise ValueError(f"parents must be a non-empty 1-D array, got shape {parents.shape}")
+    if parents.dtype.kind not in "iu":
+        raise ValueError(f"parents must be an integer array, got dtype {parents.dtype}")
+    parents = parents.astype(np.int64)
+    n = parents.shape[0]
+    roots = np.flatnonzero(parents == -1)
+    if roots.size != 1:
+        raise ValueError(f"parents must have exactly one root (-1), found {roots.size}")
+    if ((parents < -1) | (parents >= n) | (parents == np.arange(n))).any():
+        raise ValueError("parents must hold joint indices in 0..n-1 (not the joint itself) or -1")
+    children: list[list[int]] = [[] for _ in range(n)]
+    for j, p in enumerate(parents):
+        if p >= 0:
+            children[p].append(j)
+    root = int(roots[0])
+    order = [root]
+    for j in order:
+        order.extend(children[j])
+    if len(order) != n:
+        raise ValueError("parents contains a cycle")
+    return parents, root, children
+
+
+def _joint_names(names, n: int) -> list[str]:
+    if names is None:
+        return [f"joint_{i}" for i in range(n)]
+    if isinstance(names, (str, bytes)) or not isinstance(names, Sequence | np.ndarray) or len(names) != n:
+        raise ValueError(f"names must be a list of {n} joint names or None")
+    return [f"joint_{i}" if names[i] is None else str(names[i]) for i in range(n)]
+
+
+def _world_rotations(value, k: int, n: int) -> np.ndarray:
+    if value is None:
+        identity = np.zeros((k, n, 4))
+        identity[..., 3] = 1.0
+        return identity
+    quats = _float_array("frames_rotations", value, (k, n, 4))
+    if (np.linalg.norm(quats, axis=-1) == 0.0).any():
+        raise ValueError("frames_rotations contains zero-length quaternions")
+    return quats
+
+
+def _continuous_unit_quaternions(quats: np.ndarray) -> np.ndarray:
+    """float32 unit quaternions (k, n, 4), each joint's sign chosen to follow its previous key."""
+    q = _float32("local joint rotations", quats)
+    q /= np.linalg.norm(q, axis=-1, keepdims=True)
+    for t in range(1, q.shape[0]):
+        flip = np.einsum("ij,ij->i", q[t], q[t - 1]) < 0.0
+        q[t, flip] = -q[t, flip]
+    return q
+
+
+def _inverse_bind_matrices(rot: np.ndarray, pos: np.ndarray) -> np.ndarray:
+    """Column-major float32 inverses of the rigid world matrices [R | p], computed in closed form."""
+    matrices = np.zeros((rot.shape[0], 4, 4))
+    rot_t = rot.transpose(0, 2, 1)
+    matrices[:, :3, :3] = rot_t
+    matrices[:, :3, 3] = -np.einsum("nij,nj->ni", rot_t, pos)
+    matrices[:, 3, 3] = 1.0
+    return _float32("inverse bind matrices", matrices.transpose(0, 2, 1).reshape(-1, 16))
+
+
+def _bone_geometry(parents: np.ndarray, root: int, pos: np.ndarray):
+    """Octahedron per bone in the bind pose: parent tip and ring follow the parent, child tip the child.
+
+    A zero-length bone, or the lone joint of a one-joint skeleton, gets a small octahedron of
+    the skeleton's typical bone size so that no vertex is computed from a zero direction.
+    """
+    bones = [(int(p), j) for j, p in enumerate(parents) if p >= 0] or [(root, root)]
+    start = np.array([a for a, _ in bones])
+    end = np.array([b for _, b in bones])
+    delta = pos[end] - pos[start]
+    length = np.linalg.norm(delta, axis=1)
+    extent = float(np.linalg.norm(pos.max(axis=0) - pos.min(axis=0)))
+    tiny = 1e-9 * max(extent, 1.0)
+    proper = length > tiny
+    typical = float(np.median(length[proper])) if proper.any() else (extent if extent > tiny else 1.0)
+    size = np.where(proper, length, 0.2 * typical)
+    axis = np.zeros_like(delta)
+    axis[:, 1] = 1.0
+    axis[proper] = delta[proper] / length[proper, None]
+    helper = np.eye(3)[np.argmin(np.abs(axis), axis=1)]
+    side = np.cross(axis, helper)
+    side /= np.linalg.norm(side, axis=1, keepdims=True)
+    up = np.cross(axis, side)
+    radius = (0.1 * size)[:, None]
+    centre = pos[start] + 0.2 * size[:, None] * axis
+    ring = [centre + radius * side, centre + radius * up, centre - radius * side, centre - radius * up]
+    tips = [pos[start], pos[start] + size[:, None] * axis]
+    vertices = np.stack([tips[0], *ring, tips[1]], axis=1).reshape(-1, 3)
+    joints = np.stack([start, start, start, start, start, end], axis=1).reshape(-1)
+    local = []
+    for i in range(4):
+        a, b = 1 + i, 1 + (i + 1) % 4
+        local.append((0, b, a))
+        local.append((5, a, b))
+    triangles = (np.arange(len(bones))[:, None, None] * 6 + np.array(local)[None]).reshape(-1, 3)
+    return vertices, joints, triangles
+
+
+def _joint_indices(joints: np.ndarray, n: int) -> np.ndarray:
+    dtype = "u1" if n <= 256 else "<u2"
+    if n > 65536:
+        raise ValueError(f"a skin supports at most 65536 joints here, got {n}")
+    result = np.zeros((joints.shape[0], 4), dtype=dtype)
+    result[:, 0] = joints
+    return result
+
+
+def _rigid_weights(count: int) -> np.ndarray:
+    weights = np.zeros((count, 4), dtype="<f4")
+    weights[:, 0] = 1.0
+    return weights
