@@ -240,3 +240,72 @@ def walk_faces(root_face, root_pos, root_dir, root_len, comp_start, arc_face, ar
             corners[f, cx, 1] = xy
             corners[f, cx, 2] = xz
     return corners
+
+
+@njit(cache=True)
+def fit_rest_edges(current, rest, normals):
+    """Local step of the refinement: for each face, the edge vectors (m, 3, 3) of its rest
+    triangle (m, 3, 2) rotated in-plane to best fit the current triangle (m, 3, 3) (2-D
+    Procrustes in the current face's plane; the target normal (m, 3) stands in for the
+    plane of a degenerate current face). Row k is corner k -> corner k + 1."""
+    m = current.shape[0]
+    out = np.empty((m, 3, 3))
+    for f in range(m):
+        ax = current[f, 1, 0] - current[f, 0, 0]
+        ay = current[f, 1, 1] - current[f, 0, 1]
+        az = current[f, 1, 2] - current[f, 0, 2]
+        bx = current[f, 2, 0] - current[f, 0, 0]
+        by = current[f, 2, 1] - current[f, 0, 1]
+        bz = current[f, 2, 2] - current[f, 0, 2]
+        nx = ay * bz - az * by
+        ny = az * bx - ax * bz
+        nz = ax * by - ay * bx
+        nn = np.sqrt(nx * nx + ny * ny + nz * nz)
+        if nn > 1e-300:
+            nx /= nn
+            ny /= nn
+            nz /= nn
+        else:
+            nx, ny, nz = normals[f, 0], normals[f, 1], normals[f, 2]
+        d = ax * nx + ay * ny + az * nz
+        ex, ey, ez = ax - d * nx, ay - d * ny, az - d * nz
+        en = np.sqrt(ex * ex + ey * ey + ez * ez)
+        if en < 1e-300:
+            ex, ey, ez = 1.0, 0.0, 0.0
+            en = 1.0
+        ex /= en
+        ey /= en
+        ez /= en
+        fx = ny * ez - nz * ey
+        fy = nz * ex - nx * ez
+        fz = nx * ey - ny * ex
+        cx = (current[f, 0, 0] + current[f, 1, 0] + current[f, 2, 0]) / 3.0
+        cy = (current[f, 0, 1] + current[f, 1, 1] + current[f, 2, 1]) / 3.0
+        cz = (current[f, 0, 2] + current[f, 1, 2] + current[f, 2, 2]) / 3.0
+        rx = (rest[f, 0, 0] + rest[f, 1, 0] + rest[f, 2, 0]) / 3.0
+        ry = (rest[f, 0, 1] + rest[f, 1, 1] + rest[f, 2, 1]) / 3.0
+        sc = 0.0
+        sd = 0.0
+        for k in range(3):
+            px = current[f, k, 0] - cx
+            py = current[f, k, 1] - cy
+            pz = current[f, k, 2] - cz
+            qx = px * ex + py * ey + pz * ez
+            qy = px * fx + py * fy + pz * fz
+            ux = rest[f, k, 0] - rx
+            uy = rest[f, k, 1] - ry
+            sc += ux * qy - uy * qx
+            sd += ux * qx + uy * qy
+        theta = np.arctan2(sc, sd)
+        c = np.cos(theta)
+        s = np.sin(theta)
+        for k in range(3):
+            k1 = (k + 1) % 3
+            dx = rest[f, k1, 0] - rest[f, k, 0]
+            dy = rest[f, k1, 1] - rest[f, k, 1]
+            gx = c * dx - s * dy
+            gy = s * dx + c * dy
+            out[f, k, 0] = gx * ex + gy * fx
+            out[f, k, 1] = gx * ey + gy * fy
+            out[f, k, 2] = gx * ez + gy * fz
+    return out

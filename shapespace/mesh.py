@@ -8,6 +8,9 @@ two target lengths and its target normal:
 
 - ``polygon``: the mesh is a triangulated polygon, the dual graph is a tree, every vertex is
   placed once and the morph is exactly isometric (Theorem 1).
+- ``lsq``: every face placed by the walk, then the vertex positions that agree best with all
+  placed faces' edge vectors (a sparse least-squares solve factorised once per morph), with
+  ``iterations`` local/global refinements (see `shapespace.lsq`).
 - ``averaging``: the paper's Section 6 rule with a candidate budget ``candidates`` (K): pair
   the newest candidate of the more recently updated shared vertex with at most the K newest
   of the other, keep at most K per vertex, and average every candidate computed.
@@ -30,11 +33,14 @@ import numpy as np
 from . import kernels, topology, validation
 from .alignment import RigidAlignment
 from .errors import BudgetExceededError, TopologyError, UnknownMethodError
+from .lsq import LeastSquaresSolver, rest_triangles
 from .sphere import DirectionSlerp, normalize, to_spherical
 
-METHODS = ("auto", "polygon", "averaging", "exponential", "linear")
+METHODS = ("auto", "polygon", "lsq", "averaging", "exponential", "linear")
 DEFAULT_CANDIDATES = 4
 DEFAULT_EXPONENTIAL_BUDGET = 2_000_000
+DEFAULT_ITERATIONS = 1
+_BATCH_BYTES = 64 * 2**20
 
 
 @dataclass(frozen=True)
@@ -169,6 +175,16 @@ class MeshSpace:
         out[has] = sums[has] / counts[has, None]
         return out
 
+    def place_faces(self, point: MeshPoint) -> np.ndarray:
+        """Corners (m, 3, 3) of every valid face placed on its own by the tree walk: each face
+        takes its shared edge from its parent face's placement (exact target lengths and
+        normal per face; faces outside the dual graph stay zero)."""
+        return kernels.walk_faces(
+            self.forest.roots, point.first_vertices, point.first_directions, point.edge_lengths[self.root_edge],
+            self.forest.comp_start, self.arc_face, self.arc_parent, self.arc_cu, self.arc_cw, self.arc_cx,
+            self.parent_cu, self.parent_cw, self.arc_euw, self.arc_eux, self.arc_ewx, point.edge_lengths,
+            point.normals, self.faces.shape[0])
+
     def candidate_counts(self, budget: int) -> np.ndarray:
         """Final candidate count per vertex under the exponential algorithm, from the topology
         alone; raises BudgetExceededError as soon as the total passes `budget`."""
@@ -199,8 +215,8 @@ class MeshMorph:
     ----------
     faces : (m, 3) int, vertex indices per triangle (any winding; need not be consistent)
     pose0, pose1 : (n, 3) float, vertex positions with one correspondence
-    method : 'auto' | 'polygon' | 'averaging' | 'exponential' | 'linear'
-        'auto' is 'polygon' for a triangulated polygon, else 'averaging'.
+    method : 'auto' | 'polygon' | 'lsq' | 'averaging' | 'exponential' | 'linear'
+        'auto' is 'polygon' for a triangulated polygon, else 'lsq'.
     align : bool, rigidly align pose1 onto pose0 first and map frames back along the motion
     weld : bool or float
         Merge vertices coincident in both poses (UV seams) before building the dual graph;
@@ -208,6 +224,7 @@ class MeshMorph:
         always returned in the caller's vertex order.
     candidates : int, the averaging budget K (candidates kept per vertex and paired per arc)
     budget : int, most candidate coordinates the exponential algorithm may compute
+    iterations : int, local/global refinement iterations of 'lsq' (0 = the plain fit)
 
     Examples
     --------
@@ -223,13 +240,17 @@ class MeshMorph:
 
     def __init__(self, faces, pose0, pose1, *, method: str = "auto", align: bool = True,
                  weld: bool | float = False, candidates: int = DEFAULT_CANDIDATES,
-                 budget: int = DEFAULT_EXPONENTIAL_BUDGET, roots=None):
+                 budget: int = DEFAULT_EXPONENTIAL_BUDGET, iterations: int = DEFAULT_ITERATIONS, roots=None):
         if method not in METHODS:
             raise UnknownMethodError(f"unknown method {method!r}; expected one of {', '.join(METHODS)}",
                                      field="method")
         if not isinstance(candidates, (int, np.integer)) or isinstance(candidates, bool) or candidates < 1:
             raise validation.InputShapeError(f"candidates must be an integer >= 1, got {candidates!r}",
                                              field="candidates")
+        if not isinstance(iterations, (int, np.integer)) or isinstance(iterations, bool) or not 0 <= iterations <= 50:
+            raise validation.InputShapeError(f"iterations must be an integer in [0, 50], got {iterations!r}",
+                                             field="iterations")
+        self.iterations = int(iterations)
         self.pose0 = validation.points("pose0", pose0)
         n = self.pose0.shape[0]
         self.pose1 = validation.points("pose1", pose1, n)
@@ -253,6 +274,8 @@ class MeshMorph:
             self._offsets = np.concatenate([[0], np.cumsum(counts)]).astype(np.int64)
         self._normals = DirectionSlerp(self.point0.normals, self.point1.normals)
         self._directions = DirectionSlerp(self.point0.first_directions, self.point1.first_directions)
+        if self.method == "lsq":
+            self.solver
 
     def _weld(self, weld) -> tuple[np.ndarray, np.ndarray]:
         n = self.pose0.shape[0]
@@ -270,7 +293,7 @@ class MeshMorph:
 
     def _resolve(self, method: str) -> str:
         if method == "auto":
-            return "polygon" if self.space.is_polygon else "averaging"
+            return "polygon" if self.space.is_polygon else "lsq"
         if method == "polygon" and not self.space.is_polygon:
             raise TopologyError(
                 "method 'polygon' needs a triangulated polygon (every vertex on one boundary, "
@@ -304,20 +327,48 @@ class MeshMorph:
     def __call__(self, times) -> np.ndarray:
         """Vertex positions at `times`, in the caller's vertex order: (T, n, 3), or (n, 3) for a scalar."""
         t, scalar = validation.times(times)
-        frames = np.stack([self._decode(float(tk)) for tk in t])
+        if self.method == "lsq":
+            per_frame = self.faces.shape[0] * 9 * 8 * 3
+            step = max(1, _BATCH_BYTES // per_frame)
+            frames = np.concatenate([self._decode_lsq(t[i:i + step]) for i in range(0, t.size, step)])
+        else:
+            frames = np.stack([self._decode(float(tk)) for tk in t])
         frames = self.alignment.unalign(frames, t)[:, self.inverse]
         return frames[0] if scalar else frames
+
+    @cached_property
+    def solver(self) -> LeastSquaresSolver:
+        """The factorised least-squares system of 'lsq' (built once, on first use)."""
+        return LeastSquaresSolver(self.space.faces, self.space.valid, self.space.n_vertices)
+
+    def point_at(self, t: float) -> MeshPoint:
+        """The interpolated shape-space point at scalar t (in pose0's frame)."""
+        first = (1.0 - t) * self.point0.first_vertices + t * self.point1.first_vertices
+        direction = self._directions(np.array([t]))[0]
+        return MeshPoint(first, direction, self.target_lengths(t), self.target_normals(t))
 
     def _decode(self, t: float) -> np.ndarray:
         """Vertex positions (k, 3) at t in the aligned frame, for the welded vertices."""
         linear = (1.0 - t) * self._p0 + t * self._p1
         if self.method == "linear":
             return linear
-        first = (1.0 - t) * self.point0.first_vertices + t * self.point1.first_vertices
-        direction = self._directions(np.array([t]))[0]
-        point = MeshPoint(first, direction, self.target_lengths(t), self.target_normals(t))
-        return self.space.decode(point, self.method, candidates=self.candidates, fallback=linear,
+        return self.space.decode(self.point_at(t), self.method, candidates=self.candidates, fallback=linear,
                                  offsets=getattr(self, "_offsets", None))
+
+    def _decode_lsq(self, t: np.ndarray) -> np.ndarray:
+        """Vertex positions (T, k, 3) at times t by the least-squares reconstruction."""
+        solver, valid = self.solver, self.space.valid
+        points = [self.point_at(float(tk)) for tk in t]
+        corners = np.stack([self.space.place_faces(p)[valid] for p in points])
+        x = solver.fit(corners)
+        if self.iterations:
+            lengths = np.stack([p.edge_lengths for p in points])
+            rest = rest_triangles(self.space.face_edges[valid], lengths)
+            normals = np.stack([p.normals[valid] for p in points])
+            x = solver.refine(x, rest, normals, self.iterations)
+        out = (1.0 - t)[:, None, None] * self._p0 + t[:, None, None] * self._p1
+        out[:, solver.used] = x
+        return out
 
 
 def morph_mesh(faces, pose0, pose1, times, *, method: str = "auto", align: bool = True, **options) -> np.ndarray:

@@ -88,7 +88,7 @@ def test_candidate_budget_changes_averaging_and_is_validated():
     verts, faces = icosphere(2)
     rng = np.random.default_rng(0)
     other = verts * [1.0, 1.3, 0.8] + rng.normal(scale=0.01, size=verts.shape)
-    outs = [MeshMorph(faces, verts, other, candidates=k)(0.5) for k in (1, 4)]
+    outs = [MeshMorph(faces, verts, other, method="averaging", candidates=k)(0.5) for k in (1, 4)]
     assert np.abs(outs[0] - outs[1]).max() > 1e-6
     with pytest.raises(shapespace.ShapeSpaceError, match="candidates"):
         MeshMorph(faces, verts, other, candidates=0)

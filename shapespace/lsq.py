@@ -1,0 +1,130 @@
+"""Least-squares reconstruction ('lsq'): the shape space's targets, reconciled globally.
+
+The tree walk places every face of the spanning forest with its exact interpolated edge
+lengths and its interpolated normal, but a vertex shared by faces on different branches gets
+different copies (the averaging algorithm's candidates). Instead of averaging copies, solve
+for the vertex positions whose edge vectors agree best, in the least-squares sense, with the
+edge vectors of all placed faces:
+
+    minimise  sum_f sum_{(i, j) in f} |(x_j - x_i) - (c_fj - c_fi)|^2
+
+The normal matrix D^T D (D the directed face-edge incidence) depends only on the
+connectivity, so it is factorised once per morph (sparse LU, symmetric mode) and each frame
+is a back-substitution. Its null space is one translation per connected piece: one vertex
+per piece is pinned while solving, then each piece is translated so that its mean matches
+the mean of its vertices' placed copies.
+
+Optional refinement (local/global, as-rigid-as-possible): fit each face's in-plane rotation
+of its target triangle to the current positions, rebuild the target edge vectors, re-solve.
+Each iteration lowers Q further at the price of one more back-substitution.
+"""
+
+from __future__ import annotations
+
+import numpy as np
+import scipy.sparse as sp
+from scipy.sparse.csgraph import connected_components
+from scipy.sparse.linalg import splu
+
+from . import kernels
+
+_NEXT = np.array([1, 2, 0])
+
+
+class LeastSquaresSolver:
+    """Pre-factorised least-squares fit of vertex positions to per-face edge vectors.
+
+    Parameters
+    ----------
+    faces : (m, 3) int64, the mesh's faces
+    valid : (m,) bool, faces that take part (those of the dual graph)
+    n_vertices : int
+    """
+
+    def __init__(self, faces: np.ndarray, valid: np.ndarray, n_vertices: int):
+        self.faces = faces[valid]
+        self.valid = valid
+        used = np.zeros(n_vertices, dtype=bool)
+        used[self.faces.ravel()] = True
+        self.used = np.flatnonzero(used)
+        index = np.full(n_vertices, -1, dtype=np.int64)
+        index[self.used] = np.arange(self.used.size)
+        local = index[self.faces]
+        tail = local.ravel()
+        head = local[:, _NEXT].ravel()
+        rows = np.arange(tail.size)
+        nu = self.used.size
+        self.incidence = sp.csr_matrix(
+            (np.r_[-np.ones(tail.size), np.ones(tail.size)], (np.r_[rows, rows], np.r_[tail, head])),
+            shape=(tail.size, nu),
+        )
+        lap = (self.incidence.T @ self.incidence).tocsr()
+        n_pieces, self._piece = connected_components(lap, directed=False)
+        pinned = np.zeros(nu, dtype=bool)
+        pinned[np.unique(self._piece, return_index=True)[1]] = True
+        self._free = np.flatnonzero(~pinned)
+        self._piece_size = np.bincount(self._piece, minlength=n_pieces).astype(np.float64)
+        self._dt = self.incidence.T.tocsr()[self._free]
+        reduced = lap[self._free][:, self._free].tocsc()
+        self._lu = splu(reduced, permc_spec="MMD_AT_PLUS_A", options=dict(SymmetricMode=True)) if reduced.shape[0] else None
+        count = np.bincount(local.ravel(), minlength=nu).astype(np.float64)
+        flat = local.ravel()
+        self._mean = sp.csr_matrix((1.0 / count[flat], (flat, np.arange(flat.size))), shape=(nu, flat.size))
+        self._local = local
+
+    def solve(self, edge_vectors: np.ndarray, anchor: np.ndarray) -> np.ndarray:
+        """Positions (T, nu, 3) of the used vertices from target edge vectors (T, m_valid, 3, 3)
+        (row k: corner k -> corner k+1 of each valid face); each connected piece is then
+        translated so its mean equals the mean of its anchors (T, nu, 3)."""
+        n_t = edge_vectors.shape[0]
+        g = edge_vectors.reshape(n_t, -1, 3).transpose(1, 0, 2).reshape(-1, 3 * n_t)
+        x = np.zeros((self.used.size, 3 * n_t))
+        if self._lu is not None:
+            x[self._free] = self._lu.solve(np.asarray(self._dt @ g))
+        x = x.reshape(-1, n_t, 3).transpose(1, 0, 2)
+        shift = np.empty((n_t, self._piece_size.size, 3))
+        for k in range(n_t):
+            for d in range(3):
+                shift[k, :, d] = np.bincount(self._piece, weights=anchor[k, :, d] - x[k, :, d],
+                                             minlength=self._piece_size.size)
+        shift /= self._piece_size[None, :, None]
+        return x + shift[:, self._piece]
+
+    def corner_means(self, corners: np.ndarray) -> np.ndarray:
+        """Mean (T, nu, 3) of each used vertex's per-face copies in corners (T, m_valid, 3, 3)."""
+        n_t = corners.shape[0]
+        stacked = corners.reshape(n_t, -1, 3).transpose(1, 0, 2).reshape(-1, 3 * n_t)
+        return np.asarray(self._mean @ stacked).reshape(-1, n_t, 3).transpose(1, 0, 2)
+
+    def fit(self, corners: np.ndarray) -> np.ndarray:
+        """Positions (T, nu, 3) agreeing best with placed faces corners (T, m_valid, 3, 3)."""
+        return self.solve(corners[:, :, _NEXT] - corners, self.corner_means(corners))
+
+    def refine(self, positions: np.ndarray, rest: np.ndarray, normals: np.ndarray, iterations: int) -> np.ndarray:
+        """Local/global iterations from positions (T, nu, 3).
+
+        rest (T, m_valid, 3, 2): each face's target triangle in its own plane (exact target
+        lengths, corners counter-clockwise); normals (T, m_valid, 3): target normals, used
+        where a current face is degenerate.
+        """
+        for _ in range(iterations):
+            full = positions[:, self._local]
+            edges = np.stack([kernels.fit_rest_edges(full[k], rest[k], normals[k]) for k in range(full.shape[0])])
+            positions = self.solve(edges, positions)
+        return positions
+
+
+def rest_triangles(face_edges: np.ndarray, lengths: np.ndarray) -> np.ndarray:
+    """Planar target triangles (T, m, 3, 2) from edge lengths (T, E): corner 0 at the origin,
+    corner 1 on +x, corner 2 above, so the right-hand normal is +z in the face's own order."""
+    l12 = lengths[:, face_edges[:, 0]]
+    l20 = lengths[:, face_edges[:, 1]]
+    l01 = lengths[:, face_edges[:, 2]]
+    safe = np.where(l01 > 0, l01, 1.0)
+    s = (l20**2 - l12**2 + l01**2) / (2.0 * safe)
+    h = np.sqrt(np.maximum(l20**2 - s**2, 0.0))
+    out = np.zeros(l01.shape + (3, 2))
+    out[..., 1, 0] = l01
+    out[..., 2, 0] = s
+    out[..., 2, 1] = h
+    return out

@@ -1,0 +1,97 @@
+"""The least-squares reconstruction: exact where the paper's is, better where it is not."""
+
+import numpy as np
+import pytest
+from hypothesis import given, settings
+from hypothesis import strategies as st
+from scipy.spatial.transform import Rotation
+
+from shapespace import MeshMorph, ShapeSpaceError
+from shapespace.metrics import frame_report
+
+from .shapes import DATA, fold, grid_sheet, icosphere, load_mesh
+
+
+def q_bound(morph):
+    return 1e-12 * float(np.sum(morph.point0.edge_lengths**2))
+
+
+@settings(max_examples=15, deadline=None)
+@given(seed=st.integers(0, 2**31), iterations=st.integers(0, 3))
+def test_rigid_motion_exact(seed, iterations):
+    verts, faces = icosphere(2)
+    moved = Rotation.random(random_state=seed % 2**32).apply(verts) + np.random.default_rng(seed).normal(size=3)
+    m = MeshMorph(faces, verts, moved, method="lsq", iterations=iterations)
+    for t, frame in zip((0.0, 0.3, 0.8, 1.0), m(np.array([0.0, 0.3, 0.8, 1.0]))):
+        assert frame_report(m, t, frame)["Q"] < q_bound(m)
+
+
+@pytest.mark.parametrize("iterations", [0, 2])
+def test_hinge_fold_exact(iterations):
+    verts, faces = grid_sheet(10, 6)
+    m = MeshMorph(faces, verts, fold(verts, 0.5, 2.0), method="lsq", iterations=iterations)
+    for t, frame in zip(np.linspace(0, 1, 5), m(np.linspace(0, 1, 5))):
+        assert frame_report(m, t, frame)["Q"] < q_bound(m)
+
+
+def test_auto_is_lsq_for_general_meshes_and_polygon_for_polygons():
+    verts, faces = icosphere(1)
+    assert MeshMorph(faces, verts, verts).method == "lsq"
+    from .shapes import strip
+
+    rng = np.random.default_rng(0)
+    assert MeshMorph(strip(10), rng.normal(size=(10, 3)), rng.normal(size=(10, 3))).method == "polygon"
+
+
+@pytest.mark.parametrize("pair", [("horse-gallop/0001.obj", "horse-gallop/0006.obj"),
+                                  ("cactus/cactus0.ply", "cactus/cactus10.ply"),
+                                  ("hand/0.off", "hand/20.off")])
+def test_lsq_beats_averaging_and_linear_on_real_pairs(pair):
+    v0, faces = load_mesh(DATA / "meshes" / pair[0])
+    v1, _ = load_mesh(DATA / "meshes" / pair[1])
+    q = {}
+    for method in ("lsq", "averaging", "linear"):
+        m = MeshMorph(faces, v0, v1, method=method)
+        q[method] = frame_report(m, 0.5, m(0.5))["Q"]
+    assert q["lsq"] < q["averaging"] and q["lsq"] < q["linear"]
+    ends = MeshMorph(faces, v0, v1)(np.array([0.0, 1.0]))
+    np.testing.assert_allclose(ends[0], v0, atol=1e-9)
+    np.testing.assert_allclose(ends[1], v1, atol=1e-9)
+
+
+def test_refinement_lowers_q():
+    v0, faces = load_mesh(DATA / "meshes/horse-gallop/0001.obj")
+    v1, _ = load_mesh(DATA / "meshes/horse-gallop/0006.obj")
+    qs = []
+    for it in (0, 1, 3):
+        m = MeshMorph(faces, v0, v1, method="lsq", iterations=it)
+        qs.append(frame_report(m, 0.5, m(0.5))["Q"])
+    assert qs[0] > qs[1] > qs[2]
+
+
+def test_batches_equal_single_frames():
+    v0, faces = load_mesh(DATA / "meshes/hand/0.off")
+    v1, _ = load_mesh(DATA / "meshes/hand/5.off")
+    m = MeshMorph(faces, v0, v1, method="lsq", iterations=2)
+    t = np.linspace(0, 1, 6)
+    np.testing.assert_allclose(m(t), np.stack([m(float(x)) for x in t]), atol=1e-10)
+
+
+def test_disconnected_and_unplaced_vertices():
+    v, f = icosphere(1)
+    verts = np.concatenate([v, v + [3, 0, 0], [[9.0, 9.0, 9.0]]])
+    faces = np.concatenate([f, f + v.shape[0]])
+    rot = Rotation.from_rotvec([0.3, 0.2, 0.1])
+    moved = rot.apply(verts)
+    m = MeshMorph(faces, verts, moved, method="lsq")
+    out = m(np.linspace(0, 1, 3))
+    assert frame_report(m, 0.5, out[1])["Q"] < q_bound(m)
+    np.testing.assert_allclose(out[:, -1], m.alignment.unalign(
+        ((1 - np.linspace(0, 1, 3))[:, None] * verts[-1] + np.linspace(0, 1, 3)[:, None]
+         * m.alignment.apply(moved)[-1])[:, None], np.linspace(0, 1, 3))[:, 0], atol=1e-12)
+
+
+def test_iterations_validated():
+    v, f = icosphere(0)
+    with pytest.raises(ShapeSpaceError, match="iterations"):
+        MeshMorph(f, v, v, iterations=-1)
