@@ -90,10 +90,37 @@ class MeshSpace:
         self.edges, self.face_edges = topology.unique_edges(faces)
         self.graph = topology.dual_graph(self.face_edges, self.valid, self.edges.shape[0])
         normals = [topology.face_normals(faces, p)[0] for p in poses]
-        weights = (topology.dihedral_change(self.graph.arcs, normals[0], normals[-1])
-                   if len(poses) > 1 else np.zeros(self.graph.arcs.shape[0]))
-        self.forest = topology.spanning_forest(faces.shape[0], self.valid, self.graph, weights, roots)
+        self._weights = (topology.dihedral_change(self.graph.arcs, normals[0], normals[-1])
+                         if len(poses) > 1 else np.zeros(self.graph.arcs.shape[0]))
+        self.forest = topology.spanning_forest(faces.shape[0], self.valid, self.graph, self._weights, roots)
         self._schedule()
+
+    def with_roots(self, roots: np.ndarray) -> "MeshSpace":
+        """The same space walked from other root faces (one per dual component), sharing the
+        repairs, edges and dual graph; only the forest and the schedule are rebuilt."""
+        other = object.__new__(MeshSpace)
+        other.__dict__.update({k: v for k, v in self.__dict__.items() if k in
+                               ("faces", "n_vertices", "repair", "valid", "edges", "face_edges", "graph", "_weights")})
+        other.forest = topology.spanning_forest(self.faces.shape[0], self.valid, self.graph, self._weights, roots)
+        other._schedule()
+        return other
+
+    def farthest_roots(self, pose: np.ndarray, k: int) -> list[np.ndarray]:
+        """k root choices, each (C,): per dual component, faces picked by farthest-point
+        sampling of face centroids in `pose`, starting from the face farthest from the
+        component's centroid, so the choice depends on the geometry, not on the labelling."""
+        centroids = pose[self.faces].mean(axis=1)
+        order, starts = self.forest.order, self.forest.comp_start
+        picks = np.empty((k, self.n_components), dtype=np.int64)
+        for c in range(self.n_components):
+            faces_c = order[starts[c]:starts[c + 1]]
+            pts = centroids[faces_c]
+            dist = np.linalg.norm(pts - pts.mean(axis=0), axis=1)
+            for s in range(k):
+                i = int(np.argmax(dist))
+                picks[s, c] = faces_c[i]
+                dist = np.minimum(dist, np.linalg.norm(pts - pts[i], axis=1))
+        return list(picks)
 
     def _schedule(self) -> None:
         """Per tree arc (root faces included): the face, its shared vertices u, w, the placed
@@ -225,6 +252,9 @@ class MeshMorph:
     candidates : int, the averaging budget K (candidates kept per vertex and paired per arc)
     budget : int, most candidate coordinates the exponential algorithm may compute
     iterations : int, local/global refinement iterations of 'lsq' (0 = the plain fit)
+    first_edges : int
+        The paper's remedy for its order dependence (Section 6): decode from this many root
+        faces per component, chosen by farthest-point sampling, and average the results.
 
     Examples
     --------
@@ -240,7 +270,8 @@ class MeshMorph:
 
     def __init__(self, faces, pose0, pose1, *, method: str = "auto", align: bool = True,
                  weld: bool | float = False, candidates: int = DEFAULT_CANDIDATES,
-                 budget: int = DEFAULT_EXPONENTIAL_BUDGET, iterations: int = DEFAULT_ITERATIONS, roots=None):
+                 budget: int = DEFAULT_EXPONENTIAL_BUDGET, iterations: int = DEFAULT_ITERATIONS, first_edges: int = 1,
+                 roots=None):
         if method not in METHODS:
             raise UnknownMethodError(f"unknown method {method!r}; expected one of {', '.join(METHODS)}",
                                      field="method")
@@ -251,6 +282,9 @@ class MeshMorph:
             raise validation.InputShapeError(f"iterations must be an integer in [0, 50], got {iterations!r}",
                                              field="iterations")
         self.iterations = int(iterations)
+        if not isinstance(first_edges, (int, np.integer)) or isinstance(first_edges, bool) or not 1 <= first_edges <= 64:
+            raise validation.InputShapeError(f"first_edges must be an integer in [1, 64], got {first_edges!r}",
+                                             field="first_edges")
         self.pose0 = validation.points("pose0", pose0)
         n = self.pose0.shape[0]
         self.pose1 = validation.points("pose1", pose1, n)
@@ -259,6 +293,8 @@ class MeshMorph:
         p0, p1 = self.pose0[self.keep], self.pose1[self.keep]
         faces_w = self.inverse[self.faces]
         self.space = MeshSpace(faces_w, (p0, p1), roots)
+        self.spaces = [self.space] if first_edges == 1 else [
+            self.space.with_roots(r) for r in self.space.farthest_roots(p0, int(first_edges))]
         placed = self.space.placed
         if align:
             self.alignment = RigidAlignment.fit(p0[placed], p1[placed]) if placed.any() else RigidAlignment.fit(p0, p1)
@@ -270,10 +306,14 @@ class MeshMorph:
         self.method = self._resolve(method)
         self.candidates = int(candidates)
         if self.method == "exponential":
-            counts = self.space.candidate_counts(budget)
-            self._offsets = np.concatenate([[0], np.cumsum(counts)]).astype(np.int64)
+            self._offsets = [np.concatenate([[0], np.cumsum(space.candidate_counts(budget))]).astype(np.int64)
+                             for space in self.spaces]
         self._normals = DirectionSlerp(self.point0.normals, self.point1.normals)
-        self._directions = DirectionSlerp(self.point0.first_directions, self.point1.first_directions)
+        self._roots = []
+        for space in self.spaces:
+            a, b = space.encode(self._p0), space.encode(self._p1)
+            self._roots.append((a.first_vertices, b.first_vertices,
+                                DirectionSlerp(a.first_directions, b.first_directions)))
         if self.method == "lsq":
             self.solver
 
@@ -341,25 +381,28 @@ class MeshMorph:
         """The factorised least-squares system of 'lsq' (built once, on first use)."""
         return LeastSquaresSolver(self.space.faces, self.space.valid, self.space.n_vertices)
 
-    def point_at(self, t: float) -> MeshPoint:
-        """The interpolated shape-space point at scalar t (in pose0's frame)."""
-        first = (1.0 - t) * self.point0.first_vertices + t * self.point1.first_vertices
-        direction = self._directions(np.array([t]))[0]
-        return MeshPoint(first, direction, self.target_lengths(t), self.target_normals(t))
+    def point_at(self, t: float, space: int = 0) -> MeshPoint:
+        """The interpolated shape-space point at scalar t (in pose0's frame), with the first
+        vertices and edges of `spaces[space]`."""
+        first0, first1, directions = self._roots[space]
+        first = (1.0 - t) * first0 + t * first1
+        return MeshPoint(first, directions(np.array([t]))[0], self.target_lengths(t), self.target_normals(t))
 
     def _decode(self, t: float) -> np.ndarray:
         """Vertex positions (k, 3) at t in the aligned frame, for the welded vertices."""
         linear = (1.0 - t) * self._p0 + t * self._p1
         if self.method == "linear":
             return linear
-        return self.space.decode(self.point_at(t), self.method, candidates=self.candidates, fallback=linear,
-                                 offsets=getattr(self, "_offsets", None))
+        offsets = getattr(self, "_offsets", [None] * len(self.spaces))
+        return np.mean([space.decode(self.point_at(t, i), self.method, candidates=self.candidates, fallback=linear,
+                                     offsets=off) for i, (space, off) in enumerate(zip(self.spaces, offsets))], axis=0)
 
     def _decode_lsq(self, t: np.ndarray) -> np.ndarray:
         """Vertex positions (T, k, 3) at times t by the least-squares reconstruction."""
         solver, valid = self.solver, self.space.valid
         points = [self.point_at(float(tk)) for tk in t]
-        corners = np.stack([self.space.place_faces(p)[valid] for p in points])
+        corners = np.stack([np.mean([space.place_faces(self.point_at(float(tk), i))[valid]
+                                     for i, space in enumerate(self.spaces)], axis=0) for tk in t])
         x = solver.fit(corners)
         if self.iterations:
             lengths = np.stack([p.edge_lengths for p in points])

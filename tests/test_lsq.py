@@ -95,3 +95,30 @@ def test_iterations_validated():
     v, f = icosphere(0)
     with pytest.raises(ShapeSpaceError, match="iterations"):
         MeshMorph(f, v, v, iterations=-1)
+
+
+def test_farthest_point_first_edges_reduce_order_dependence():
+    from bench.order import relabelled, rms
+
+    v0, faces = load_mesh(DATA / "meshes/hand/0.off")
+    v1, _ = load_mesh(DATA / "meshes/hand/20.off")
+    f2, q0, q1, perm = relabelled(faces, v0, v1, np.random.default_rng(0))
+    diffs = []
+    for k in (1, 4):
+        a = MeshMorph(faces, v0, v1, first_edges=k)(0.5)
+        b = MeshMorph(f2, q0, q1, first_edges=k)(0.5)
+        back = np.empty_like(b)
+        back[perm] = b
+        diffs.append(rms(a, back))
+    assert diffs[1] < 0.25 * diffs[0]
+    with pytest.raises(ShapeSpaceError, match="first_edges"):
+        MeshMorph(faces, v0, v1, first_edges=0)
+
+
+@pytest.mark.parametrize("method", ["averaging", "lsq", "exponential"])
+def test_several_first_edges_keep_exact_cases_exact(method):
+    verts, faces = grid_sheet(3, 2) if method == "exponential" else grid_sheet(8, 5)
+    m = MeshMorph(faces, verts, fold(verts, 0.5, 1.2), method=method, first_edges=3)
+    assert len(m.spaces) == 3
+    for t, frame in zip((0.0, 0.5, 1.0), m(np.array([0.0, 0.5, 1.0]))):
+        assert frame_report(m, t, frame)["Q"] < q_bound(m)
