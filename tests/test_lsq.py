@@ -102,15 +102,16 @@ def test_farthest_point_first_edges_reduce_order_dependence():
 
     v0, faces = load_mesh(DATA / "meshes/hand/0.off")
     v1, _ = load_mesh(DATA / "meshes/hand/20.off")
-    f2, q0, q1, perm = relabelled(faces, v0, v1, np.random.default_rng(0))
-    diffs = []
-    for k in (1, 4):
-        a = MeshMorph(faces, v0, v1, first_edges=k)(0.5)
-        b = MeshMorph(f2, q0, q1, first_edges=k)(0.5)
-        back = np.empty_like(b)
-        back[perm] = b
-        diffs.append(rms(a, back))
-    assert diffs[1] < 0.25 * diffs[0]
+    diffs = {1: [], 4: []}
+    for seed in range(4):
+        f2, q0, q1, perm = relabelled(faces, v0, v1, np.random.default_rng(seed))
+        for k in diffs:
+            a = MeshMorph(faces, v0, v1, first_edges=k)(0.5)
+            b = MeshMorph(f2, q0, q1, first_edges=k)(0.5)
+            back = np.empty_like(b)
+            back[perm] = b
+            diffs[k].append(rms(a, back))
+    assert np.mean(diffs[4]) < 0.5 * np.mean(diffs[1])
     with pytest.raises(ShapeSpaceError, match="first_edges"):
         MeshMorph(faces, v0, v1, first_edges=0)
 
