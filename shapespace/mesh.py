@@ -29,6 +29,7 @@ from dataclasses import dataclass
 from functools import cached_property
 
 import numpy as np
+from scipy.spatial.transform import Rotation
 
 from . import kernels, topology, validation
 from .alignment import RigidAlignment
@@ -309,11 +310,7 @@ class MeshMorph:
             self._offsets = [np.concatenate([[0], np.cumsum(space.candidate_counts(budget))]).astype(np.int64)
                              for space in self.spaces]
         self._normals = DirectionSlerp(self.point0.normals, self.point1.normals)
-        self._roots = []
-        for space in self.spaces:
-            a, b = space.encode(self._p0), space.encode(self._p1)
-            self._roots.append((a.first_vertices, b.first_vertices,
-                                DirectionSlerp(a.first_directions, b.first_directions)))
+        self._roots = [self._root_motion(space) for space in self.spaces]
         if self.method == "lsq":
             self.solver
 
@@ -381,12 +378,32 @@ class MeshMorph:
         """The factorised least-squares system of 'lsq' (built once, on first use)."""
         return LeastSquaresSolver(self.space.faces, self.space.valid, self.space.n_vertices)
 
+    def _root_motion(self, space: MeshSpace) -> tuple:
+        """Per component of `space`: first vertex at t = 0 and 1, and the rotation of the root
+        face's frame (first edge, normal) at t = 0 with its rotation vector to t = 1.
+
+        The first-edge direction is interpolated with its face, as the frame's rotation by
+        quaternion SLERP. For an edge perpendicular to the motion's axis this is the paper's
+        SLERP of the direction; unlike it, it also follows any edge of a rigidly rotating
+        part exactly (a fold about a hinge not perpendicular to the first edge)."""
+        a, b = space.encode(self._p0), space.encode(self._p1)
+        roots = space.forest.roots
+
+        def frames(point):
+            e1, n = point.first_directions, point.normals[roots]
+            e2 = np.cross(n, e1)
+            return Rotation.from_matrix(np.stack([e1, e2, n], axis=2))
+
+        r0, r1 = frames(a), frames(b)
+        return a.first_vertices, b.first_vertices, r0, (r1 * r0.inv()).as_rotvec()
+
     def point_at(self, t: float, space: int = 0) -> MeshPoint:
         """The interpolated shape-space point at scalar t (in pose0's frame), with the first
         vertices and edges of `spaces[space]`."""
-        first0, first1, directions = self._roots[space]
+        first0, first1, rot0, delta = self._roots[space]
         first = (1.0 - t) * first0 + t * first1
-        return MeshPoint(first, directions(np.array([t]))[0], self.target_lengths(t), self.target_normals(t))
+        direction = (Rotation.from_rotvec(t * delta) * rot0).as_matrix()[:, :, 0]
+        return MeshPoint(first, direction, self.target_lengths(t), self.target_normals(t))
 
     def _decode(self, t: float) -> np.ndarray:
         """Vertex positions (k, 3) at t in the aligned frame, for the welded vertices."""
