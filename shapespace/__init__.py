@@ -15,3 +15,4 @@ from .skeleton import SkeletonMorph, SkeletonPoint, SkeletonTopology, decode_ske
 __version__ = "0.1.0"
 from .mesh import MeshMorph, MeshPoint, MeshSpace, morph_mesh
 from . import metrics
+from .keyframes import KeyframeMorph

@@ -17,7 +17,7 @@ from functools import cached_property
 
 import numpy as np
 
-from . import kernels, validation
+from . import kernels, twist, validation
 from .alignment import RigidAlignment
 from .sphere import DirectionSlerp, normalize, to_spherical
 
@@ -136,6 +136,9 @@ class SkeletonMorph:
     align : bool
         Rigidly align pose1 onto pose0 before encoding (paper Section 3) and map frames back
         along the interpolated rigid motion, so frame 0 is pose0 and frame 1 is pose1 as given.
+    rotations0, rotations1 : (n, 4) float, optional
+        World joint orientations (unit quaternions, xyzw) in both poses. When given,
+        `orientations` interpolates them with swing and twist (see `shapespace.twist`).
 
     Examples
     --------
@@ -144,7 +147,7 @@ class SkeletonMorph:
     1.5
     """
 
-    def __init__(self, parents, pose0, pose1, *, align: bool = True):
+    def __init__(self, parents, pose0, pose1, *, align: bool = True, rotations0=None, rotations1=None):
         self.topology = SkeletonTopology.from_parents(parents)
         n = self.topology.n_joints
         self.pose0 = validation.points("pose0", pose0)
@@ -163,6 +166,29 @@ class SkeletonMorph:
         d1[zero1 & ~zero0] = d0[zero1 & ~zero0]
         self.zero_length_bones = int((zero0 | zero1).sum())
         self._slerp = DirectionSlerp(d0, d1)
+        if (rotations0 is None) != (rotations1 is None):
+            raise validation.InputShapeError("give joint rotations for both poses or for neither",
+                                             field="rotations1" if rotations1 is None else "rotations0")
+        self._twist = None
+        if rotations0 is not None:
+            q0 = twist.quaternions("rotations0", rotations0, n)
+            q1 = self.alignment.rotation * twist.quaternions("rotations1", rotations1, n)
+            self._twist = twist.TwistInterpolator(q0, q1, twist.joint_bones(self.topology.parents, self.topology.bones),
+                                                  self._slerp)
+
+    @property
+    def has_orientations(self) -> bool:
+        """True when joint rotations were given, so `orientations` can be asked."""
+        return self._twist is not None
+
+    def orientations(self, times) -> np.ndarray:
+        """World joint orientations at `times`: (T, n, 4) unit quaternions (xyzw), or (n, 4)
+        for a scalar; sign-continuous along t. Needs rotations0 and rotations1."""
+        if self._twist is None:
+            raise validation.InputShapeError("this morph was built without joint rotations", field="rotations0")
+        t, scalar = validation.times(times)
+        out = self._twist(t, self.alignment.rotations(t))
+        return out[0] if scalar else out
 
     @property
     def diagnostics(self) -> dict:
