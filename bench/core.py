@@ -27,7 +27,7 @@ def best_of(fn, repeat: int = 3) -> tuple[float, object]:
     return best, out
 
 
-def mesh_rows(cases, methods=("linear", "averaging", "exponential")):
+def mesh_rows(cases, methods=("linear", "averaging", "lsq", "exponential")):
     rows = []
     for name, (faces, p0, p1) in cases.items():
         for method in methods:
@@ -83,7 +83,7 @@ def main() -> None:
     ap.add_argument("--quick", action="store_true", help="skip the 135k and 166k vertex meshes")
     args = ap.parse_args()
     cases = mesh_cases(large=not args.quick)
-    small = {"octahedron-ish tube-12": _tiny()}
+    small = {"tube-12": _tiny()}
     print("### Meshes: one frame at t = 0.5\n")
     print("| mesh | vertices | method | encode (s) | frame (ms) | Q | RMS rel. edge error |")
     print("|---|---:|---|---:|---:|---:|---:|")

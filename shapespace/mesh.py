@@ -40,7 +40,7 @@ from .sphere import DirectionSlerp, normalize, to_spherical
 METHODS = ("auto", "polygon", "lsq", "averaging", "exponential", "linear")
 DEFAULT_CANDIDATES = 4
 DEFAULT_EXPONENTIAL_BUDGET = 2_000_000
-DEFAULT_ITERATIONS = 1
+DEFAULT_ITERATIONS = 0
 _BATCH_BYTES = 64 * 2**20
 
 
