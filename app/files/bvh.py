@@ -1,0 +1,322 @@
+"""Read Biovision BVH motion capture and pose its skeleton at chosen frames.
+
+A BVH clip gives skeleton poses for the skeleton morphing endpoints: ``read_bvh`` parses the
+hierarchy and the motion table, and ``bvh_poses`` runs forward kinematics at chosen frames.
+
+Conventions, as in the usual readers of CMU and Biovision data:
+
+* Each joint's rotation channels are applied in the order listed, as intrinsic rotations in
+  degrees: ``CHANNELS 3 Zrotation Yrotation Xrotation`` means ``R = Rz(z) Ry(y) Rx(x)``, the
+  child frame expressed in the parent frame.
+* Position channels (on any joint, usually only the root) replace the corresponding component
+  of the joint's OFFSET; axes without a position channel keep the OFFSET value.
+* ``End Site`` blocks become joints named ``<parent>_end`` with no channels: they carry the
+  position of the last bone's tip, which the skeleton needs.
+* Several ROOT hierarchies are allowed (their roots all have parent ``-1``).
+
+Frames are 0-based.  Every problem raises ``FileFormatError`` with the line number.
+"""
+
+from __future__ import annotations
+
+import re
+from dataclasses import dataclass
+from typing import Sequence
+
+import numpy as np
+from scipy.spatial.transform import Rotation
+
+from .errors import FileFormatError, guard
+
+__all__ = ["BVHClip", "read_bvh", "bvh_poses"]
+
+_CHANNELS = ("Xposition", "Yposition", "Zposition", "Xrotation", "Yrotation", "Zrotation")
+_CHANNEL_BY_LOWER = {name.lower(): name for name in _CHANNELS}
+_NUMBER = re.compile(r"[-+]?(\d+\.?\d*|\.\d+)([eE][-+]?\d+)?")
+
+
+@dataclass(frozen=True, eq=False)
+class BVHClip:
+    """A parsed BVH file.
+
+    ``names``, ``parents`` (``-1`` for roots), ``offsets`` ``(n, 3)`` and ``channels`` (channel
+    names per joint, empty for end sites) are in hierarchy order, parents before children.
+    ``motion`` is ``(frame_count, total channels)`` with the columns of joint ``j`` forming one
+    contiguous block in the order of ``channels[j]``.  Arrays are read-only.
+    """
+
+    names: list[str]
+    parents: np.ndarray
+    offsets: np.ndarray
+    frame_time: float
+    frame_count: int
+    channels: tuple[tuple[str, ...], ...]
+    motion: np.ndarray
+    filename: str | None = None
+
+    def channel_start(self, joint: int) -> int:
+        """Index of the first motion column of ``joint``."""
+        return sum(len(c) for c in self.channels[:joint])
+
+
+class _Tokens:
+    """Whitespace tokens of the hierarchy section with their line numbers."""
+
+    def __init__(self, lines: list[str], filename: str | None):
+        self.filename = filename
+        self.items: list[tuple[str, int]] = []
+        self.motion_line = None
+        for lineno, line in enumerate(lines, start=1):
+            parts = line.split()
+            if parts and parts[0] == "MOTION":
+                self.motion_line = lineno
+                break
+            self.items.extend((part, lineno) for part in parts)
+        self.pos = 0
+
+    def error(self, problem: str, lineno: int | None = None) -> FileFormatError:
+        if lineno is None:
+            lineno = self.items[min(self.pos, len(self.items) - 1)][1] if self.items else 1
+        return FileFormatError(problem, filename=self.filename, where=f"line {lineno}")
+
+    def next(self, what: str) -> tuple[str, int]:
+        if self.pos >= len(self.items):
+            where = self.motion_line if self.motion_line is not None else (self.items[-1][1] if self.items else 1)
+            raise self.error(f"the hierarchy ends early, expected {what}", where)
+        item = self.items[self.pos]
+        self.pos += 1
+        return item
+
+    def expect(self, word: str) -> int:
+        token, lineno = self.next(repr(word))
+        if token != word:
+            raise self.error(f"expected {word!r}, found {token[:40]!r}", lineno)
+        return lineno
+
+    def numbers(self, count: int, what: str) -> list[float]:
+        values = []
+        for _ in range(count):
+            token, lineno = self.next(what)
+            if not _NUMBER.fullmatch(token):
+                raise self.error(f"{what}: {token[:40]!r} is not a number", lineno)
+            values.append(float(token))
+        return values
+
+    def rest_of_line(self, lineno: int) -> list[str]:
+        words = []
+        while self.pos < len(self.items) and self.items[self.pos][1] == lineno and self.items[self.pos][0] != "{":
+            words.append(self.items[self.pos][0])
+            self.pos += 1
+        return words
+
+
+@guard
+def read_bvh(data: bytes, *, filename: str | None = None) -> BVHClip:
+    """Parse a BVH file from bytes; raises ``FileFormatError`` naming the line of any problem."""
+    if b"\x00" in data:
+        raise FileFormatError("not a BVH file (binary data)", filename=filename)
+    text = bytes(data).decode("utf-8", errors="replace")
+    lines = text.splitlines()
+    tokens = _Tokens(lines, filename)
+    if not tokens.items:
+        raise FileFormatError("the file is empty", filename=filename)
+    first, lineno = tokens.next("HIERARCHY")
+    if first != "HIERARCHY":
+        raise tokens.error(f"not a BVH file: expected 'HIERARCHY', found {first[:40]!r}", lineno)
+
+    names: list[str] = []
+    parents: list[int] = []
+    offsets: list[list[float] | None] = []
+    channels: list[tuple[str, ...]] = []
+    declared_at: list[int] = []  # first motion column of each joint, in declaration order of CHANNELS
+    column = 0
+    stack: list[int] = []
+    while tokens.pos < len(tokens.items):
+        token, lineno = tokens.next("a joint")
+        if token in ("ROOT", "JOINT"):
+            if token == "ROOT" and stack:
+                raise tokens.error("ROOT inside another joint", lineno)
+            if token == "JOINT" and not stack:
+                raise tokens.error("JOINT outside any ROOT", lineno)
+            name = " ".join(tokens.rest_of_line(lineno))
+            if not name:
+                raise tokens.error(f"{token} without a name", lineno)
+            _add_joint(tokens, names, name, lineno)
+            parents.append(stack[-1] if stack else -1)
+            offsets.append(None)
+            channels.append(())
+            declared_at.append(-1)
+            stack.append(len(names) - 1)
+            tokens.expect("{")
+        elif token == "End":
+            site_line = tokens.expect("Site")
+            if not stack:
+                raise tokens.error("End Site outside any joint", site_line)
+            _add_joint(tokens, names, f"{names[stack[-1]]}_end", site_line)
+            parents.append(stack[-1])
+            tokens.expect("{")
+            tokens.expect("OFFSET")
+            offsets.append(tokens.numbers(3, "End Site OFFSET"))
+            channels.append(())
+            declared_at.append(-1)
+            tokens.expect("}")
+        elif token == "OFFSET":
+            if not stack:
+                raise tokens.error("OFFSET outside any joint", lineno)
+            if offsets[stack[-1]] is not None:
+                raise tokens.error(f"second OFFSET for joint {names[stack[-1]]!r}", lineno)
+            offsets[stack[-1]] = tokens.numbers(3, "OFFSET")
+        elif token == "CHANNELS":
+            if not stack:
+                raise tokens.error("CHANNELS outside any joint", lineno)
+            joint = stack[-1]
+            if declared_at[joint] >= 0:
+                raise tokens.error(f"second CHANNELS for joint {names[joint]!r}", lineno)
+            count_token, count_line = tokens.next("the channel count")
+            if not count_token.isdigit() or int(count_token) > 6:
+                raise tokens.error(f"channel count must be 0..6, found {count_token[:40]!r}", count_line)
+            listed = []
+            for _ in range(int(count_token)):
+                name, name_line = tokens.next("a channel name")
+                canonical = _CHANNEL_BY_LOWER.get(name.lower())
+                if canonical is None:
+                    expected = ", ".join(_CHANNELS)
+                    raise tokens.error(f"unknown channel {name[:40]!r}; expected one of {expected}", name_line)
+                if canonical in listed:
+                    raise tokens.error(f"channel {canonical} listed twice for joint {names[joint]!r}", name_line)
+                listed.append(canonical)
+            channels[joint] = tuple(listed)
+            declared_at[joint] = column
+            column += len(listed)
+        elif token == "}":
+            if not stack:
+                raise tokens.error("unmatched '}'", lineno)
+            joint = stack.pop()
+            if offsets[joint] is None:
+                raise tokens.error(f"joint {names[joint]!r} has no OFFSET", lineno)
+        else:
+            raise tokens.error(f"unexpected {token[:40]!r} in the hierarchy", lineno)
+    if stack:
+        raise tokens.error(f"joint {names[stack[-1]]!r} is not closed before MOTION", tokens.motion_line)
+    if not names:
+        raise tokens.error("no ROOT joint in the hierarchy")
+    if tokens.motion_line is None:
+        raise FileFormatError("no MOTION section (truncated file?)", filename=filename, where=f"line {len(lines)}")
+
+    frame_count, frame_time, motion = _read_motion(lines, tokens.motion_line, column, filename)
+    order = np.concatenate(
+        [np.arange(declared_at[j], declared_at[j] + len(channels[j])) for j in range(len(names)) if channels[j]]
+        or [np.zeros(0, dtype=np.int64)]
+    ).astype(np.int64)
+    motion = np.ascontiguousarray(motion[:, order])
+    parents_array = np.asarray(parents, dtype=np.int64)
+    offsets_array = np.asarray(offsets, dtype=np.float64).reshape(-1, 3)
+    for array in (parents_array, offsets_array, motion):
+        array.setflags(write=False)
+    return BVHClip(
+        names=names,
+        parents=parents_array,
+        offsets=offsets_array,
+        frame_time=frame_time,
+        frame_count=frame_count,
+        channels=tuple(channels),
+        motion=motion,
+        filename=filename,
+    )
+
+
+def _add_joint(tokens: _Tokens, names: list[str], name: str, lineno: int) -> None:
+    if name in names:
+        raise tokens.error(f"joint name {name!r} is used twice", lineno)
+    names.append(name)
+
+
+def _read_motion(lines: list[str], motion_line: int, width: int, filename: str | None) -> tuple[int, float, np.ndarray]:
+    def error(problem: str, lineno: int) -> FileFormatError:
+        return FileFormatError(problem, filename=filename, where=f"line {lineno}")
+
+    body = [(lineno, line) for lineno, line in enumerate(lines[motion_line:], start=motion_line + 1) if line.strip()]
+    if len(body) < 2:
+        raise error("MOTION needs 'Frames:' and 'Frame Time:' lines (truncated file?)", motion_line)
+    (frames_line, frames_text), (time_line, time_text) = body[0], body[1]
+    match = re.fullmatch(r"\s*Frames:\s*(\d+)\s*", frames_text)
+    if not match:
+        raise error(f"expected 'Frames: <count>', found {frames_text.strip()[:60]!r}", frames_line)
+    frame_count = int(match.group(1))
+    match = re.fullmatch(r"\s*Frame\s+Time:\s*(\S+)\s*", time_text)
+    if not match or not _NUMBER.fullmatch(match.group(1)):
+        raise error(f"expected 'Frame Time: <seconds>', found {time_text.strip()[:60]!r}", time_line)
+    frame_time = float(match.group(1))
+    if not frame_time > 0:
+        raise error(f"frame time must be positive, found {frame_time}", time_line)
+    if frame_count < 1:
+        raise error("the clip has no frames", frames_line)
+    rows = body[2:]
+    if len(rows) != frame_count:
+        last = rows[-1][0] if rows else time_line
+        state = "truncated file?" if len(rows) < frame_count else "extra lines after the last frame"
+        raise error(f"'Frames: {frame_count}' but {len(rows)} frame lines follow ({state})", last)
+    split = [line.split() for _, line in rows]
+    for (lineno, _), values in zip(rows, split):
+        if len(values) != width:
+            raise error(f"frame line has {len(values)} values, the hierarchy has {width} channels", lineno)
+    if width == 0:
+        return frame_count, frame_time, np.zeros((frame_count, 0))
+    try:
+        motion = np.array(split, dtype=np.float64)
+    except ValueError:
+        for (lineno, _), values in zip(rows, split):
+            for value in values:
+                if not _NUMBER.fullmatch(value):
+                    raise error(f"{value[:40]!r} is not a number", lineno) from None
+        raise
+    bad = np.flatnonzero(~np.isfinite(motion).all(axis=1))
+    if len(bad):
+        raise error("frame has non-finite values", rows[bad[0]][0])
+    return frame_count, frame_time, motion
+
+
+@guard
+def bvh_poses(clip: BVHClip, frames: Sequence[int], *, filename: str | None = None) -> tuple[np.ndarray, np.ndarray]:
+    """World joint positions ``(k, n, 3)`` and rotations ``(k, n, 4)`` (quaternions xyzw) at the
+    0-based ``frames``; a frame outside ``0 .. frame_count - 1`` raises ``FileFormatError``."""
+    name = filename if filename is not None else clip.filename
+    picked = []
+    for frame in frames:
+        if not isinstance(frame, (int, np.integer)) or isinstance(frame, bool) or not 0 <= frame < clip.frame_count:
+            raise FileFormatError(
+                f"frame {frame!r} is out of range: frames are numbered 0 to {clip.frame_count - 1}",
+                filename=name,
+            )
+        picked.append(int(frame))
+    if not picked:
+        raise FileFormatError("no frames requested", filename=name)
+    motion = clip.motion[np.asarray(picked)]
+    k, n = len(picked), len(clip.names)
+    positions = np.empty((k, n, 3))
+    rotations = np.empty((k, n, 4))
+    world: list[Rotation] = []
+    start = 0
+    for j in range(n):
+        names = clip.channels[j]
+        columns = motion[:, start : start + len(names)]
+        start += len(names)
+        translation = np.repeat(clip.offsets[j][None, :], k, axis=0)
+        axes, angles = "", []
+        for c, channel in enumerate(names):
+            axis = "XYZ".index(channel[0])
+            if channel.endswith("position"):
+                translation[:, axis] = columns[:, c]
+            else:
+                axes += channel[0]
+                angles.append(columns[:, c])
+        local = Rotation.from_euler(axes, np.stack(angles, axis=1), degrees=True) if axes else Rotation.identity(k)
+        parent = int(clip.parents[j])
+        if parent < 0:
+            world.append(local)
+            positions[:, j] = translation
+        else:
+            world.append(world[parent] * local)
+            positions[:, j] = positions[:, parent] + world[parent].apply(translation)
+        rotations[:, j] = world[j].as_quat()
+    return positions, rotations
