@@ -1,0 +1,57 @@
+# The shapespace HTTP service: `python -m app.main` (uvicorn, host/port/workers/log level from
+# the SHAPESPACE_* environment, see app/settings.py). Build from the repository root:
+#
+#     docker build -f docker/Dockerfile -t shapespace .
+#
+# docs/docker.md describes the image; tests/test_docker.py checks it without a Docker engine.
+
+# The CPython CI runs (3.11), Debian bookworm slim: glibc, so numpy/scipy/numba install as wheels.
+FROM python:3.11-slim-bookworm
+
+ENV PYTHONDONTWRITEBYTECODE=1 \
+    PYTHONUNBUFFERED=1 \
+    PIP_DISABLE_PIP_VERSION_CHECK=1 \
+    PIP_NO_CACHE_DIR=1
+
+WORKDIR /srv/shapespace
+
+# Dependencies first, from pyproject.toml alone: the runtime dependencies and the `service` extra,
+# without the project itself, so that this layer is rebuilt only when pyproject.toml changes.
+COPY pyproject.toml ./
+RUN python -c "import tomllib; project = tomllib.load(open('pyproject.toml', 'rb'))['project']; reqs = project['dependencies'] + project['optional-dependencies']['service']; print('\n'.join(r for r in reqs if not r.startswith('shapespace')))" > /tmp/requirements.txt \
+    && pip install --no-cache-dir -r /tmp/requirements.txt \
+    && rm /tmp/requirements.txt
+
+# A non-root user; the code below stays owned by root, so the service cannot rewrite it.
+# numba (cache=True in shapespace/kernels.py) writes its cache to NUMBA_CACHE_DIR instead.
+RUN groupadd --system --gid 10001 shapespace \
+    && useradd --system --no-log-init --uid 10001 --gid shapespace \
+        --home-dir /home/shapespace --create-home --shell /usr/sbin/nologin shapespace \
+    && mkdir -p /tmp/numba-cache \
+    && chown shapespace:shapespace /tmp/numba-cache
+
+# The source last: only the two packages the service imports (no tests, no bench, no data).
+COPY shapespace/ ./shapespace/
+COPY app/ ./app/
+
+# One BLAS/OpenMP thread per uvicorn worker: the workers are the parallelism.
+ENV SHAPESPACE_HOST=0.0.0.0 \
+    SHAPESPACE_PORT=8000 \
+    SHAPESPACE_WORKERS=2 \
+    SHAPESPACE_LOG_LEVEL=info \
+    OPENBLAS_NUM_THREADS=1 \
+    OMP_NUM_THREADS=1 \
+    MKL_NUM_THREADS=1 \
+    NUMBA_CACHE_DIR=/tmp/numba-cache
+
+# Numeric, so that orchestrators (runAsNonRoot) can tell it is not root without /etc/passwd.
+USER 10001:10001
+
+EXPOSE 8000
+
+# Standard library only (slim images have no curl); the port comes from the environment.
+HEALTHCHECK --interval=30s --timeout=5s --start-period=20s --retries=3 \
+    CMD ["python", "-c", "import json, os, sys, urllib.request; port = os.environ.get('SHAPESPACE_PORT', '8000'); r = urllib.request.urlopen(f'http://127.0.0.1:{port}/healthz', timeout=4); sys.exit(0 if r.status == 200 and json.load(r).get('status') == 'ok' else 1)"]
+
+# uvicorn handles SIGTERM itself (finishes in-flight requests, then stops its workers).
+CMD ["python", "-m", "app.main"]
