@@ -1,0 +1,161 @@
+"""The ASGI app (`app.main:app`), built by `create_app(settings)`.
+
+Routers: `/healthz` and, under `/v1`, service info and stats, skeletons and meshes. Around
+them: problem-details error handlers (`app.problems`), CORS when origins are configured, and
+`BodySizeLimit`, a pure ASGI middleware that refuses bodies over `max_body_bytes` with a 413
+both from the declared Content-Length and while a chunked body is being read.
+
+The OpenAPI document is FastAPI's plus the request schemas of the endpoints that read their
+own bodies (JSON or multipart at one path) and, when API keys are configured, the key scheme.
+
+Run with ``python -m uvicorn app.main:app`` or ``python -m app.main`` (host, port, workers
+and log level from `Settings`).
+"""
+
+from __future__ import annotations
+
+from typing import Any
+
+from fastapi import FastAPI
+from fastapi.middleware.cors import CORSMiddleware
+from fastapi.openapi.utils import get_openapi
+from pydantic.json_schema import models_json_schema
+from starlette.types import ASGIApp, Message, Receive, Scope, Send
+
+from app import problems
+from app.routes import OPENAPI_MODELS, UPLOAD_SCHEMAS, health, meshes, skeletons
+from app.settings import Settings
+from app.streaming import Stats
+from shapespace import __version__
+
+DESCRIPTION = (
+    "Isometric morphing of skeletons and triangle meshes in shape space (Wuhrer et al. 2008). "
+    "Send one skeleton or mesh in two poses; the in-between poses stream back as JSON, NDJSON, "
+    "server-sent events, a float32 binary stream, or a glTF animation. See docs/api.md."
+)
+
+
+class BodyTooLarge(problems.Problem):
+    """413: the body is over the limit (declared by Content-Length, or counted while reading)."""
+
+    def __init__(self, limit: int, declared: int | None = None):
+        size = f"declares {declared:,} bytes" if declared is not None else "is larger"
+        super().__init__(413, "Content Too Large", f"the request body {size}; the limit is {limit:,} bytes "
+                         "(max_body_bytes)", slug="body-too-large")
+
+
+class BodySizeLimit:
+    """Refuse request bodies over `max_bytes` with a 413 problem, declared or chunked."""
+
+    def __init__(self, app: ASGIApp, max_bytes: int):
+        self.app = app
+        self.max_bytes = max_bytes
+
+    async def __call__(self, scope: Scope, receive: Receive, send: Send) -> None:
+        if scope["type"] != "http":
+            await self.app(scope, receive, send)
+            return
+        declared = next((v for k, v in scope["headers"] if k == b"content-length"), None)
+        if declared is not None and declared.isdigit() and int(declared) > self.max_bytes:
+            await self._refuse(scope, send, BodyTooLarge(self.max_bytes, int(declared)))
+            return
+        received = 0
+        started = False
+
+        async def limited_receive() -> Message:
+            nonlocal received
+            message = await receive()
+            if message["type"] == "http.request":
+                received += len(message.get("body", b""))
+                if received > self.max_bytes:
+                    raise BodyTooLarge(self.max_bytes)
+            return message
+
+        async def watched_send(message: Message) -> None:
+            nonlocal started
+            started = started or message["type"] == "http.response.start"
+            await send(message)
+
+        try:
+            await self.app(scope, limited_receive, watched_send)
+        except BodyTooLarge as exc:
+            if started:
+                raise
+            await self._refuse(scope, watched_send, exc)
+
+    @staticmethod
+    async def _refuse(scope: Scope, send: Send, problem: problems.Problem) -> None:
+        response = problem.response(scope.get("path"))
+        response.headers["Connection"] = "close"
+        await response(scope, _no_receive, send)
+
+
+async def _no_receive() -> Message:
+    return {"type": "http.disconnect"}
+
+
+def build_openapi(app: FastAPI) -> dict[str, Any]:
+    if app.openapi_schema is None:
+        schema = get_openapi(title=app.title, version=app.version, description=app.description, routes=app.routes)
+        components = schema.setdefault("components", {}).setdefault("schemas", {})
+        _, defs = models_json_schema([(m, "validation") for m in OPENAPI_MODELS],
+                                     ref_template="#/components/schemas/{model}")
+        components.update(defs.get("$defs", {}))
+        for name, (form, files) in UPLOAD_SCHEMAS.items():
+            components[name] = _upload_schema(form, files)
+        if app.state.settings.api_keys:
+            schema["components"]["securitySchemes"] = {
+                "ApiKey": {"type": "apiKey", "in": "header", "name": "X-API-Key"}}
+            schema["security"] = [{"ApiKey": []}]
+        app.openapi_schema = schema
+    return app.openapi_schema
+
+
+def _upload_schema(form, files: dict[str, str]) -> dict[str, Any]:
+    """A multipart schema: the form model's fields (as plain, non-null values) plus the files."""
+    schema = form.model_json_schema(ref_template="#/components/schemas/{model}")
+    properties = {}
+    for name, prop in schema.get("properties", {}).items():
+        options = [p for p in prop.get("anyOf", []) if p.get("type") != "null"]
+        if len(options) == 1:
+            prop = {**{k: v for k, v in prop.items() if k != "anyOf"}, **options[0]}
+        properties[name] = prop
+    for name, description in files.items():
+        properties[name] = {"type": "string", "format": "binary", "description": description}
+    return {"type": "object", "title": schema.get("title"), "properties": properties,
+            "additionalProperties": False}
+
+
+def create_app(settings: Settings | None = None) -> FastAPI:
+    """A new app with its own settings and counters (tests build several with other limits)."""
+    settings = settings if settings is not None else Settings()
+    app = FastAPI(title="shapespace", version=__version__, description=DESCRIPTION)
+    app.state.settings = settings
+    app.state.stats = Stats()
+    problems.install(app)
+    app.include_router(health.router)
+    app.include_router(health.service_router, prefix="/v1")
+    app.include_router(skeletons.router, prefix="/v1")
+    app.include_router(meshes.router, prefix="/v1")
+    app.add_middleware(BodySizeLimit, max_bytes=settings.max_body_bytes)
+    if settings.cors_origins:
+        app.add_middleware(CORSMiddleware, allow_origins=list(settings.cors_origins), allow_methods=["GET", "POST"],
+                           allow_headers=["*"], expose_headers=["Content-Disposition"])
+    app.openapi = lambda: build_openapi(app)
+    return app
+
+
+app = create_app()
+
+
+def run() -> None:
+    """Serve `app.main:app` with uvicorn, configured from the environment."""
+    import uvicorn
+
+    settings = Settings()
+    uvicorn.run("app.main:app", host=settings.host, port=settings.port, workers=settings.workers,
+                log_level=settings.log_level)
+
+
+if __name__ == "__main__":
+    run()

@@ -1,0 +1,50 @@
+"""Liveness and service description: GET /healthz, GET /v1/info, GET /v1/stats.
+
+`/healthz` answers without touching the core (for load balancers and the test fixture that
+waits for uvicorn). `/v1/info` tells a client what this deployment accepts: methods, formats,
+limits and the settings with secrets masked. `/v1/stats` counts this worker's decoded frames
+and streams, which is how the tests see that a stream stops when its client goes away.
+"""
+
+from __future__ import annotations
+
+from fastapi import APIRouter
+
+from app import schemas
+from app.files.meshes import MESH_FORMATS
+from app.routes import StatsDep
+from app.settings import SettingsDep
+from shapespace import __version__
+from shapespace.mesh import METHODS
+
+router = APIRouter(tags=["health"])
+service_router = APIRouter(tags=["service"])
+
+
+@router.get("/healthz", response_model=schemas.Health, summary="Liveness probe")
+async def healthz() -> dict[str, str]:
+    return {"status": "ok"}
+
+
+@service_router.get("/info", response_model=schemas.Info, summary="Version, methods, formats and limits")
+async def info(settings: SettingsDep) -> dict:
+    return {
+        "name": "shapespace",
+        "version": __version__,
+        "methods": list(METHODS),
+        "formats": dict(schemas.FORMATS),
+        "upload_formats": {
+            "meshes.pose0": list(MESH_FORMATS),
+            "meshes.pose1": list(MESH_FORMATS),
+            "meshes.model": ["glb", "gltf"],
+            "skeletons.bvh": ["bvh"],
+            "skeletons.model": ["glb", "gltf"],
+        },
+        "limits": settings.limits,
+        "settings": settings.public(),
+    }
+
+
+@service_router.get("/stats", response_model=schemas.Stats, summary="Counters of this worker process")
+async def stats(counters: StatsDep) -> dict[str, int]:
+    return counters.snapshot()

@@ -1,0 +1,45 @@
+"""Skeleton resource: POST /v1/skeletons/morph and POST /v1/skeletons/encode.
+
+A morph takes a JSON body (parents or named joints, two poses) or a multipart upload (a BVH
+clip with two frame numbers, or a skinned glTF/GLB with two times). The `SkeletonJobDep`
+dependency parses and validates everything and builds the core `SkeletonMorph` before the
+route answers.
+"""
+
+from __future__ import annotations
+
+from typing import Annotated
+
+from fastapi import APIRouter, Depends, Request
+from fastapi.responses import Response
+
+from app import morphing, schemas, streaming
+from app.morphing import MorphJob
+from app.routes import (
+    ERROR_RESPONSES,
+    MORPH_RESPONSES,
+    StatsDep,
+    encoding_response,
+    morph_job_dependency,
+    request_body,
+    require_api_key,
+)
+from app.settings import SettingsDep
+
+router = APIRouter(prefix="/skeletons", tags=["skeletons"], dependencies=[Depends(require_api_key)])
+
+SkeletonJobDep = Annotated[MorphJob, Depends(morph_job_dependency(
+    morphing.skeleton_job_from_json, morphing.skeleton_job_from_upload, ("bvh", "model")))]
+
+
+@router.post("/morph", summary="Morph a skeleton between two poses",
+             openapi_extra=request_body(schemas.SkeletonMorphRequest, "SkeletonMorphUpload"),
+             responses=MORPH_RESPONSES)
+async def morph(job: SkeletonJobDep, request: Request, stats: StatsDep) -> Response:
+    return await streaming.respond(job, request, stats)
+
+
+@router.post("/encode", summary="Shape-space point of a skeleton pose", response_model=schemas.SkeletonEncoding,
+             openapi_extra=request_body(schemas.SkeletonEncodeRequest), responses=ERROR_RESPONSES)
+async def encode(request: Request, settings: SettingsDep) -> Response:
+    return await encoding_response(request, settings, morphing.skeleton_encoding)

@@ -1,0 +1,338 @@
+"""HTTP schemas: what a request may hold and what a response holds, as pydantic models.
+
+These are wire types only (lists of numbers, names); `app.morphing` turns them into numpy
+arrays and core objects. JSON request models are strict: a number field takes JSON numbers
+only (``false`` and ``"1.5"`` are refused, integers are fine where floats are expected), NaN and
+Infinity tokens are refused, unknown fields are refused. Points are 3-tuples validated straight
+from the request bytes by pydantic-core (`model_validate_json`), which for a 166k-vertex body
+costs less than `json.loads` alone. Multipart form values are strings by nature, so the
+upload form models parse them (``"10"`` -> 10, ``"true"``, ``"0,0.5,1"``) but keep the same ranges.
+
+The method names come from `shapespace.mesh.METHODS` when this module is imported, so a method
+the core adds is accepted and documented without a change here.
+"""
+
+from __future__ import annotations
+
+import json
+from typing import Annotated, Any, Literal
+
+from pydantic import AllowInfNan, BaseModel, ConfigDict, Field, Strict, field_validator
+
+from shapespace.mesh import METHODS
+
+MAX_COORDINATE = 1e15
+"""Largest coordinate magnitude accepted: squared lengths and float32 output stay finite."""
+MAX_INDEX = 2**31 - 1
+"""Largest vertex or joint index accepted (indices become int64 arrays and 32-bit glTF indices)."""
+
+FORMATS: dict[str, str] = {
+    "json": "application/json",
+    "ndjson": "application/x-ndjson",
+    "sse": "text/event-stream",
+    "f32": "application/octet-stream",
+    "glb": "model/gltf-binary",
+    "gltf": "model/gltf+json",
+}
+DOCUMENT_FORMATS = ("glb", "gltf")
+
+FormatName = Literal["json", "ndjson", "sse", "f32", "glb", "gltf"]
+MethodName = Literal[METHODS]  # type: ignore[valid-type]
+
+Coordinate = Annotated[float, Strict(), AllowInfNan(False), Field(ge=-MAX_COORDINATE, le=MAX_COORDINATE)]
+Point = tuple[Coordinate, Coordinate, Coordinate]
+VertexIndex = Annotated[int, Strict(), Field(ge=0, le=MAX_INDEX)]
+Triangle = tuple[VertexIndex, VertexIndex, VertexIndex]
+ParentIndex = Annotated[int, Strict(), Field(ge=-1, le=MAX_INDEX)]
+UnitTime = Annotated[float, Strict(), AllowInfNan(False), Field(ge=0.0, le=1.0)]
+FrameCount = Annotated[int, Strict(), Field(ge=2)]
+Fps = Annotated[float, Strict(), AllowInfNan(False), Field(gt=0.0, le=1000.0)]
+Candidates = Annotated[int, Strict(), Field(ge=1, le=64)]
+WeldTolerance = Annotated[float, Strict(), AllowInfNan(False), Field(gt=0.0, le=MAX_COORDINATE)]
+JointName = Annotated[str, Strict(), Field(min_length=1, max_length=256)]
+
+
+class _Strict(BaseModel):
+    model_config = ConfigDict(strict=True, extra="forbid")
+
+
+class Joint(_Strict):
+    """One joint of a named hierarchy; `parent` is another joint's name, null for the root."""
+
+    name: JointName
+    parent: JointName | None = None
+
+
+class _Timing(_Strict):
+    frames: FrameCount | None = Field(None, description="k >= 2 frames at t = i / (k - 1); give this or `times`")
+    times: Annotated[list[UnitTime], Field(min_length=1)] | None = Field(
+        None, description="explicit morph times in [0, 1]; give this or `frames`")
+    fps: Fps = Field(30.0, description="playback rate of glTF output (frame i at i / fps seconds)")
+    format: FormatName | None = Field(None, description="output format; default from the Accept header, else json")
+
+
+class _Skeleton(_Strict):
+    parents: Annotated[list[ParentIndex], Field(min_length=1)] | None = Field(
+        None, description="parent joint index of each joint, -1 for the one root; or give `joints`")
+    joints: Annotated[list[Joint], Field(min_length=1)] | None = Field(
+        None, description="named joints with parent names; or give `parents`")
+    names: list[JointName] | None = Field(None, description="joint names when `parents` is given")
+    pose0: Annotated[list[Point], Field(min_length=1)]
+    align: bool = True
+
+
+_ARM0 = [[0, 0, 0], [0, 1, 0], [0, 2, 0], [0.5, 1.5, 0]]
+_ARM1 = [[0, 0, 0], [0, 1, 0], [0.7, 1.7, 0], [-0.4, 1.6, 0.2]]
+_SHEET = [[0, 1, 2], [0, 2, 3]]
+_FLAT = [[0, 0, 0], [1, 0, 0], [1, 1, 0], [0, 1, 0]]
+_FOLDED = [[0, 0, 0], [1, 0, 0], [1, 1, 0], [0, 0, 1]]
+
+
+class SkeletonMorphRequest(_Timing, _Skeleton):
+    """Morph a skeleton between two poses (JSON body of POST /v1/skeletons/morph)."""
+
+    model_config = ConfigDict(json_schema_extra={"examples": [
+        {"parents": [-1, 0, 1, 1], "pose0": _ARM0, "pose1": _ARM1, "frames": 5},
+        {"joints": [{"name": "hips", "parent": None}, {"name": "spine", "parent": "hips"},
+                    {"name": "head", "parent": "spine"}, {"name": "arm", "parent": "spine"}],
+         "pose0": _ARM0, "pose1": _ARM1, "times": [0, 0.25, 1], "format": "ndjson"},
+    ]})
+
+    pose1: Annotated[list[Point], Field(min_length=1)]
+
+
+class SkeletonEncodeRequest(_Skeleton):
+    """Shape-space point of a skeleton pose (JSON body of POST /v1/skeletons/encode)."""
+
+    model_config = ConfigDict(json_schema_extra={"examples": [
+        {"parents": [-1, 0, 1, 1], "names": ["hips", "spine", "head", "arm"], "pose0": _ARM0, "pose1": _ARM1}]})
+
+    pose1: Annotated[list[Point], Field(min_length=1)] | None = None
+
+
+class _Mesh(_Strict):
+    faces: Annotated[list[Triangle], Field(min_length=1)]
+    pose0: Annotated[list[Point], Field(min_length=1)]
+    align: bool = True
+    weld: bool | WeldTolerance = Field(
+        False, description="merge vertices coincident in both poses; a number is the tolerance")
+
+
+class MeshMorphRequest(_Timing, _Mesh):
+    """Morph a triangle mesh between two poses (JSON body of POST /v1/meshes/morph)."""
+
+    model_config = ConfigDict(json_schema_extra={"examples": [
+        {"faces": _SHEET, "pose0": _FLAT, "pose1": _FOLDED, "frames": 5},
+        {"faces": _SHEET, "pose0": _FLAT, "pose1": _FOLDED, "times": [0, 0.5, 1], "method": "polygon",
+         "format": "ndjson"},
+    ]})
+
+    pose1: Annotated[list[Point], Field(min_length=1)]
+    method: MethodName = "auto"
+    candidates: Candidates | None = Field(None, description="averaging budget K (method 'averaging')")
+
+
+class MeshEncodeRequest(_Mesh):
+    """Shape-space point of a mesh pose (JSON body of POST /v1/meshes/encode)."""
+
+    model_config = ConfigDict(json_schema_extra={"examples": [{"faces": _SHEET, "pose0": _FLAT, "pose1": _FOLDED}]})
+
+    pose1: Annotated[list[Point], Field(min_length=1)] | None = None
+
+
+# Multipart uploads: form values are strings, parsed in pydantic's lax mode.
+
+_TRUE = {"true", "1", "yes", "on"}
+_FALSE = {"false", "0", "no", "off"}
+
+
+def _time_list(value: Any) -> Any:
+    """A JSON list or a comma-separated string of times."""
+    if isinstance(value, str):
+        text = value.strip()
+        if text.startswith("["):
+            return json.loads(text, parse_constant=lambda token: token)
+        return [item.strip() for item in text.split(",")]
+    return value
+
+
+_FormTime = Annotated[float, AllowInfNan(False), Field(ge=0.0, le=1.0)]
+_FormSeconds = Annotated[float, AllowInfNan(False), Field(ge=0.0)]
+_FormFrame = Annotated[int, Field(ge=0)]
+
+
+class _Form(BaseModel):
+    model_config = ConfigDict(extra="forbid")
+
+    frames: Annotated[int, Field(ge=2)] | None = None
+    times: Annotated[list[_FormTime], Field(min_length=1)] | None = Field(
+        None, description="comma-separated numbers or a JSON list")
+    fps: Annotated[float, AllowInfNan(False), Field(gt=0.0, le=1000.0)] = 30.0
+    format: FormatName | None = None
+    align: bool = True
+
+    @field_validator("times", mode="before")
+    @classmethod
+    def _split_times(cls, value: Any) -> Any:
+        return _time_list(value)
+
+
+class MeshUploadForm(_Form):
+    """The form fields of a multipart mesh morph (besides the files)."""
+
+    method: MethodName = "auto"
+    weld: bool | Annotated[float, AllowInfNan(False), Field(gt=0.0, le=MAX_COORDINATE)] = Field(
+        True, description="true, false or a tolerance; uploads weld by default (UV seams)")
+    candidates: Annotated[int, Field(ge=1, le=64)] | None = None
+    file_type: str | None = Field(None, description="mesh format of both files when the names do not tell it")
+    target: str = Field("0", description="morph target of `model`: a name or a 0-based index")
+
+    @field_validator("weld", mode="before")
+    @classmethod
+    def _weld_word(cls, value: Any) -> Any:
+        if isinstance(value, str):
+            word = value.strip().lower()
+            if word in _TRUE:
+                return True
+            if word in _FALSE:
+                return False
+        return value
+
+
+class SkeletonUploadForm(_Form):
+    """The form fields of a multipart skeleton morph (besides the file)."""
+
+    frame0: _FormFrame | None = Field(None, description="0-based BVH frame of pose0")
+    frame1: _FormFrame | None = Field(None, description="0-based BVH frame of pose1")
+    time0: _FormSeconds | None = Field(None, description="glTF animation time of pose0, seconds")
+    time1: _FormSeconds | None = Field(None, description="glTF animation time of pose1, seconds")
+    animation: str = Field("0", description="glTF animation: a name or a 0-based index")
+
+
+# Responses (documentation and response-schema checks; the routes write bytes themselves).
+
+
+class MorphHeader(BaseModel):
+    """The first record of every morph output."""
+
+    type: Literal["header"] = "header"
+    kind: Literal["mesh", "skeleton"]
+    count: int = Field(description="vertices (mesh) or joints (skeleton) per frame")
+    frames: int
+    times: list[float]
+    fps: float
+    method: str | None = Field(description="the mesh method used ('auto' resolved); null for skeletons")
+    names: list[str] | None = Field(None, description="skeleton joint names")
+    parents: list[int] | None = Field(None, description="skeleton parent indices (-1 at the root)")
+    faces: list[tuple[int, int, int]] | None = Field(None, description="mesh triangles, caller's vertex order")
+    diagnostics: dict[str, Any] = Field(description="what the core found and repaired")
+
+
+class MorphFrame(BaseModel):
+    index: int
+    t: float
+    positions: list[tuple[float, float, float]]
+
+
+class StreamError(BaseModel):
+    type: Literal["error"] = "error"
+    status: int
+    title: str
+    detail: str
+
+
+class MorphDocument(BaseModel):
+    """`format=json`: the header, then the frames; `error` only if decoding failed midway."""
+
+    header: MorphHeader
+    frames: list[MorphFrame]
+    error: StreamError | None = None
+
+
+class Alignment(BaseModel):
+    """pose1 aligned = rotation (quaternion x, y, z, w) applied to (pose1 - center1), plus center0."""
+
+    rotation: tuple[float, float, float, float]
+    center0: tuple[float, float, float]
+    center1: tuple[float, float, float]
+
+
+class SkeletonPointOut(BaseModel):
+    root: tuple[float, float, float]
+    lengths: list[float]
+    directions: list[tuple[float, float, float]]
+    spherical: list[tuple[float, float]] = Field(description="(polar v, azimuth u) per bone, radians")
+
+
+class SkeletonEncoding(BaseModel):
+    kind: Literal["skeleton"] = "skeleton"
+    root: int = Field(description="index of the root joint")
+    bones: list[int] = Field(description="child joint of each bone, depth-first; the order of every list below")
+    bone_parents: list[int] = Field(description="parent joint of each bone")
+    names: list[str]
+    point0: SkeletonPointOut
+    point1: SkeletonPointOut | None = None
+    alignment: Alignment | None = None
+    diagnostics: dict[str, Any]
+
+
+class MeshPointOut(BaseModel):
+    first_vertices: list[tuple[float, float, float]]
+    first_directions: list[tuple[float, float, float]]
+    spherical_directions: list[tuple[float, float]]
+    edge_lengths: list[float]
+    normals: list[tuple[float, float, float]]
+    spherical_normals: list[tuple[float, float]]
+
+
+class MeshEncoding(BaseModel):
+    kind: Literal["mesh"] = "mesh"
+    edges: list[tuple[int, int]] = Field(description="vertex pairs (caller's indices), the order of edge_lengths")
+    first_edges: list[tuple[int, int]] = Field(description="per dual component, the vertices of its first edge")
+    point0: MeshPointOut
+    point1: MeshPointOut | None = None
+    alignment: Alignment | None = None
+    diagnostics: dict[str, Any]
+
+
+class Health(BaseModel):
+    status: Literal["ok"] = "ok"
+
+
+class Info(BaseModel):
+    name: str
+    version: str
+    methods: list[str]
+    formats: dict[str, str]
+    upload_formats: dict[str, list[str]]
+    limits: dict[str, int]
+    settings: dict[str, Any]
+
+
+class Stats(BaseModel):
+    """Counters of this worker process since it started."""
+
+    frames_decoded: int
+    streams_started: int
+    streams_completed: int
+    streams_failed: int
+    streams_disconnected: int = Field(description="streams whose client left before the end")
+    documents: int
+
+
+class FieldError(BaseModel):
+    field: str | None
+    loc: list[str | int]
+    message: str
+    index: int | None
+
+
+class Problem(BaseModel):
+    """RFC 9457 problem details."""
+
+    type: str
+    title: str
+    status: int
+    detail: str
+    instance: str | None
+    errors: list[FieldError]

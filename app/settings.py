@@ -1,0 +1,78 @@
+"""The service's one `Settings` object: network, logging, CORS, API keys and the size limits.
+
+Values come from the environment with the prefix ``SHAPESPACE_`` (``SHAPESPACE_MAX_FRAMES=500``);
+list values may be JSON (``'["https://a.example", "https://b.example"]'``) or comma-separated
+(``https://a.example,https://b.example``). `create_app` takes a `Settings` instance so that
+tests build apps with other limits without touching the environment; routes read it through
+`SettingsDep`. API keys are `SecretStr`, so they never appear in logs, reprs or `/v1/info`.
+"""
+
+from __future__ import annotations
+
+import json
+from typing import Annotated, Any, Literal
+
+from fastapi import Depends, Request
+from pydantic import Field, SecretStr, field_validator
+from pydantic_settings import BaseSettings, NoDecode, SettingsConfigDict
+
+MIB = 1 << 20
+GIB = 1 << 30
+
+
+def _split_list(value: Any) -> Any:
+    """A JSON list or a comma-separated string from the environment, as a list of strings."""
+    if isinstance(value, str):
+        text = value.strip()
+        if text.startswith("["):
+            return json.loads(text)
+        return [item.strip() for item in text.split(",") if item.strip()]
+    return value
+
+
+class Settings(BaseSettings):
+    """Configuration of one service process (every uvicorn worker reads the same environment)."""
+
+    model_config = SettingsConfigDict(env_prefix="SHAPESPACE_", extra="ignore", frozen=True)
+
+    host: str = "127.0.0.1"
+    port: Annotated[int, Field(ge=1, le=65535)] = 8000
+    workers: Annotated[int, Field(ge=1)] = 1
+    log_level: Literal["critical", "error", "warning", "info", "debug", "trace"] = "info"
+    cors_origins: Annotated[list[str], NoDecode] = []
+    api_keys: Annotated[list[SecretStr], NoDecode] = []
+    max_body_bytes: Annotated[int, Field(gt=0)] = 128 * MIB
+    max_vertices: Annotated[int, Field(gt=0)] = 250_000
+    max_joints: Annotated[int, Field(gt=0)] = 10_000
+    max_frames: Annotated[int, Field(ge=2)] = 2_000
+    max_output_bytes: Annotated[int, Field(gt=0)] = 2 * GIB
+
+    @field_validator("cors_origins", "api_keys", mode="before")
+    @classmethod
+    def _lists_from_env(cls, value: Any) -> Any:
+        return _split_list(value)
+
+    @property
+    def limits(self) -> dict[str, int]:
+        """The request and output limits, as reported by `/v1/info`."""
+        return {
+            "max_body_bytes": self.max_body_bytes,
+            "max_vertices": self.max_vertices,
+            "max_joints": self.max_joints,
+            "max_frames": self.max_frames,
+            "max_output_bytes": self.max_output_bytes,
+        }
+
+    def public(self) -> dict[str, Any]:
+        """Every setting, with each API key replaced by a mask of fixed length."""
+        out = self.model_dump(exclude={"api_keys"})
+        out["api_keys"] = ["********"] * len(self.api_keys)
+        return out
+
+
+def get_settings(request: Request) -> Settings:
+    """The settings the running app was built with."""
+    return request.app.state.settings
+
+
+SettingsDep = Annotated[Settings, Depends(get_settings)]

@@ -1,0 +1,81 @@
+"""GET /healthz, /v1/info, /v1/stats, the OpenAPI document and `Settings` from the environment."""
+
+from __future__ import annotations
+
+import pytest
+
+import shapespace
+from app.main import create_app
+from app.schemas import FORMATS
+from app.settings import Settings
+
+
+def test_healthz(client):
+    r = client.get("/healthz")
+    assert r.status_code == 200 and r.json() == {"status": "ok"}
+
+
+def test_info_reports_methods_formats_limits_and_masks_secrets(make_client):
+    c = make_client(api_keys=["very-secret"], max_frames=77)
+    r = c.get("/v1/info")
+    assert r.status_code == 200
+    info = r.json()
+    assert info["version"] == shapespace.__version__
+    assert info["methods"] == list(shapespace.mesh.METHODS)
+    assert info["formats"] == {"json": "application/json", "ndjson": "application/x-ndjson",
+                               "sse": "text/event-stream", "f32": "application/octet-stream",
+                               "glb": "model/gltf-binary", "gltf": "model/gltf+json"}
+    assert info["limits"] == {"max_body_bytes": 128 << 20, "max_vertices": 250_000, "max_joints": 10_000,
+                              "max_frames": 77, "max_output_bytes": 2 << 30}
+    assert info["settings"]["api_keys"] == ["********"] and "very-secret" not in r.text
+    assert info["settings"]["max_frames"] == 77 and info["settings"]["cors_origins"] == []
+    assert "obj" in info["upload_formats"]["meshes.pose0"] and info["upload_formats"]["skeletons.bvh"] == ["bvh"]
+
+
+def test_stats_count_frames_and_streams(client):
+    before = client.get("/v1/stats").json()
+    body = {"parents": [-1, 0], "pose0": [[0, 0, 0], [1, 0, 0]], "pose1": [[0, 0, 0], [0, 1, 0]], "frames": 7}
+    assert client.post("/v1/skeletons/morph", json=body).status_code == 200
+    assert client.post("/v1/skeletons/morph", json={**body, "format": "glb"}).status_code == 200
+    after = client.get("/v1/stats").json()
+    assert after["frames_decoded"] - before["frames_decoded"] == 14
+    assert after["streams_started"] - before["streams_started"] == 1
+    assert after["streams_completed"] - before["streams_completed"] == 1
+    assert after["documents"] - before["documents"] == 1
+
+
+def test_openapi_documents_both_body_kinds_and_every_format(client):
+    doc = client.get("/openapi.json").json()
+    assert set(doc["paths"]) == {"/healthz", "/v1/info", "/v1/stats", "/v1/skeletons/morph", "/v1/skeletons/encode",
+                                 "/v1/meshes/morph", "/v1/meshes/encode"}
+    morph = doc["paths"]["/v1/meshes/morph"]["post"]
+    assert set(morph["requestBody"]["content"]) == {"application/json", "multipart/form-data"}
+    assert set(morph["responses"]["200"]["content"]) == set(FORMATS.values())
+    assert morph["responses"]["422"]["content"] == {
+        "application/problem+json": {"schema": {"$ref": "#/components/schemas/Problem"}}}
+    schemas = doc["components"]["schemas"]
+    assert schemas["MeshMorphRequest"]["properties"]["method"]["enum"] == list(shapespace.mesh.METHODS)
+    upload = schemas["MeshMorphUpload"]["properties"]
+    assert upload["pose0"] == {"type": "string", "format": "binary", "description": upload["pose0"]["description"]}
+    assert upload["weld"]["default"] is True
+    assert "securitySchemes" not in doc["components"]
+
+
+def test_settings_from_environment(monkeypatch):
+    monkeypatch.setenv("SHAPESPACE_MAX_FRAMES", "12")
+    monkeypatch.setenv("SHAPESPACE_CORS_ORIGINS", "https://a.example, https://b.example")
+    monkeypatch.setenv("SHAPESPACE_API_KEYS", '["k1", "k2"]')
+    monkeypatch.setenv("SHAPESPACE_PORT", "9001")
+    settings = Settings()
+    assert settings.max_frames == 12 and settings.port == 9001
+    assert settings.cors_origins == ["https://a.example", "https://b.example"]
+    assert [k.get_secret_value() for k in settings.api_keys] == ["k1", "k2"]
+    assert "k1" not in repr(settings)
+    app = create_app()
+    assert app.state.settings.max_frames == 12
+
+
+def test_bad_settings_are_refused(monkeypatch):
+    monkeypatch.setenv("SHAPESPACE_MAX_FRAMES", "1")
+    with pytest.raises(ValueError, match="max_frames"):
+        Settings()
