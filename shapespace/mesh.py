@@ -326,6 +326,11 @@ class MeshMorph:
             if not np.isfinite(tol) or tol <= 0:
                 raise validation.InputShapeError(f"weld tolerance must be a positive number, got {weld!r}",
                                                  field="weld")
+            extent = float(np.max(np.ptp(np.concatenate([self.pose0, self.pose1]), axis=0)))
+            if extent / tol > 1e15:
+                raise validation.InputShapeError(
+                    f"weld tolerance {tol:g} is too small for a mesh {extent:g} across: the extent / tolerance "
+                    "ratio must stay below 1e15 (float64 cannot resolve finer)", field="weld")
         return topology.weld((self.pose0, self.pose1), tol)
 
     def _resolve(self, method: str) -> str:

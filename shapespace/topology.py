@@ -191,11 +191,14 @@ def is_triangulated_polygon(faces: np.ndarray, edges: np.ndarray, face_edges: np
 def weld(poses: tuple[np.ndarray, ...], tolerance: float) -> tuple[np.ndarray, np.ndarray]:
     """Merge vertices that coincide (within `tolerance`) in every pose.
 
+    Coordinates are snapped to a grid of cell `tolerance` anchored at each pose's minimum, so
+    the grid indices stay small whatever the coordinates' offset from the origin.
+
     Returns (keep, inverse): keep (k,) the caller's index of each welded vertex (its first
     occurrence) and inverse (n,) the welded index of each caller vertex, so that
     welded = pose[keep] and pose ~= welded[inverse].
     """
-    stacked = np.concatenate(poses, axis=1)
+    stacked = np.concatenate([p - p.min(axis=0) for p in poses], axis=1)
     key = np.round(stacked / tolerance).astype(np.int64)
     _, keep, inverse = np.unique(key, axis=0, return_index=True, return_inverse=True)
     order = np.argsort(keep)

@@ -228,3 +228,13 @@ def test_horse_morph_is_finite_and_reports_quality():
     assert np.isfinite(frame).all() and np.isfinite(list(report.values())).all()
     assert report["Q"] == pytest.approx(energy(frame, m.space.edges, m.target_lengths(0.5)))
     assert m.diagnostics["components"] == 1
+
+
+def test_weld_far_from_the_origin_and_tiny_tolerance():
+    v, f = icosphere(1)
+    soup_v = v[f].reshape(-1, 3) + 1e12
+    soup_f = np.arange(soup_v.shape[0]).reshape(-1, 3)
+    m = MeshMorph(soup_f, soup_v, soup_v, weld=True)
+    assert m.diagnostics["vertices"] - m.diagnostics["welded_vertices"] == v.shape[0]
+    with pytest.raises(shapespace.ShapeSpaceError, match="too small"):
+        MeshMorph(soup_f, v[f].reshape(-1, 3), v[f].reshape(-1, 3), weld=1e-300)
