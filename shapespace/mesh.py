@@ -391,16 +391,15 @@ class MeshMorph:
         quaternion SLERP. For an edge perpendicular to the motion's axis this is the paper's
         SLERP of the direction; unlike it, it also follows any edge of a rigidly rotating
         part exactly (a fold about a hinge not perpendicular to the first edge)."""
-        a, b = space.encode(self._p0), space.encode(self._p1)
         roots = space.forest.roots
 
-        def frames(point):
-            e1, n = point.first_directions, point.normals[roots]
-            e2 = np.cross(n, e1)
-            return Rotation.from_matrix(np.stack([e1, e2, n], axis=2))
+        def frame(pose):
+            e1, _ = normalize(pose[space.root_w] - pose[space.root_u])
+            n, _ = topology.face_normals(space.faces[roots], pose)
+            return Rotation.from_matrix(np.stack([e1, np.cross(n, e1), n], axis=2))
 
-        r0, r1 = frames(a), frames(b)
-        return a.first_vertices, b.first_vertices, r0, (r1 * r0.inv()).as_rotvec()
+        r0, r1 = frame(self._p0), frame(self._p1)
+        return self._p0[space.root_u], self._p1[space.root_u], r0, (r1 * r0.inv()).as_rotvec()
 
     def point_at(self, t: float, space: int = 0) -> MeshPoint:
         """The interpolated shape-space point at scalar t (in pose0's frame), with the first
