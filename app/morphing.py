@@ -5,7 +5,7 @@ A morph request becomes a `MorphJob` before the response starts: the body is val
 and frame counts and the estimated output size checked against `Settings`, and the core's
 `MeshMorph` / `SkeletonMorph` built, which validates everything else (indices, cycles,
 finiteness, method). Any of these failing is a 4xx with nothing streamed yet. What is left for
-the response is `MorphJob.decode`, the per-frame work.
+the response is `MorphJob.decode_frames` (or `decode`), the per-frame work.
 
 Uploaded files are read with `app.files` (meshes, glTF morph targets and skins, BVH) into the
 same arrays a JSON body gives. Everything here is synchronous and CPU-bound; the routes run it
@@ -50,10 +50,12 @@ class Upload:
 
 @dataclass(eq=False)
 class MorphJob:
-    """A validated morph and how to answer with it; `decode` is the only per-frame work.
+    """A validated morph and how to answer with it; decoding is the only per-frame work.
 
     `morph` is a core `MeshMorph` or `SkeletonMorph`; frames come out in the caller's vertex
     or joint order. `on_decode(count)` is called after every decoded batch (the stats counter).
+    A skeleton morph built with joint rotations also has `orientations`, which `decode_frames`
+    computes in the same (worker-thread) step as the positions.
     """
 
     kind: str
@@ -68,6 +70,11 @@ class MorphJob:
     @property
     def count(self) -> int:
         return int(self.morph.pose0.shape[0])
+
+    @property
+    def orientations(self) -> bool:
+        """True for a skeleton morph with joint orientations (built with rotations0 and rotations1)."""
+        return self.kind == "skeleton" and bool(self.morph.has_orientations)
 
     @property
     def batch(self) -> int:
@@ -93,6 +100,7 @@ class MorphJob:
             head["method"] = None
             head["names"] = self.names
             head["parents"] = self.morph.topology.parents
+            head["orientations"] = self.orientations
         head["diagnostics"] = self.morph.diagnostics
         return head
 
@@ -105,14 +113,36 @@ class MorphJob:
             raise RuntimeError("the decoded frame has non-finite coordinates")
         return frames
 
-    def document(self, frames: np.ndarray) -> bytes:
-        """The whole animation as GLB or embedded glTF (`format` glb or gltf)."""
+    def decode_frames(self, times: np.ndarray, previous: np.ndarray | None = None
+                      ) -> tuple[np.ndarray, np.ndarray | None]:
+        """Positions (T, n, 3) (by `decode`) and, when the morph has them, orientations
+        (T, n, 4) unit quaternions xyzw (else None), both at `times` and in one step: CPU work
+        for a worker thread, never the event loop. Non-finite results are an error.
+
+        The core's orientations are sign-continuous within one call; `previous` (n, 4), the
+        last orientations of the batch before, keeps them so across batches: a joint whose
+        first quaternion here points away from its previous one is negated for the whole batch.
+        """
+        frames = self.decode(times)
+        if not self.orientations:
+            return frames, None
+        rotations = np.ascontiguousarray(self.morph.orientations(np.asarray(times, dtype=np.float64)))
+        if not np.isfinite(rotations).all():
+            raise RuntimeError("the decoded frame has non-finite joint orientations")
+        if previous is not None and rotations.shape[0]:
+            flip = np.einsum("ij,ij->i", rotations[0], previous) < 0.0
+            rotations[:, flip] *= -1.0
+        return frames, rotations
+
+    def document(self, frames: np.ndarray, rotations: np.ndarray | None = None) -> bytes:
+        """The whole animation as GLB or embedded glTF (`format` glb or gltf); `rotations`
+        (k, n, 4) are the skeleton's world joint orientations (None: identity joints)."""
         binary = self.format == "glb"
         if self.kind == "mesh":
             return mesh_animation(self.morph.faces, self.morph.pose0, frames, fps=self.fps, binary=binary,
                                   name=self.stem)
-        return skeleton_animation(self.morph.topology.parents, self.names, frames, fps=self.fps, binary=binary,
-                                  name=self.stem)
+        return skeleton_animation(self.morph.topology.parents, self.names, frames, frames_rotations=rotations,
+                                  fps=self.fps, binary=binary, name=self.stem)
 
 
 # -- shared checks ----------------------------------------------------------------------------
@@ -158,8 +188,9 @@ def check_count(field: str, what: str, n: int, limit: int, setting: str) -> None
                       slug="limit-exceeded", title="Limit exceeded")
 
 
-def check_output(fmt: str, kind: str, n: int, k: int, faces: int, settings: Settings) -> None:
-    size = streaming.estimate_bytes(fmt, kind, n, k, faces)
+def check_output(fmt: str, kind: str, n: int, k: int, faces: int, settings: Settings, *,
+                 orientations: bool = False) -> None:
+    size = streaming.estimate_bytes(fmt, kind, n, k, faces, orientations=orientations)
     if size > settings.max_output_bytes:
         raise invalid("frames", f"the {fmt} output would be about {size:,} bytes ({k} frames of {n:,} points), "
                       f"more than the limit of {settings.max_output_bytes:,} (max_output_bytes); "
@@ -175,6 +206,10 @@ def _stem(filename: str | None, default: str) -> str:
 
 def _points(value: list) -> np.ndarray:
     return np.asarray(value, dtype=np.float64).reshape(-1, 3)
+
+
+def _quaternions(value: list | None) -> np.ndarray | None:
+    return None if value is None else np.asarray(value, dtype=np.float64).reshape(-1, 4)
 
 
 def _core(build: Callable[[], Any], rename: dict[str, str] | None = None) -> Any:
@@ -220,9 +255,13 @@ def skeleton_hierarchy(req: Any) -> tuple[np.ndarray, list[str]]:
     return parents, list(req.names)
 
 
-def _skeleton_morph(parents, pose0, pose1, align: bool, renamed: bool) -> SkeletonMorph:
+def _skeleton_morph(parents, pose0, pose1, align: bool, renamed: bool, rotations0=None,
+                    rotations1=None) -> SkeletonMorph:
+    """The core morph; with both rotations (n, 4) it also interpolates joint orientations (the
+    core refuses one without the other, a wrong count, and zero or non-finite quaternions)."""
     rename = {"parents": "joints"} if renamed else None
-    return _core(lambda: SkeletonMorph(parents, pose0, pose1, align=align), rename)
+    return _core(lambda: SkeletonMorph(parents, pose0, pose1, align=align, rotations0=rotations0,
+                                       rotations1=rotations1), rename)
 
 
 def skeleton_job_from_json(body: bytes, accept: str | None, settings: Settings,
@@ -233,8 +272,13 @@ def skeleton_job_from_json(body: bytes, accept: str | None, settings: Settings,
                 "max_joints")
     fmt = streaming.choose_format(req.format, accept)
     times = resolve_times(req.frames, req.times, settings)
-    check_output(fmt, "skeleton", parents.size, times.size, 0, settings)
-    morph = _skeleton_morph(parents, _points(req.pose0), _points(req.pose1), req.align, req.joints is not None)
+    if (req.rotations0 is None) != (req.rotations1 is None):
+        given, missing = ("rotations0", "rotations1") if req.rotations1 is None else ("rotations1", "rotations0")
+        raise invalid(missing, f"{missing} is missing: {given} was given, and joint rotations go with both poses "
+                      "(give rotations0 and rotations1, or neither)")
+    check_output(fmt, "skeleton", parents.size, times.size, 0, settings, orientations=req.rotations0 is not None)
+    morph = _skeleton_morph(parents, _points(req.pose0), _points(req.pose1), req.align, req.joints is not None,
+                            _quaternions(req.rotations0), _quaternions(req.rotations1))
     return MorphJob("skeleton", morph, times, req.fps, fmt, "skeleton-morph", names, on_decode)
 
 
@@ -253,7 +297,7 @@ def skeleton_job_from_upload(fields: dict[str, str], files: dict[str, Upload], a
         _file_type(upload, None, ("bvh",))
         clip = _read(upload, lambda: bvh_files.read_bvh(upload.data, filename=upload.filename))
         check_count("bvh", "joints", len(clip.names), settings.max_joints, "max_joints")
-        positions, _ = _read(upload, lambda: bvh_files.bvh_poses(clip, [form.frame0, form.frame1]))
+        positions, rotations = _read(upload, lambda: bvh_files.bvh_poses(clip, [form.frame0, form.frame1]))
         names, parents = list(clip.names), np.asarray(clip.parents)
     else:
         upload = files["model"]
@@ -262,9 +306,10 @@ def skeleton_job_from_upload(fields: dict[str, str], files: dict[str, Upload], a
         poses = _read(upload, lambda: gltf_files.read_skin_poses(
             upload.data, filename=upload.filename, times=(form.time0, form.time1), animation=form.animation))
         check_count("model", "joints", len(poses.names), settings.max_joints, "max_joints")
-        positions, names, parents = poses.positions, list(poses.names), np.asarray(poses.parents)
-    check_output(fmt, "skeleton", len(names), times.size, 0, settings)
-    morph = _skeleton_morph(parents, positions[0], positions[1], form.align, False)
+        positions, rotations = poses.positions, poses.rotations
+        names, parents = list(poses.names), np.asarray(poses.parents)
+    check_output(fmt, "skeleton", len(names), times.size, 0, settings, orientations=True)
+    morph = _skeleton_morph(parents, positions[0], positions[1], form.align, False, rotations[0], rotations[1])
     return MorphJob("skeleton", morph, times, form.fps, fmt, _stem(upload.filename, "skeleton-morph"), names,
                     on_decode)
 

@@ -50,6 +50,10 @@ Fps = Annotated[float, Strict(), AllowInfNan(False), Field(gt=0.0, le=1000.0)]
 Candidates = Annotated[int, Strict(), Field(ge=1, le=64)]
 WeldTolerance = Annotated[float, Strict(), AllowInfNan(False), Field(gt=0.0, le=MAX_COORDINATE)]
 JointName = Annotated[str, Strict(), Field(min_length=1, max_length=256)]
+QuaternionComponent = Annotated[float, Strict(), AllowInfNan(False), Field(ge=-MAX_COORDINATE, le=MAX_COORDINATE)]
+Quaternion = Annotated[list[QuaternionComponent], Field(min_length=4, max_length=4)]
+"""A rotation as [x, y, z, w] (a list, not a tuple, so a wrong length is reported as such rather
+than as "a list of 3 values"); normalised by the core, which refuses zero (and near-zero) ones."""
 
 
 class _Strict(BaseModel):
@@ -86,6 +90,9 @@ _ARM1 = [[0, 0, 0], [0, 1, 0], [0.7, 1.7, 0], [-0.4, 1.6, 0.2]]
 _SHEET = [[0, 1, 2], [0, 2, 3]]
 _FLAT = [[0, 0, 0], [1, 0, 0], [1, 1, 0], [0, 1, 0]]
 _FOLDED = [[0, 0, 0], [1, 0, 0], [1, 1, 0], [0, 0, 1]]
+_ROLL = [[0, 0, 0], [1, 0, 0], [2, 0, 0]]
+_IDENTITY = [0, 0, 0, 1]
+_ROLL_90 = [0.7071067811865476, 0, 0, 0.7071067811865476]
 
 
 class SkeletonMorphRequest(_Timing, _Skeleton):
@@ -96,9 +103,16 @@ class SkeletonMorphRequest(_Timing, _Skeleton):
         {"joints": [{"name": "hips", "parent": None}, {"name": "spine", "parent": "hips"},
                     {"name": "head", "parent": "spine"}, {"name": "arm", "parent": "spine"}],
          "pose0": _ARM0, "pose1": _ARM1, "times": [0, 0.25, 1], "format": "ndjson"},
+        {"parents": [-1, 0, 1], "pose0": _ROLL, "pose1": _ROLL, "rotations0": [_IDENTITY] * 3,
+         "rotations1": [_IDENTITY, _ROLL_90, _IDENTITY], "frames": 3, "format": "ndjson"},
     ]})
 
     pose1: Annotated[list[Point], Field(min_length=1)]
+    rotations0: list[Quaternion] | None = Field(
+        None, description="world joint orientations in pose0, quaternions [x, y, z, w], one per joint; "
+        "give rotations1 too, and the frames carry interpolated `orientations`")
+    rotations1: list[Quaternion] | None = Field(
+        None, description="world joint orientations in pose1 (as given, before alignment); with rotations0")
 
 
 class SkeletonEncodeRequest(_Skeleton):
@@ -224,6 +238,9 @@ class MorphHeader(BaseModel):
     method: str | None = Field(description="the mesh method used ('auto' resolved); null for skeletons")
     names: list[str] | None = Field(None, description="skeleton joint names")
     parents: list[int] | None = Field(None, description="skeleton parent indices (-1 at the root)")
+    orientations: bool | None = Field(
+        None, description="skeletons: whether the morph has joint orientations (json, ndjson and sse frames then "
+        "carry them; f32 frames never do); absent for meshes")
     faces: list[tuple[int, int, int]] | None = Field(None, description="mesh triangles, caller's vertex order")
     diagnostics: dict[str, Any] = Field(description="what the core found and repaired")
 
@@ -232,6 +249,8 @@ class MorphFrame(BaseModel):
     index: int
     t: float
     positions: list[tuple[float, float, float]]
+    orientations: list[tuple[float, float, float, float]] | None = Field(
+        None, description="skeletons with orientations: world joint orientations, quaternions [x, y, z, w]")
 
 
 class StreamError(BaseModel):

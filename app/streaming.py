@@ -10,6 +10,11 @@ byte cannot change the status any more, so it becomes a final error record (and 
 Document formats (glb, gltf) are whole files: the frames are decoded in the same steps (the
 request's disconnection is polled between steps), then `app.gltf_writer` writes the file.
 
+A skeleton morph with joint orientations (`MorphJob.orientations`, also the header's
+``"orientations"``) decodes them in the same worker-thread step as the positions
+(`MorphJob.decode_frames`); json, ndjson and sse frames then carry ``"orientations"`` (unit
+quaternions xyzw per joint), glb/gltf joints rotate, and f32 frames stay positions only.
+
 The f32 layout, all little-endian, every offset a multiple of 4:
 ``b"SSF1"``, u32 header_len, header JSON (space-padded to header_len, a multiple of 4), then
 records ``u32 kind, u32 payload_len, payload``: kind 1 frame ``u32 index, u32 0, f64 t,
@@ -50,6 +55,7 @@ STREAM_HEADERS = {"Cache-Control": "no-store", "X-Accel-Buffering": "no"}
 # Output size estimate: bytes per coordinate in text (shortest float64 repr and a separator).
 TEXT_COORDINATE = 25
 TEXT_POINT = 3 * TEXT_COORDINATE + 3
+TEXT_QUATERNION = 4 * TEXT_COORDINATE + 3
 TEXT_INDEX = 8
 FRAME_OVERHEAD = 64
 HEADER_OVERHEAD = 4096
@@ -110,11 +116,13 @@ def choose_format(explicit: str | None, accept: str | None) -> str:
     raise Problem(406, "Not Acceptable", detail, slug="not-acceptable", errors=[field_error("format", detail)])
 
 
-def estimate_bytes(fmt: str, kind: str, n: int, k: int, faces: int) -> int:
-    """An upper estimate of the response size of k frames of n points (and `faces` triangles)."""
+def estimate_bytes(fmt: str, kind: str, n: int, k: int, faces: int, *, orientations: bool = False) -> int:
+    """An upper estimate of the response size of k frames of n points (and `faces` triangles);
+    `orientations`: the text frames also carry a quaternion per joint (f32 and glTF sizes are
+    the same either way: f32 carries positions only, glTF always has rotation channels)."""
     header = HEADER_OVERHEAD + faces * 3 * TEXT_INDEX + n * 32 * (kind == "skeleton") + k * TEXT_COORDINATE
     if fmt in ("json", "ndjson", "sse"):
-        return header + k * (n * TEXT_POINT + FRAME_OVERHEAD)
+        return header + k * (n * (TEXT_POINT + TEXT_QUATERNION * orientations) + FRAME_OVERHEAD)
     if fmt == "f32":
         return header + k * (24 + 12 * n)
     if kind == "mesh":
@@ -132,6 +140,13 @@ def _padded(data: bytes) -> bytes:
     return data + b" " * (-len(data) % 4)
 
 
+def _frame_record(record: dict[str, Any], positions: np.ndarray, orientations: np.ndarray | None) -> dict[str, Any]:
+    record["positions"] = positions
+    if orientations is not None:
+        record["orientations"] = orientations
+    return record
+
+
 def error_record(problem: Problem) -> dict[str, Any]:
     return {"type": "error", "status": problem.status, "title": problem.title, "detail": problem.detail}
 
@@ -144,8 +159,9 @@ class Encoder(ABC):
         """The header record (`MorphJob.header`)."""
 
     @abstractmethod
-    def frame(self, index: int, t: float, positions: np.ndarray) -> bytes:
-        """One frame: its index, its time and its (n, 3) float64 positions."""
+    def frame(self, index: int, t: float, positions: np.ndarray, orientations: np.ndarray | None = None) -> bytes:
+        """One frame: its index, its time, its (n, 3) float64 positions and, for a skeleton
+        with orientations, its (n, 4) unit quaternions xyzw."""
 
     @abstractmethod
     def end(self, frames: int) -> bytes:
@@ -162,8 +178,8 @@ class JSONEncoder(Encoder):
     def header(self, head: dict) -> bytes:
         return b'{"header":' + _json(head) + b',"frames":['
 
-    def frame(self, index: int, t: float, positions: np.ndarray) -> bytes:
-        record = _json({"index": index, "t": t, "positions": positions})
+    def frame(self, index: int, t: float, positions: np.ndarray, orientations: np.ndarray | None = None) -> bytes:
+        record = _json(_frame_record({"index": index, "t": t}, positions, orientations))
         return record if index == 0 else b"," + record
 
     def end(self, frames: int) -> bytes:
@@ -179,8 +195,8 @@ class NDJSONEncoder(Encoder):
     def header(self, head: dict) -> bytes:
         return _json(head) + b"\n"
 
-    def frame(self, index: int, t: float, positions: np.ndarray) -> bytes:
-        return _json({"type": "frame", "index": index, "t": t, "positions": positions}) + b"\n"
+    def frame(self, index: int, t: float, positions: np.ndarray, orientations: np.ndarray | None = None) -> bytes:
+        return _json(_frame_record({"type": "frame", "index": index, "t": t}, positions, orientations)) + b"\n"
 
     def end(self, frames: int) -> bytes:
         return _json({"type": "end", "frames": frames}) + b"\n"
@@ -199,8 +215,9 @@ class SSEEncoder(NDJSONEncoder):
     def header(self, head: dict) -> bytes:
         return self._event("header", super().header(head))
 
-    def frame(self, index: int, t: float, positions: np.ndarray) -> bytes:
-        return b"id: " + str(index).encode() + b"\n" + self._event("frame", super().frame(index, t, positions))
+    def frame(self, index: int, t: float, positions: np.ndarray, orientations: np.ndarray | None = None) -> bytes:
+        line = super().frame(index, t, positions, orientations)
+        return b"id: " + str(index).encode() + b"\n" + self._event("frame", line)
 
     def end(self, frames: int) -> bytes:
         return self._event("end", super().end(frames))
@@ -219,7 +236,9 @@ class F32Encoder(Encoder):
         text = _padded(_json(head))
         return self.MAGIC + struct.pack("<I", len(text)) + text
 
-    def frame(self, index: int, t: float, positions: np.ndarray) -> bytes:
+    def frame(self, index: int, t: float, positions: np.ndarray, orientations: np.ndarray | None = None) -> bytes:
+        """Positions only: orientations are not part of the f32 layout (the header's
+        ``"orientations"`` says whether the morph has them; ask json, ndjson or sse for them)."""
         data = np.ascontiguousarray(positions, dtype="<f4").tobytes()
         return struct.pack("<IIIId", self.FRAME, 16 + len(data), index, 0, t) + data
 
@@ -240,10 +259,16 @@ async def frame_stream(job, encoder: Encoder, header: bytes, stats: Stats) -> As
     stats.add("streams_started")
     times = job.times
 
+    last: list[np.ndarray | None] = [None]  # the previous batch's last orientations (sign continuity)
+
     def step(start: int) -> bytes:
         stop = min(start + job.batch, times.size)
-        frames = job.decode(times[start:stop])
-        return b"".join(encoder.frame(i, float(times[i]), frames[i - start]) for i in range(start, stop))
+        frames, rotations = job.decode_frames(times[start:stop], last[0])
+        if rotations is not None:
+            last[0] = rotations[-1]
+        return b"".join(encoder.frame(i, float(times[i]), frames[i - start],
+                                      None if rotations is None else rotations[i - start])
+                        for i in range(start, stop))
 
     outcome = "streams_disconnected"
     try:
@@ -287,13 +312,18 @@ async def respond(job, request: Request, stats: Stats) -> Response:
                                    headers=STREAM_HEADERS)
     times = job.times
     frames = np.empty((times.size, job.count, 3))
+    rotations = np.empty((times.size, job.count, 4)) if job.orientations else None
     for start in range(0, times.size, job.batch):
         if await request.is_disconnected():
             # Nobody reads this; 499 (nginx's "client closed request") keeps the access log honest.
             return Response(status_code=499)
         stop = min(start + job.batch, times.size)
-        frames[start:stop] = await anyio.to_thread.run_sync(job.decode, times[start:stop])
-    data = await anyio.to_thread.run_sync(job.document, frames)
+        previous = rotations[start - 1] if rotations is not None and start else None
+        frames[start:stop], batch_rotations = await anyio.to_thread.run_sync(job.decode_frames, times[start:stop],
+                                                                             previous)
+        if rotations is not None:
+            rotations[start:stop] = batch_rotations
+    data = await anyio.to_thread.run_sync(job.document, frames, rotations)
     stats.add("documents")
     filename = f"{job.stem}.{job.format}"
     return Response(data, media_type=media, headers={"Content-Disposition": f'attachment; filename="{filename}"'})

@@ -42,7 +42,8 @@ def test_skeleton_stream_matches_core(client, decode_stream, fmt):
     assert header["kind"] == "skeleton" and header["count"] == 150 and header["method"] is None
     assert header["parents"] == parents.tolist() and header["names"] == [f"joint_{i}" for i in range(150)]
     assert header["diagnostics"] == {"joints": 150, "zero_length_bones": 0}
-    assert "orientations" not in r.text
+    assert header["orientations"] is False  # no rotations given: frames carry positions only
+    assert b'"orientations":[' not in r.content
     times = np.linspace(0, 1, 200)
     morph = shapespace.SkeletonMorph(parents, p0, p1)
     tol = 1e-5 if fmt == "f32" else 1e-12
@@ -132,11 +133,13 @@ def test_bvh_upload(client, decode_stream):
     r = client.post("/v1/skeletons/morph", files={"bvh": ("01_01.bvh", data)},
                     data={"frame0": "0", "frame1": "600", "frames": "4", "format": "f32"})
     assert r.status_code == 200, r.text
-    header, frames, _ = decode_stream(r.content, "f32")
+    header, frames, _ = decode_stream(r.content, "f32")  # f32: positions only, even with orientations
     clip = read_bvh(data, filename="01_01.bvh")
-    positions, _ = bvh_poses(clip, [0, 600])
+    positions, rotations = bvh_poses(clip, [0, 600])
     assert header["names"] == clip.names and header["parents"] == clip.parents.tolist()
-    local = shapespace.SkeletonMorph(clip.parents, positions[0], positions[1])(np.linspace(0, 1, 4))
+    assert header["orientations"] is True
+    local = shapespace.SkeletonMorph(clip.parents, positions[0], positions[1], rotations0=rotations[0],
+                                     rotations1=rotations[1])(np.linspace(0, 1, 4))
     np.testing.assert_allclose(frames, local, rtol=1e-6, atol=1e-4)
     np.testing.assert_allclose(frames[0], positions[0], atol=1e-4)
 
@@ -160,9 +163,13 @@ def test_skinned_gltf_upload(client, decode_stream):
     assert r.status_code == 200, r.text
     header, frames, _ = decode_stream(r.content, "ndjson")
     poses = read_skin_poses(data, filename="CesiumMan.glb", times=(0.25, 1.5))
-    assert header["count"] == len(poses.names) == 19
-    local = shapespace.SkeletonMorph(poses.parents, poses.positions[0], poses.positions[1])(np.array([0, 0.5, 1]))
-    np.testing.assert_allclose(frames, local, rtol=1e-12, atol=1e-12)
+    assert header["count"] == len(poses.names) == 19 and header["orientations"] is True
+    local = shapespace.SkeletonMorph(poses.parents, poses.positions[0], poses.positions[1],
+                                     rotations0=poses.rotations[0], rotations1=poses.rotations[1])
+    times = np.array([0, 0.5, 1])
+    np.testing.assert_allclose(frames, local(times), rtol=1e-12, atol=1e-12)
+    got = np.array([json.loads(line)["orientations"] for line in r.text.splitlines()[1:-1]])
+    np.testing.assert_allclose(np.abs(np.einsum("tij,tij->ti", got, local.orientations(times))), 1.0, atol=1e-12)
     late = client.post("/v1/skeletons/morph", files={"model": ("CesiumMan.glb", data)},
                        data={"time0": "0", "time1": "9", "frames": "2"})
     assert late.status_code == 422 and "outside the animation" in late.json()["detail"]
