@@ -35,7 +35,6 @@ from shapespace import MeshMorph, SkeletonMorph
 from shapespace.errors import ShapeSpaceError
 
 GLTF_TYPES = ("glb", "gltf")
-WELD_RESOLUTION = 1e18
 SKELETON_BATCH_POINTS = 20_000
 
 
@@ -346,11 +345,6 @@ def skeleton_encoding(body: bytes, settings: Settings) -> dict[str, Any]:
 
 def _mesh_morph(faces, pose0, pose1, *, method: str, align: bool, weld: bool | float,
                 candidates: int | None) -> MeshMorph:
-    if not isinstance(weld, bool):
-        scale = max(float(np.abs(pose0).max()), float(np.abs(pose1).max()))
-        if scale / weld > WELD_RESOLUTION:
-            raise invalid("weld", f"weld tolerance {weld!r} is too small for coordinates up to {scale:.6g}: "
-                          f"coordinates / tolerance must stay below {WELD_RESOLUTION:.0e} (the weld grid is int64)")
     options: dict[str, Any] = {"method": method, "align": align, "weld": weld}
     if candidates is not None:
         options["candidates"] = candidates

@@ -238,7 +238,7 @@ def test_degenerate_but_valid_input_is_not_an_error(client):
 
 def test_weld_tolerance_too_small_for_the_coordinates(client):
     assert_problem(client.post("/v1/meshes/morph", json={**MESH, "weld": 1e-300}), 422, "weld", None,
-                   "too small for coordinates up to 4")
+                   "too small for a mesh")
     assert client.post("/v1/meshes/morph", json={**MESH, "weld": 1e-9}).status_code == 200
 
 
