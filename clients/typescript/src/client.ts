@@ -1,0 +1,303 @@
+/**
+ * {@link Client}: the shapespace HTTP API over `fetch`. No runtime dependencies; works in
+ * browsers (web editors) and in node >= 18 (pipelines) alike.
+ */
+
+import { APIError, type Problem, ShapespaceError, TransportError } from "./errors.js";
+import { MorphStream } from "./stream.js";
+import type {
+  CallOptions,
+  DocumentFormat,
+  Faces,
+  Health,
+  Info,
+  MeshDocumentRequest,
+  MeshEncodeRequest,
+  MeshEncoding,
+  MeshHeader,
+  MeshMorphRequest,
+  Points,
+  SkeletonDocumentRequest,
+  SkeletonEncodeRequest,
+  SkeletonEncoding,
+  SkeletonHeader,
+  SkeletonMorphRequest,
+  Stats,
+  StreamFormat,
+} from "./types.js";
+
+/** A `fetch` implementation (the global one by default). */
+export type FetchLike = (input: string, init?: RequestInit) => Promise<Response>;
+
+export interface ClientOptions {
+  /** The service root, e.g. "http://localhost:8000" ("" or "/api" for the page's own origin in a browser). */
+  baseUrl: string;
+  /** Sent as `X-API-Key` when the service has API keys configured. */
+  apiKey?: string;
+  /** A fetch to use instead of the global one (a test double, a proxy-aware fetch, ...). */
+  fetch?: FetchLike;
+  /** Extra headers sent with every request. */
+  headers?: Record<string, string>;
+}
+
+/** Meshes with more vertices than this go over f32 by default; smaller ones (and skeletons) over NDJSON. */
+export const F32_THRESHOLD = 5000;
+
+export const MEDIA_TYPES = {
+  ndjson: "application/x-ndjson",
+  f32: "application/octet-stream",
+  glb: "model/gltf-binary",
+  gltf: "model/gltf+json",
+  json: "application/json",
+} as const;
+
+type Kind = "mesh" | "skeleton";
+const MORPH_PATHS: Record<Kind, string> = { mesh: "/v1/meshes/morph", skeleton: "/v1/skeletons/morph" };
+
+export class Client {
+  readonly baseUrl: string;
+  private readonly apiKey: string | undefined;
+  private readonly fetchImpl: FetchLike;
+  private readonly headers: Record<string, string>;
+
+  constructor(options: ClientOptions) {
+    if (typeof options?.baseUrl !== "string") throw new TypeError("Client: baseUrl is required");
+    this.baseUrl = options.baseUrl.replace(/\/+$/, "");
+    this.apiKey = options.apiKey;
+    this.headers = { ...options.headers };
+    if (options.fetch !== undefined) {
+      this.fetchImpl = options.fetch;
+    } else if (typeof globalThis.fetch === "function") {
+      // Bound: a browser's fetch called as a method of another object throws "Illegal invocation".
+      this.fetchImpl = globalThis.fetch.bind(globalThis);
+    } else {
+      throw new TypeError("Client: no global fetch; pass options.fetch");
+    }
+  }
+
+  /** GET /healthz. */
+  health(options?: CallOptions): Promise<Health> {
+    return this.json<Health>("GET", "/healthz", undefined, options);
+  }
+
+  /** GET /v1/info: version, methods, formats, limits. */
+  info(options?: CallOptions): Promise<Info> {
+    return this.json<Info>("GET", "/v1/info", undefined, options);
+  }
+
+  /** GET /v1/stats: counters of the worker that answers. */
+  stats(options?: CallOptions): Promise<Stats> {
+    return this.json<Stats>("GET", "/v1/stats", undefined, options);
+  }
+
+  /** POST /v1/skeletons/encode: the shape-space point of a skeleton pose (and of pose1, aligned). */
+  encodeSkeleton(request: SkeletonEncodeRequest, options?: CallOptions): Promise<SkeletonEncoding> {
+    const body = {
+      ...topology(request),
+      pose0: points(request.pose0, "pose0"),
+      pose1: request.pose1 === undefined ? undefined : points(request.pose1, "pose1"),
+      align: request.align,
+    };
+    return this.json<SkeletonEncoding>("POST", "/v1/skeletons/encode", body, options);
+  }
+
+  /** POST /v1/meshes/encode: the shape-space point of a mesh pose (and of pose1, aligned). */
+  encodeMesh(request: MeshEncodeRequest, options?: CallOptions): Promise<MeshEncoding> {
+    const body = {
+      faces: faces(request.faces),
+      pose0: points(request.pose0, "pose0"),
+      pose1: request.pose1 === undefined ? undefined : points(request.pose1, "pose1"),
+      align: request.align,
+      weld: request.weld,
+    };
+    return this.json<MeshEncoding>("POST", "/v1/meshes/encode", body, options);
+  }
+
+  /**
+   * Morph a skeleton: the frames as an async iterable (NDJSON unless `format: "f32"`).
+   *
+   *     const stream = client.morphSkeleton({ parents, pose0, pose1, frames: 30 });
+   *     const header = await stream.header;
+   *     for await (const { index, t, positions } of stream) { ... }
+   */
+  morphSkeleton(request: SkeletonMorphRequest, options?: CallOptions): MorphStream<SkeletonHeader> {
+    const format: StreamFormat = request.format === "f32" ? "f32" : "ndjson";
+    const body = this.skeletonBody(request, format);
+    return new MorphStream<SkeletonHeader>((signal) => this.send("POST", MORPH_PATHS.skeleton, body, MEDIA_TYPES[format],
+      signal), format, options?.signal);
+  }
+
+  /**
+   * Morph a triangle mesh: the frames as an async iterable. The transport is f32 for meshes of
+   * more than 5,000 vertices and NDJSON otherwise, unless `format` says which.
+   */
+  morphMesh(request: MeshMorphRequest, options?: CallOptions): MorphStream<MeshHeader> {
+    const format = request.format === undefined || request.format === "auto"
+      ? (pointCount(request.pose0) > F32_THRESHOLD ? "f32" : "ndjson") : request.format;
+    if (format !== "f32" && format !== "ndjson") {
+      throw new TypeError(`morphMesh streams ndjson or f32, not ${String(format)}: use download() for glb/gltf`);
+    }
+    const body = this.meshBody(request, format);
+    return new MorphStream<MeshHeader>((signal) => this.send("POST", MORPH_PATHS.mesh, body, MEDIA_TYPES[format],
+      signal), format, options?.signal);
+  }
+
+  /** A mesh morph as one GLB file (morph targets played by a STEP weights animation). */
+  morphMeshGlb(request: Omit<MeshDocumentRequest, "format">, options?: CallOptions): Promise<ArrayBuffer> {
+    return this.download("mesh", { ...request, format: "glb" }, options);
+  }
+
+  /** A skeleton morph as one GLB file (a skinned joint hierarchy with translation/rotation channels). */
+  morphSkeletonGlb(request: Omit<SkeletonDocumentRequest, "format">, options?: CallOptions): Promise<ArrayBuffer> {
+    return this.download("skeleton", { ...request, format: "glb" }, options);
+  }
+
+  /** A morph as a whole glTF document: `format` "glb" (default) or "gltf" (JSON with an embedded buffer). */
+  download(kind: "mesh", request: MeshDocumentRequest, options?: CallOptions): Promise<ArrayBuffer>;
+  download(kind: "skeleton", request: SkeletonDocumentRequest, options?: CallOptions): Promise<ArrayBuffer>;
+  async download(kind: Kind, request: MeshDocumentRequest | SkeletonDocumentRequest,
+                 options?: CallOptions): Promise<ArrayBuffer> {
+    const format: DocumentFormat = request.format ?? "glb";
+    if (format !== "glb" && format !== "gltf") throw new TypeError(`download() writes glb or gltf, not ${String(format)}`);
+    const body = kind === "mesh" ? this.meshBody(request as MeshDocumentRequest, format)
+      : this.skeletonBody(request as SkeletonDocumentRequest, format);
+    const signal = options?.signal;
+    const response = await this.send("POST", MORPH_PATHS[kind], body, MEDIA_TYPES[format], signal);
+    try {
+      return await response.arrayBuffer();
+    } catch (cause) {
+      throw transportFailure(`reading the ${format} document failed`, signal, cause);
+    }
+  }
+
+  private skeletonBody(request: SkeletonMorphRequest | SkeletonDocumentRequest, format: string): string {
+    return JSON.stringify({
+      ...topology(request),
+      pose0: points(request.pose0, "pose0"),
+      pose1: points(request.pose1, "pose1"),
+      frames: request.frames,
+      times: request.times,
+      align: request.align,
+      fps: request.fps,
+      format,
+    });
+  }
+
+  private meshBody(request: MeshMorphRequest | MeshDocumentRequest, format: string): string {
+    return JSON.stringify({
+      faces: faces(request.faces),
+      pose0: points(request.pose0, "pose0"),
+      pose1: points(request.pose1, "pose1"),
+      frames: request.frames,
+      times: request.times,
+      method: request.method,
+      align: request.align,
+      weld: request.weld,
+      candidates: request.candidates,
+      fps: request.fps,
+      format,
+    });
+  }
+
+  private async json<T>(method: string, path: string, body: unknown, options?: CallOptions): Promise<T> {
+    const signal = options?.signal;
+    const response = await this.send(method, path, body === undefined ? undefined : JSON.stringify(body),
+      MEDIA_TYPES.json, signal);
+    let text: string;
+    try {
+      text = await response.text();
+    } catch (cause) {
+      throw transportFailure(`reading the answer of ${method} ${path} failed`, signal, cause);
+    }
+    try {
+      return JSON.parse(text) as T;
+    } catch (cause) {
+      throw new ShapespaceError(`${method} ${path}: the answer is not JSON`, { cause });
+    }
+  }
+
+  /** One request: the response if its status is 2xx, else an APIError; a TransportError if there is none. */
+  private async send(method: string, path: string, body: string | undefined, accept: string,
+                     signal: AbortSignal | undefined): Promise<Response> {
+    const headers: Record<string, string> = { ...this.headers, Accept: accept };
+    if (body !== undefined) headers["Content-Type"] = "application/json";
+    if (this.apiKey !== undefined) headers["X-API-Key"] = this.apiKey;
+    const url = this.baseUrl + path;
+    const init: RequestInit = { method, headers };
+    if (body !== undefined) init.body = body;
+    if (signal !== undefined) init.signal = signal;
+    let response: Response;
+    try {
+      response = await this.fetchImpl(url, init);
+    } catch (cause) {
+      throw transportFailure(`${method} ${url} failed`, signal, cause);
+    }
+    if (!response.ok) throw await apiError(response, signal);
+    return response;
+  }
+}
+
+/** The APIError of a non-2xx response, from its problem+json body when there is one. */
+async function apiError(response: Response, signal: AbortSignal | undefined): Promise<ShapespaceError> {
+  let text = "";
+  try {
+    text = await response.text();
+  } catch (cause) {
+    if (signal?.aborted) return transportFailure("the request was aborted", signal, cause);
+  }
+  let problem: Problem | undefined;
+  try {
+    const value: unknown = JSON.parse(text);
+    if (typeof value === "object" && value !== null && !Array.isArray(value)) problem = value as Problem;
+  } catch {
+    problem = undefined;
+  }
+  const title = typeof problem?.title === "string" ? problem.title : response.statusText || `HTTP ${response.status}`;
+  const detail = typeof problem?.detail === "string" ? problem.detail : text.slice(0, 500).trim();
+  return new APIError(response.status, title, detail, problem);
+}
+
+function transportFailure(message: string, signal: AbortSignal | undefined, cause: unknown): TransportError {
+  if (signal?.aborted) return new TransportError(`${message}: aborted`, true, signal.reason);
+  const why = cause instanceof Error ? (cause.cause instanceof Error ? `${cause.message} (${cause.cause.message})`
+    : cause.message) : String(cause);
+  return new TransportError(`${message}: ${why}`, false, cause);
+}
+
+function topology(request: SkeletonEncodeRequest | SkeletonMorphRequest | SkeletonDocumentRequest): object {
+  if (request.joints !== undefined) return { joints: request.joints };
+  return { parents: request.parents === undefined ? undefined : Array.from(request.parents), names: request.names };
+}
+
+function isFlat(value: ArrayLike<unknown>): value is ArrayLike<number> {
+  return value.length > 0 && typeof value[0] === "number";
+}
+
+function pointCount(value: Points): number {
+  return isFlat(value) ? Math.floor(value.length / 3) : value.length;
+}
+
+/** Points or faces as a JSON-ready list of triples (flat arrays are split, typed-array rows copied). */
+function triples(value: ArrayLike<unknown>, name: string): unknown[] {
+  if (isFlat(value)) {
+    if (value.length % 3 !== 0) throw new TypeError(`${name}: a flat array needs 3 numbers per item, got ${value.length}`);
+    const out = new Array<number[]>(value.length / 3);
+    for (let i = 0, j = 0; j < value.length; i++, j += 3) out[i] = [value[j]!, value[j + 1]!, value[j + 2]!];
+    return out;
+  }
+  const out = new Array<unknown>(value.length);
+  for (let i = 0; i < value.length; i++) {
+    const item = value[i];
+    out[i] = Array.isArray(item) || typeof item !== "object" || item === null ? item
+      : Array.from(item as ArrayLike<number>);
+  }
+  return out;
+}
+
+function points(value: Points, name: string): unknown[] {
+  return triples(value, name);
+}
+
+function faces(value: Faces): unknown[] {
+  return triples(value, "faces");
+}

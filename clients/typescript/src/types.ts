@@ -1,0 +1,189 @@
+/** Wire types of the shapespace HTTP API (docs/api.md). */
+
+/** A point [x, y, z]. */
+export type Vec3 = readonly [number, number, number];
+
+/**
+ * Points: a list of [x, y, z], or a flat array of n * 3 numbers (x0, y0, z0, x1, ...), such as a
+ * three.js `BufferAttribute.array` (Float32Array) or a Float64Array.
+ */
+export type Points = ReadonlyArray<Vec3> | ArrayLike<number>;
+
+/** Triangles: a list of [i, j, k], or a flat array of m * 3 indices (Uint32Array, Uint16Array, number[]). */
+export type Faces = ReadonlyArray<readonly [number, number, number]> | ArrayLike<number>;
+
+/** Stream formats this client parses. */
+export type StreamFormat = "ndjson" | "f32";
+/** Whole-document formats. */
+export type DocumentFormat = "glb" | "gltf";
+
+/** Give exactly one of `frames` (k >= 2 frames at t = i / (k - 1)) and `times` (explicit, in [0, 1]). */
+export type Timing =
+  | { frames: number; times?: undefined }
+  | { times: ReadonlyArray<number>; frames?: undefined };
+
+export interface Joint {
+  name: string;
+  /** Parent joint name; null (or absent) for the root. */
+  parent?: string | null;
+}
+
+/** A skeleton: `parents` (index per joint, -1 for the root, optional `names`) or named `joints`. */
+export type SkeletonTopology =
+  | { parents: ReadonlyArray<number>; names?: ReadonlyArray<string>; joints?: undefined }
+  | { joints: ReadonlyArray<Joint>; parents?: undefined; names?: undefined };
+
+interface CommonMorph {
+  pose0: Points;
+  pose1: Points;
+  /** Rigidly align pose1 onto pose0 before morphing (default true on the service). */
+  align?: boolean;
+  /** glTF output only: frame i plays at i / fps seconds (default 30). */
+  fps?: number;
+}
+
+/** Options of every call. */
+export interface CallOptions {
+  /** Cancels the request and the stream (the call rejects / the iteration throws a TransportError with `aborted`). */
+  signal?: AbortSignal;
+}
+
+export type SkeletonMorphRequest = SkeletonTopology & Timing & CommonMorph & {
+  /** "ndjson" (default) or "f32". */
+  format?: StreamFormat | "auto";
+};
+
+export type MeshMorphRequest = Timing & CommonMorph & {
+  faces: Faces;
+  /** "auto" (default), "polygon", "lsq", "averaging", "exponential", "linear" (see `info().methods`). */
+  method?: string;
+  /** Merge vertices that coincide in both poses (UV seams); a number is the tolerance. */
+  weld?: boolean | number;
+  /** Averaging budget K of method "averaging" (1 to 64). */
+  candidates?: number;
+  /** "auto" (default): f32 above 5,000 vertices, else ndjson. */
+  format?: StreamFormat | "auto";
+};
+
+export type SkeletonDocumentRequest = Omit<SkeletonMorphRequest, "format"> & { format?: DocumentFormat };
+export type MeshDocumentRequest = Omit<MeshMorphRequest, "format"> & { format?: DocumentFormat };
+
+export type SkeletonEncodeRequest = SkeletonTopology & {
+  pose0: Points;
+  pose1?: Points;
+  align?: boolean;
+};
+
+export interface MeshEncodeRequest {
+  faces: Faces;
+  pose0: Points;
+  pose1?: Points;
+  align?: boolean;
+  weld?: boolean | number;
+}
+
+/** The first record of every morph stream. */
+export interface MorphHeaderBase {
+  type: "header";
+  /** Points per frame (vertices or joints). */
+  count: number;
+  /** Number of frames k. */
+  frames: number;
+  times: number[];
+  fps: number;
+  diagnostics: Record<string, unknown>;
+}
+
+export interface MeshHeader extends MorphHeaderBase {
+  kind: "mesh";
+  /** The mesh method actually used ("auto" resolved). */
+  method: string;
+  /** The triangles in the caller's vertex order. */
+  faces: Array<[number, number, number]>;
+}
+
+export interface SkeletonHeader extends MorphHeaderBase {
+  kind: "skeleton";
+  method: null;
+  names: string[];
+  parents: number[];
+}
+
+export type MorphHeader = MeshHeader | SkeletonHeader;
+
+/** One decoded pose. */
+export interface Frame {
+  index: number;
+  t: number;
+  /** count * 3 floats: x0, y0, z0, x1, ... (float32 in either transport). */
+  positions: Float32Array;
+  /** count * 4 quaternion components (x, y, z, w), only when the service sends joint orientations. */
+  orientations?: Float32Array;
+}
+
+export interface Health {
+  status: "ok";
+}
+
+export interface Info {
+  name: string;
+  version: string;
+  methods: string[];
+  formats: Record<string, string>;
+  upload_formats: Record<string, string[]>;
+  limits: Record<string, number>;
+  settings: Record<string, unknown>;
+}
+
+export interface Stats {
+  frames_decoded: number;
+  streams_started: number;
+  streams_completed: number;
+  streams_failed: number;
+  streams_disconnected: number;
+  documents: number;
+}
+
+export interface Alignment {
+  rotation: [number, number, number, number];
+  center0: [number, number, number];
+  center1: [number, number, number];
+}
+
+export interface SkeletonPoint {
+  root: [number, number, number];
+  lengths: number[];
+  directions: Array<[number, number, number]>;
+  spherical: Array<[number, number]>;
+}
+
+export interface SkeletonEncoding {
+  kind: "skeleton";
+  root: number;
+  bones: number[];
+  bone_parents: number[];
+  names: string[];
+  point0: SkeletonPoint;
+  point1: SkeletonPoint | null;
+  alignment: Alignment | null;
+  diagnostics: Record<string, unknown>;
+}
+
+export interface MeshPoint {
+  first_vertices: Array<[number, number, number]>;
+  first_directions: Array<[number, number, number]>;
+  spherical_directions: Array<[number, number]>;
+  edge_lengths: number[];
+  normals: Array<[number, number, number]>;
+  spherical_normals: Array<[number, number]>;
+}
+
+export interface MeshEncoding {
+  kind: "mesh";
+  edges: Array<[number, number]>;
+  first_edges: Array<[number, number]>;
+  point0: MeshPoint;
+  point1: MeshPoint | null;
+  alignment: Alignment | null;
+  diagnostics: Record<string, unknown>;
+}
