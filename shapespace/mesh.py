@@ -41,7 +41,6 @@ METHODS = ("auto", "polygon", "lsq", "averaging", "exponential", "linear")
 DEFAULT_CANDIDATES = 4
 DEFAULT_EXPONENTIAL_BUDGET = 2_000_000
 DEFAULT_ITERATIONS = 0
-_BATCH_BYTES = 64 * 2**20
 
 
 @dataclass(frozen=True)
@@ -369,12 +368,8 @@ class MeshMorph:
     def __call__(self, times) -> np.ndarray:
         """Vertex positions at `times`, in the caller's vertex order: (T, n, 3), or (n, 3) for a scalar."""
         t, scalar = validation.times(times)
-        if self.method == "lsq":
-            per_frame = self.faces.shape[0] * 9 * 8 * 3
-            step = max(1, _BATCH_BYTES // per_frame)
-            frames = np.concatenate([self._decode_lsq(t[i:i + step]) for i in range(0, t.size, step)])
-        else:
-            frames = np.stack([self._decode(float(tk)) for tk in t])
+        decode = self._decode_lsq if self.method == "lsq" else self._decode
+        frames = np.stack([decode(float(tk)) for tk in t])
         frames = self.alignment.unalign(frames, t)[:, self.inverse]
         return frames[0] if scalar else frames
 
@@ -418,20 +413,18 @@ class MeshMorph:
         return np.mean([space.decode(self.point_at(t, i), self.method, candidates=self.candidates, fallback=linear,
                                      offsets=off) for i, (space, off) in enumerate(zip(self.spaces, offsets))], axis=0)
 
-    def _decode_lsq(self, t: np.ndarray) -> np.ndarray:
-        """Vertex positions (T, k, 3) at times t by the least-squares reconstruction."""
+    def _decode_lsq(self, t: float) -> np.ndarray:
+        """Vertex positions (k, 3) at t by the least-squares reconstruction, one frame at a
+        time (SuperLU's solve is fastest with the three coordinate columns alone)."""
         solver, valid = self.solver, self.space.valid
-        points = [self.point_at(float(tk)) for tk in t]
-        corners = np.stack([np.mean([space.place_faces(self.point_at(float(tk), i))[valid]
-                                     for i, space in enumerate(self.spaces)], axis=0) for tk in t])
+        points = [self.point_at(t, i) for i in range(len(self.spaces))]
+        corners = np.mean([space.place_faces(p)[valid] for space, p in zip(self.spaces, points)], axis=0)[None]
         x = solver.fit(corners)
         if self.iterations:
-            lengths = np.stack([p.edge_lengths for p in points])
-            rest = rest_triangles(self.space.face_edges[valid], lengths)
-            normals = np.stack([p.normals[valid] for p in points])
-            x = solver.refine(x, rest, normals, self.iterations)
-        out = (1.0 - t)[:, None, None] * self._p0 + t[:, None, None] * self._p1
-        out[:, solver.used] = x
+            rest = rest_triangles(self.space.face_edges[valid], points[0].edge_lengths[None])
+            x = solver.refine(x, rest, points[0].normals[valid][None], self.iterations)
+        out = (1.0 - t) * self._p0 + t * self._p1
+        out[solver.used] = x[0]
         return out
 
 
