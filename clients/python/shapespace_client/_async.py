@@ -1,0 +1,238 @@
+"""`AsyncClient`: the asynchronous client, on `httpx.AsyncClient` (asyncio or trio)."""
+
+from __future__ import annotations
+
+from collections.abc import Sequence
+from typing import Any
+
+import httpx
+
+from ._base import BaseClient, FileSource, MorphRequest
+from ._errors import TransportError
+from ._streams import AsyncFrameStream
+from ._wire import loads
+
+try:  # httpx depends on anyio, whose sleep works under asyncio and trio alike
+    from anyio import sleep as _sleep
+except ImportError:  # pragma: no cover
+    from asyncio import sleep as _sleep
+
+__all__ = ["AsyncClient"]
+
+
+class AsyncClient(BaseClient):
+    """Asynchronous client of a shapespace service: the methods of `Client`, as coroutines.
+
+    ``AsyncClient(base_url, api_key=None, timeout=60.0, ...)``; see `BaseClient` for options::
+
+        async with AsyncClient("http://127.0.0.1:8000") as client:
+            async with client.morph_mesh(faces, pose0, pose1, frames=30) as frames:
+                async for frame in frames:
+                    print(frame.index, frame.positions.shape)
+
+    The morph methods are plain (not ``async``) methods returning a lazy `AsyncFrameStream`;
+    every other method is a coroutine. Same exception tree as `Client`.
+    """
+
+    def __init__(self, base_url: str, api_key: str | None = None, **options: Any):
+        super().__init__(base_url, api_key, **options)
+        self._http = httpx.AsyncClient(**self._http_options())
+        self._sleep = _sleep
+
+    async def __aenter__(self) -> AsyncClient:
+        return self
+
+    async def __aexit__(self, *exc_info: object) -> None:
+        await self.aclose()
+
+    async def aclose(self) -> None:
+        """Close the connection pool."""
+        await self._http.aclose()
+
+    # -- I/O ---------------------------------------------------------------------------------
+
+    async def _send(self, arguments: dict[str, Any], *, stream: bool = False) -> httpx.Response:
+        """Send with retries; an error status becomes `APIError`, no answer `TransportError`.
+
+        With ``stream=True`` the response body is left unread for the caller (who must close
+        it); otherwise it is read and the response closed.
+        """
+        attempt = 0
+        while True:
+            attempt += 1
+            request = self._http.build_request(**arguments)
+            try:
+                response = await self._http.send(request, stream=True)
+            except httpx.HTTPError as exc:
+                if self._retriable_error(exc) and attempt <= self.retries:
+                    await self._sleep(self._retry_delay(attempt - 1))
+                    continue
+                raise TransportError(f"{request.method} {request.url}: {type(exc).__name__}: {exc} "
+                                     f"(after {attempt} attempt{'s' * (attempt > 1)})", attempts=attempt,
+                                     url=str(request.url), cause=exc) from exc
+            if self._retriable_status(response.status_code) and attempt <= self.retries:
+                delay = self._retry_delay(attempt - 1, response)
+                await response.aclose()
+                await self._sleep(delay)
+                continue
+            if response.is_error or not stream:
+                try:
+                    body = await response.aread()
+                except httpx.HTTPError as exc:
+                    raise TransportError(f"{request.method} {request.url}: the answer broke off: {exc}",
+                                         attempts=attempt, url=str(request.url), cause=exc) from exc
+                finally:
+                    await response.aclose()
+                if response.is_error:
+                    raise self._api_error(response, body)
+            return response
+
+    async def _get_json(self, path: str) -> Any:
+        return loads((await self._send({"method": "GET", "url": path})).content)
+
+    async def _post_json(self, path: str, body: bytes) -> Any:
+        response = await self._send({"method": "POST", "url": path, "content": body,
+                                      "headers": {"Content-Type": "application/json"}})
+        return loads(response.content)
+
+    async def _document(self, request: MorphRequest, fmt: str, timeout: float | None = None) -> bytes:
+        arguments = request.http_arguments(fmt)
+        if timeout is not None:
+            arguments["timeout"] = self._timeout(timeout)
+        return (await self._send(arguments)).content
+
+    # -- endpoints ---------------------------------------------------------------------------
+
+    async def health(self) -> dict[str, Any]:
+        """``GET /healthz``: ``{"status": "ok"}`` when the service is up."""
+        return await self._get_json("/healthz")
+
+    async def info(self) -> dict[str, Any]:
+        """``GET /v1/info``: version, mesh methods, formats, upload formats, limits, settings."""
+        return await self._get_json("/v1/info")
+
+    async def stats(self) -> dict[str, Any]:
+        """``GET /v1/stats``: counters of the worker process that answers."""
+        return await self._get_json("/v1/stats")
+
+    def morph_skeleton(self, parents: Sequence[int], pose0: Any, pose1: Any, *, frames: int | None = None,
+                       times: Sequence[float] | None = None, names: Sequence[str] | None = None, align: bool = True,
+                       fps: float = 30.0, rotations0: Any = None, rotations1: Any = None,
+                       format: str | None = None) -> AsyncFrameStream:
+        """Morph a skeleton between two poses: a stream of `Frame` (joint positions).
+
+        Parameters
+        ----------
+        parents : (n,) ints
+            Parent joint of each joint, -1 for the one root.
+        pose0, pose1 : (n, 3) arrays
+            Joint positions of the two poses.
+        frames, times
+            Exactly one: ``frames`` k >= 2 at t = i / (k - 1), or explicit ``times`` in [0, 1].
+        names : n strings, optional
+            Joint names (default ``joint_<i>``), used in glTF output.
+        align : bool
+            Rigidly align pose1 onto pose0 first (frame 0 is pose0 and the last pose1 either way).
+        fps : float
+            glTF output only: frame i plays at i / fps seconds.
+        rotations0, rotations1 : (n, 4) quaternions (x, y, z, w), optional
+            World joint orientations, sent only when given; a service without orientation
+            support refuses them (422, `APIError.field` ``"rotations0"``).
+        format : {None, "auto", "ndjson", "f32", "sse", "json"}
+            Stream format; auto (None) is NDJSON for skeletons.
+
+        Returns
+        -------
+        AsyncFrameStream
+            Lazy; iterate it with ``async for``, ideally in an ``async with`` block;
+            ``await .download("glb")`` / ``await .write(path)`` fetch the glTF animation.
+        """
+        return AsyncFrameStream(self, self._skeleton_request(
+            parents, pose0, pose1, frames=frames, times=times, names=names, align=align, fps=fps,
+            rotations0=rotations0, rotations1=rotations1, format=format))
+
+    def morph_mesh(self, faces: Any, pose0: Any, pose1: Any, *, frames: int | None = None,
+                   times: Sequence[float] | None = None, method: str = "auto", align: bool = True,
+                   weld: bool | float = False, candidates: int | None = None, fps: float = 30.0,
+                   format: str | None = None) -> AsyncFrameStream:
+        """Morph a triangle mesh between two poses: a stream of `Frame` (vertex positions).
+
+        Parameters
+        ----------
+        faces : (m, 3) ints
+            Triangles, 0-based vertex indices.
+        pose0, pose1 : (n, 3) arrays
+            Vertex positions of the two poses (one connectivity).
+        frames, times
+            Exactly one: ``frames`` k >= 2, or explicit ``times`` in [0, 1].
+        method : str
+            ``auto`` (polygon for a triangulated polygon, else lsq), ``polygon``, ``lsq``,
+            ``averaging``, ``exponential``, ``linear``; `info` lists the service's.
+        align : bool
+            Rigidly align pose1 onto pose0 first.
+        weld : bool or float
+            Merge vertices that coincide in both poses (UV seams); a number is the tolerance.
+        candidates : int, optional
+            Averaging budget K of method ``averaging`` (1 to 64).
+        fps : float
+            glTF output only.
+        format : {None, "auto", "ndjson", "f32", "sse", "json"}
+            Stream format; auto (None) is f32 above `F32_THRESHOLD` (5,000) vertices (float32
+            positions, about 7 digits), NDJSON (exact float64) otherwise.
+
+        Returns
+        -------
+        AsyncFrameStream
+        """
+        return AsyncFrameStream(self, self._mesh_request(
+            faces, pose0, pose1, frames=frames, times=times, method=method, align=align, weld=weld,
+            candidates=candidates, fps=fps, format=format))
+
+    def morph_mesh_files(self, path0: FileSource, path1: FileSource | None = None, *, frames: int | None = None,
+                         times: Sequence[float] | None = None, method: str = "auto", align: bool = True,
+                         weld: bool | float = True, candidates: int | None = None, fps: float = 30.0,
+                         target: str | int | None = None, file_type: str | None = None,
+                         format: str | None = None) -> AsyncFrameStream:
+        """Morph a mesh given as files: two poses (OBJ, PLY, OFF, STL, GLB, glTF), or one
+        glTF/GLB with morph targets.
+
+        Two files go up as the multipart files ``pose0`` and ``pose1`` and must be one mesh in
+        two poses (same vertex count and faces; otherwise 422 with ``field == "pose1"``). With
+        ``path1=None``, ``path0`` is a glTF/GLB whose mesh has morph targets: pose1 is the base
+        plus ``target`` (a name or 0-based index, default 0). A source is a path or
+        ``(filename, data)``; the format comes from the file name unless ``file_type`` is given.
+        ``weld`` defaults to True here (exported files split vertices at seams). Other
+        parameters as in `morph_mesh`; auto format counts the vertices in the file's header.
+        """
+        return AsyncFrameStream(self, self._mesh_files_request(
+            path0, path1, target=target, file_type=file_type, frames=frames, times=times, method=method,
+            align=align, weld=weld, candidates=candidates, fps=fps, format=format))
+
+    def morph_skeleton_file(self, path: FileSource, *, frame0: int | None = None, frame1: int | None = None,
+                            time0: float | None = None, time1: float | None = None,
+                            animation: str | int | None = None, frames: int | None = None,
+                            times: Sequence[float] | None = None, align: bool = True, fps: float = 30.0,
+                            format: str | None = None) -> AsyncFrameStream:
+        """Morph a skeleton given as a file: a BVH clip between its 0-based frames ``frame0``
+        and ``frame1``, or a skinned glTF/GLB between the times ``time0`` and ``time1``
+        (seconds) of ``animation`` (name or index, default 0). Other parameters as in
+        `morph_skeleton`.
+        """
+        return AsyncFrameStream(self, self._skeleton_file_request(
+            path, frame0=frame0, frame1=frame1, time0=time0, time1=time1, animation=animation, frames=frames,
+            times=times, align=align, fps=fps, format=format))
+
+    async def encode_skeleton(self, parents: Sequence[int], pose0: Any, pose1: Any = None, *,
+                        names: Sequence[str] | None = None, align: bool = True) -> dict[str, Any]:
+        """``POST /v1/skeletons/encode``: the shape-space point of pose0 (and of pose1 aligned
+        onto it), as the service's JSON: ``root``, ``bones``, ``bone_parents``, ``names``,
+        ``point0``/``point1`` (``root``, ``lengths``, ``directions``, ``spherical``), ``alignment``."""
+        body = self._encode_skeleton_body(parents, pose0, pose1, names, align)
+        return await self._post_json("/v1/skeletons/encode", body)
+
+    async def encode_mesh(self, faces: Any, pose0: Any, pose1: Any = None, *, align: bool = True,
+                    weld: bool | float = False) -> dict[str, Any]:
+        """``POST /v1/meshes/encode``: the shape-space point of pose0 (and of pose1 aligned onto
+        it), as the service's JSON: ``edges``, ``first_edges``, ``point0``/``point1``
+        (edge lengths, normals, first vertices and directions), ``alignment``, ``diagnostics``."""
+        return await self._post_json("/v1/meshes/encode", self._encode_mesh_body(faces, pose0, pose1, align, weld))
