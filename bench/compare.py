@@ -1,0 +1,108 @@
+"""Method comparison on the same frames: Q, RMS relative edge error, normal angle error and
+time per frame at t = 0.5, for linear interpolation, the paper's averaging, lsq at 0-3
+refinement iterations and, when installed, morphomatics' FundamentalCoords and
+DifferentialCoords; plus, on the horse gallop, the distance of each method's frames to the
+captured in-between frames.
+
+    python -m bench.compare            # all meshes (a few minutes with morphomatics)
+    python -m bench.compare --quick    # without the 135k/166k meshes
+"""
+
+from __future__ import annotations
+
+import argparse
+import time
+
+import numpy as np
+
+from shapespace import MeshMorph
+from shapespace.alignment import RigidAlignment
+from shapespace.metrics import frame_report
+
+from . import peers
+from .cases import load, DATA, mesh_cases
+
+METHODS = {
+    "linear": dict(method="linear"),
+    "averaging (K=4)": dict(method="averaging"),
+    "lsq, 0 iterations (default)": dict(method="lsq", iterations=0),
+    "lsq, 1 iteration": dict(method="lsq", iterations=1),
+    "lsq, 2 iterations": dict(method="lsq", iterations=2),
+    "lsq, 3 iterations": dict(method="lsq", iterations=3),
+}
+PEER_LIMIT = 20_000
+
+
+def timed(fn, repeat=3):
+    best, out = np.inf, None
+    for _ in range(repeat):
+        t0 = time.perf_counter()
+        out = fn()
+        best = min(best, time.perf_counter() - t0)
+    return best, out
+
+
+def rows_for(name, faces, p0, p1, with_peers):
+    out = []
+    reference = MeshMorph(faces, p0, p1, method="lsq")
+    for label, kw in METHODS.items():
+        t_enc, m = timed(lambda: MeshMorph(faces, p0, p1, **kw), 1)
+        m(0.5)
+        t_frame, frame = timed(lambda: m(0.5))
+        out.append((name, label, t_enc, t_frame, frame_report(reference, 0.5, frame)))
+    if with_peers and peers.available() and p0.shape[0] <= PEER_LIMIT:
+        for space in ("fundamental", "differential"):
+            t_enc, mm = timed(lambda: peers.MorphomaticsMorph(faces, p0, p1, space), 1)
+            t_frame, frame = timed(lambda: mm(0.5), 2)
+            out.append((name, f"morphomatics {space}", t_enc, t_frame, frame_report(reference, 0.5, frame)))
+    return out
+
+
+def gallop_truth(with_peers):
+    """Morph captured frame 1 to frame 6 and compare t = i/5 with captured frames 2..5."""
+    poses = [load(DATA / f"meshes/horse-gallop/{i:04d}.obj")[0] for i in range(1, 7)]
+    faces = load(DATA / "meshes/horse-gallop/0001.obj")[1]
+    times = np.linspace(0, 1, 6)[1:-1]
+    mean_edge = float(MeshMorph(faces, poses[0], poses[-1], method="linear").point0.edge_lengths.mean())
+    makers = {label: (lambda kw=kw: MeshMorph(faces, poses[0], poses[-1], **kw)) for label, kw in METHODS.items()}
+    if with_peers and peers.available():
+        for space in ("fundamental", "differential"):
+            makers[f"morphomatics {space}"] = lambda s=space: peers.MorphomaticsMorph(faces, poses[0], poses[-1], s)
+    rows = []
+    for label, make in makers.items():
+        m = make()
+        dists = []
+        for t, truth in zip(times, poses[1:-1]):
+            frame = m(float(t))
+            fit = RigidAlignment.fit(truth, frame).apply(frame)
+            dists.append(np.sqrt(np.mean(np.sum((fit - truth) ** 2, axis=1))) / mean_edge)
+        rows.append((label, dists))
+    return times, rows
+
+
+def main() -> None:
+    ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
+    ap.add_argument("--quick", action="store_true", help="skip the 135k and 166k vertex meshes")
+    ap.add_argument("--no-peers", action="store_true", help="skip morphomatics even when installed")
+    args = ap.parse_args()
+    with_peers = not args.no_peers
+    print("### Methods x meshes, one frame at t = 0.5\n")
+    if with_peers and not peers.available():
+        print("(morphomatics is not installed: `pip install morphomatics` to add its rows)\n")
+    print("| mesh | method | encode (s) | frame (ms) | Q | RMS rel. edge error | RMS normal error (deg) |")
+    print("|---|---|---:|---:|---:|---:|---:|")
+    for name, (faces, p0, p1) in mesh_cases(large=not args.quick).items():
+        for mesh, label, te, tf, r in rows_for(f"{name} ({p0.shape[0]:,} v)", faces, p0, p1, with_peers):
+            print(f"| {mesh} | {label} | {te:.3f} | {tf * 1e3:.1f} | {r['Q']:.4g} | {r['edge_rms']:.3g} | "
+                  f"{r['normal_rms_deg']:.3g} |")
+    times, rows = gallop_truth(with_peers)
+    print("\n### Horse gallop: frame 1 -> 6, distance to the captured frames 2-5\n")
+    print("RMS vertex distance after rigid alignment, in mean edge lengths.\n")
+    print("| method | " + " | ".join(f"t = {t:.1f} (frame {i + 2})" for i, t in enumerate(times)) + " |")
+    print("|---|" + "---:|" * len(times))
+    for label, dists in rows:
+        print(f"| {label} | " + " | ".join(f"{d:.3f}" for d in dists) + " |")
+
+
+if __name__ == "__main__":
+    main()
