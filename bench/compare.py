@@ -11,8 +11,6 @@ captured in-between frames.
 from __future__ import annotations
 
 import argparse
-import time
-
 import numpy as np
 
 from shapespace import MeshMorph
@@ -20,7 +18,8 @@ from shapespace.alignment import RigidAlignment
 from shapespace.metrics import frame_report
 
 from . import peers
-from .cases import load, DATA, mesh_cases
+from .cases import DATA, load, mesh_cases
+from .core import best_of as timed
 
 METHODS = {
     "linear": dict(method="linear"),
@@ -31,15 +30,6 @@ METHODS = {
     "lsq, 3 iterations": dict(method="lsq", iterations=3),
 }
 PEER_LIMIT = 20_000
-
-
-def timed(fn, repeat=3):
-    best, out = np.inf, None
-    for _ in range(repeat):
-        t0 = time.perf_counter()
-        out = fn()
-        best = min(best, time.perf_counter() - t0)
-    return best, out
 
 
 def rows_for(name, faces, p0, p1, with_peers):
