@@ -11,6 +11,7 @@ captured in-between frames.
 from __future__ import annotations
 
 import argparse
+
 import numpy as np
 
 from shapespace import MeshMorph
