@@ -1,31 +1,39 @@
 """The ASGI app (`app.main:app`), built by `create_app(settings)`.
 
-Routers: `/healthz` and, under `/v1`, service info and stats, skeletons and meshes. Around
-them: problem-details error handlers (`app.problems`), CORS when origins are configured, and
-`BodySizeLimit`, a pure ASGI middleware that refuses bodies over `max_body_bytes` with a 413
-both from the declared Content-Length and while a chunked body is being read.
+Routers: `/healthz`, `/metrics` (Prometheus, unless metrics are disabled) and, under `/v1`,
+service info and stats, skeletons and meshes. Around them, from the outside in:
+`app.observability.Observability` (request id, JSON access log, metrics), CORS when origins
+are configured, `app.admission.AdmissionMiddleware` (returns a morph's back-pressure slot when
+its request ends) and `BodySizeLimit`, a pure ASGI middleware that refuses bodies over
+`max_body_bytes` with a 413 both from the declared Content-Length and while a chunked body is
+being read; inside, the problem-details error handlers (`app.problems`).
 
 The OpenAPI document is FastAPI's plus the request schemas of the endpoints that read their
-own bodies (JSON or multipart at one path) and, when API keys are configured, the key scheme.
+own bodies (JSON or multipart at one path) and, when API keys are configured, the key schemes.
 
-Run with ``python -m uvicorn app.main:app`` or ``python -m app.main`` (host, port, workers
-and log level from `Settings`).
+Run with ``python -m app.main`` (host, port, workers, log level, JSON logs and the graceful
+shutdown timeout from `Settings`; see docs/operations.md) or ``python -m uvicorn app.main:app``.
 """
 
 from __future__ import annotations
 
+import os
+import shutil
+import tempfile
 from typing import Any
 
-from fastapi import FastAPI
+from fastapi import FastAPI, Request
 from fastapi.middleware.cors import CORSMiddleware
 from fastapi.openapi.utils import get_openapi
 from pydantic.json_schema import models_json_schema
+from starlette.requests import ClientDisconnect
+from starlette.responses import Response
 from starlette.types import ASGIApp, Message, Receive, Scope, Send
 
-from app import problems
+from app import observability, problems
+from app.admission import Admission, AdmissionMiddleware
 from app.routes import OPENAPI_MODELS, UPLOAD_SCHEMAS, health, meshes, skeletons
 from app.settings import Settings
-from app.streaming import Stats
 from shapespace import __version__
 
 DESCRIPTION = (
@@ -94,6 +102,16 @@ async def _no_receive() -> Message:
     return {"type": "http.disconnect"}
 
 
+# Paths under /v1 that need no API key (besides /healthz and /metrics, which are outside /v1).
+OPEN_PATHS = ("/v1/info",)
+
+
+async def _client_gone(request: Request, exc: ClientDisconnect) -> Response:
+    """The client left while its body was being read: nobody reads an answer; 499 (nginx's
+    "client closed request") keeps the access log and the metrics honest."""
+    return Response(status_code=499)
+
+
 def build_openapi(app: FastAPI) -> dict[str, Any]:
     if app.openapi_schema is None:
         schema = get_openapi(title=app.title, version=app.version, description=app.description, routes=app.routes)
@@ -105,8 +123,12 @@ def build_openapi(app: FastAPI) -> dict[str, Any]:
             components[name] = _upload_schema(form, files)
         if app.state.settings.api_keys:
             schema["components"]["securitySchemes"] = {
+                "Bearer": {"type": "http", "scheme": "bearer"},
                 "ApiKey": {"type": "apiKey", "in": "header", "name": "X-API-Key"}}
-            schema["security"] = [{"ApiKey": []}]
+            for path, operations in schema.get("paths", {}).items():
+                if path.startswith("/v1/") and path not in OPEN_PATHS:
+                    for operation in operations.values():
+                        operation["security"] = [{"Bearer": []}, {"ApiKey": []}]
         app.openapi_schema = schema
     return app.openapi_schema
 
@@ -127,20 +149,35 @@ def _upload_schema(form, files: dict[str, str]) -> dict[str, Any]:
 
 
 def create_app(settings: Settings | None = None) -> FastAPI:
-    """A new app with its own settings and counters (tests build several with other limits)."""
+    """A new app with its own settings, counters, metrics and admission state (tests build
+    several with other limits)."""
     settings = settings if settings is not None else Settings()
+    observability.setup_logging(settings)
+    metrics = observability.Metrics() if settings.metrics_enabled else None
     app = FastAPI(title="shapespace", version=__version__, description=DESCRIPTION)
     app.state.settings = settings
-    app.state.stats = Stats()
+    app.state.metrics = metrics
+    app.state.stats = observability.MeteredStats(metrics)
+    app.state.admission = Admission.from_settings(settings, metrics)
+    if metrics is not None:
+        metrics.slots.set(settings.max_concurrent_morphs)
     problems.install(app)
-    app.include_router(health.router)
-    app.include_router(health.service_router, prefix="/v1")
-    app.include_router(skeletons.router, prefix="/v1")
-    app.include_router(meshes.router, prefix="/v1")
+    app.add_exception_handler(ClientDisconnect, _client_gone)
+    mounted = [(health.router, ""), (health.service_router, "/v1"), (skeletons.router, "/v1"),
+               (meshes.router, "/v1")]
+    for router, prefix in mounted:
+        app.include_router(router, prefix=prefix)
+    if metrics is not None:
+        app.add_api_route("/metrics", observability.metrics_endpoint, methods=["GET"], include_in_schema=False)
+    templates = [prefix + route.path for router, prefix in mounted for route in router.routes]
+    templates += [route.path for route in app.router.routes if isinstance(getattr(route, "path", None), str)]
     app.add_middleware(BodySizeLimit, max_bytes=settings.max_body_bytes)
+    app.add_middleware(AdmissionMiddleware)
     if settings.cors_origins:
         app.add_middleware(CORSMiddleware, allow_origins=list(settings.cors_origins), allow_methods=["GET", "POST"],
-                           allow_headers=["*"], expose_headers=["Content-Disposition"])
+                           allow_headers=["*"], expose_headers=["Content-Disposition", "X-Request-ID", "Retry-After"])
+    app.add_middleware(observability.Observability, metrics=metrics, routes=observability.RouteTable(templates),
+                       access_log=settings.access_log)
     app.openapi = lambda: build_openapi(app)
     return app
 
@@ -149,12 +186,30 @@ app = create_app()
 
 
 def run() -> None:
-    """Serve `app.main:app` with uvicorn, configured from the environment."""
+    """Serve `app.main:app` with uvicorn, configured from the environment.
+
+    Logs are JSON lines on stderr (`observability.log_config`); uvicorn's access log is off
+    while ours is on. SIGTERM lets in-flight requests and streams finish for up to
+    `shutdown_timeout_seconds`. With several workers and metrics on, prometheus-client's
+    multiprocess mode gets a fresh directory (unless PROMETHEUS_MULTIPROC_DIR is set), so that
+    /metrics adds up all workers; it is removed when the server stops.
+    """
     import uvicorn
 
     settings = Settings()
-    uvicorn.run("app.main:app", host=settings.host, port=settings.port, workers=settings.workers,
-                log_level=settings.log_level)
+    metrics_dir = None
+    if settings.metrics_enabled and settings.workers > 1 and not observability.multiprocess_dir():
+        metrics_dir = tempfile.mkdtemp(prefix="shapespace-metrics-")
+        os.environ["PROMETHEUS_MULTIPROC_DIR"] = metrics_dir
+    try:
+        uvicorn.run("app.main:app", host=settings.host, port=settings.port, workers=settings.workers,
+                    log_level=settings.log_level, log_config=observability.log_config(settings),
+                    access_log=not settings.access_log,
+                    timeout_graceful_shutdown=settings.shutdown_timeout_seconds)
+    finally:
+        if metrics_dir is not None:
+            os.environ.pop("PROMETHEUS_MULTIPROC_DIR", None)
+            shutil.rmtree(metrics_dir, ignore_errors=True)
 
 
 if __name__ == "__main__":

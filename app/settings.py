@@ -1,10 +1,13 @@
-"""The service's one `Settings` object: network, logging, CORS, API keys and the size limits.
+"""The service's one `Settings` object: network, logging, CORS, API keys, limits and operations.
 
 Values come from the environment with the prefix ``SHAPESPACE_`` (``SHAPESPACE_MAX_FRAMES=500``);
 list values may be JSON (``'["https://a.example", "https://b.example"]'``) or comma-separated
 (``https://a.example,https://b.example``). `create_app` takes a `Settings` instance so that
 tests build apps with other limits without touching the environment; routes read it through
 `SettingsDep`. API keys are `SecretStr`, so they never appear in logs, reprs or `/v1/info`.
+
+The operations settings (back-pressure, work budget, graceful shutdown, access log and metrics)
+are described, with every other variable, in the one table of docs/operations.md.
 """
 
 from __future__ import annotations
@@ -46,6 +49,17 @@ class Settings(BaseSettings):
     max_joints: Annotated[int, Field(gt=0)] = 10_000
     max_frames: Annotated[int, Field(ge=2)] = 2_000
     max_output_bytes: Annotated[int, Field(gt=0)] = 2 * GIB
+    # compute budget: frames x points (vertices or joints) of one morph request
+    max_work: Annotated[int, Field(gt=0)] = 200_000_000
+    # back-pressure (app.admission), per worker process
+    max_concurrent_morphs: Annotated[int, Field(ge=1)] = 2
+    morph_queue_size: Annotated[int, Field(ge=0)] = 32
+    queue_timeout_seconds: Annotated[float, Field(gt=0)] = 30.0
+    # uvicorn's timeout_graceful_shutdown for `python -m app.main`
+    shutdown_timeout_seconds: Annotated[int, Field(ge=0)] = 25
+    # app.observability: our JSON access log (replaces uvicorn's) and GET /metrics
+    access_log: bool = True
+    metrics_enabled: bool = True
 
     @field_validator("cors_origins", "api_keys", mode="before")
     @classmethod

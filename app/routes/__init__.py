@@ -4,11 +4,15 @@ The morph endpoints take JSON or multipart at one path, so they read the body th
 (`body_kind`, `json_body`, `read_form`) instead of declaring a body parameter; their request
 schemas are declared with `request_body` and added to the OpenAPI components by
 `app.main` (`OPENAPI_MODELS`, `UPLOAD_SCHEMAS`).
+
+`require_api_key` guards the /v1 routes (all but /v1/info) when keys are configured. The morph
+dependency takes a back-pressure slot (`app.admission`) after the key check and before the
+body is read, and refuses work over the compute budget (`max_work`) before any frame is decoded.
 """
 
 from __future__ import annotations
 
-import secrets
+import hmac
 from collections.abc import Awaitable, Callable
 from typing import Annotated, Any
 
@@ -21,7 +25,7 @@ from starlette.datastructures import UploadFile
 from starlette.exceptions import HTTPException
 from starlette.formparsers import MultiPartException
 
-from app import schemas
+from app import admission, schemas
 from app.morphing import MorphJob, Upload
 from app.problems import PROBLEM_MEDIA_TYPE, Problem, field_error, invalid
 from app.settings import SettingsDep
@@ -38,19 +42,34 @@ def get_stats(request: Request) -> Stats:
 StatsDep = Annotated[Stats, Depends(get_stats)]
 
 
+def _presented_key(request: Request) -> str | None:
+    scheme, _, token = request.headers.get("authorization", "").partition(" ")
+    if scheme.lower() == "bearer" and token.strip():
+        return token.strip()
+    return request.headers.get("x-api-key") or None
+
+
 def require_api_key(request: Request, settings: SettingsDep) -> None:
-    """401 unless the request carries one of the configured API keys (none configured: open)."""
+    """401 unless the request carries one of the configured API keys (none configured: open).
+
+    The key is ``Authorization: Bearer <key>`` (or ``X-API-Key: <key>``). It is compared with
+    every configured key, each in constant time (`hmac.compare_digest`), so neither the timing
+    nor the number of comparisons tells which key, or how much of one, matched.
+    """
     if not settings.api_keys:
         return
-    given = request.headers.get("x-api-key")
-    if given is None:
-        scheme, _, token = request.headers.get("authorization", "").partition(" ")
-        given = token.strip() if scheme.lower() == "bearer" else None
-    if given and any(secrets.compare_digest(given.encode(), key.get_secret_value().encode())
-                     for key in settings.api_keys):
-        return
-    raise Problem(401, "Unauthorized", "a valid API key is required: send it as X-API-Key: <key> "
-                  "or Authorization: Bearer <key>", slug="unauthorized", headers={"WWW-Authenticate": "Bearer"})
+    given = _presented_key(request)
+    if given is not None:
+        presented = given.encode("latin-1")  # the header bytes as sent (Starlette decodes latin-1)
+        matched = False
+        for key in settings.api_keys:
+            matched |= hmac.compare_digest(presented, key.get_secret_value().encode("utf-8"))
+        if matched:
+            return
+    challenge = 'Bearer realm="shapespace"' + (', error="invalid_token"' if given is not None else "")
+    detail = ("the API key is not valid" if given is not None else "an API key is required") + \
+        ": send it as Authorization: Bearer <key> (or X-API-Key: <key>)"
+    raise Problem(401, "Unauthorized", detail, slug="unauthorized", headers={"WWW-Authenticate": challenge})
 
 
 def body_kind(request: Request, *, multipart: bool) -> str:
@@ -99,20 +118,44 @@ async def read_form(request: Request, file_fields: tuple[str, ...]) -> tuple[dic
     return fields, files
 
 
+def _checked(build: Callable[..., MorphJob], settings, *args: Any) -> MorphJob:
+    """`build(*args)`, refused (422) when over the compute budget `max_work`."""
+    job = build(*args)
+    frames, points, kind = int(job.times.size), job.count, job.kind
+    try:
+        admission.check_work(frames, points, settings, what="vertices" if kind == "mesh" else "joints")
+    except Problem:
+        del job  # freed here, on the build thread
+        raise
+    return job
+
+
 def morph_job_dependency(from_json: Callable[..., MorphJob], from_upload: Callable[..., MorphJob],
                          file_fields: tuple[str, ...]) -> Callable[..., Awaitable[MorphJob]]:
     """A dependency that turns a JSON or multipart morph request into a `MorphJob`.
 
-    Body validation and the core's precomputation are CPU work, so they run in a worker thread.
+    A wrong Content-Type is refused first; then the request waits for a slot (503 if none within
+    the queue's bounds) and only then reads its body. Body validation and the core's
+    precomputation are CPU work: they run on the slot's build thread (`Admission.build`, which
+    also frees the job when the request ends). A job over `max_work` is 422.
     """
 
     async def morph_job(request: Request, settings: SettingsDep, stats: StatsDep) -> MorphJob:
         accept = request.headers.get("accept")
-        if body_kind(request, multipart=True) == "json":
-            body = await request.body()
-            return await run_in_threadpool(from_json, body, accept, settings, stats.decoded)
-        fields, files = await read_form(request, file_fields)
-        return await run_in_threadpool(from_upload, fields, files, accept, settings, stats.decoded)
+        kind = body_kind(request, multipart=True)
+        gate = request.app.state.admission
+        ticket = await admission.admit(request)  # released when the request ends (AdmissionMiddleware)
+        try:
+            if kind == "json":
+                body = await request.body()
+                return await gate.build(ticket, request, _checked, from_json, settings, body, accept, settings,
+                                        stats.decoded)
+            fields, files = await read_form(request, file_fields)
+            return await gate.build(ticket, request, _checked, from_upload, settings, fields, files, accept,
+                                    settings, stats.decoded)
+        except BaseException:
+            ticket.release()
+            raise
 
     return morph_job
 
@@ -171,7 +214,14 @@ MORPH_RESPONSES: dict[int | str, dict[str, Any]] = {
         "content": {
             "application/json": {"schema": _ref("MorphDocument")},
             "application/x-ndjson": {"schema": {"type": "string", "description": "header, frame..., end|error"}},
-            "text/event-stream": {"schema": {"type": "string", "description": "events header, frame, end, error"}},
+            # one server-sent event (how OpenAPI tools read text/event-stream): its name, its id
+            # (frames), and the record as JSON in data
+            "text/event-stream": {"schema": {
+                "type": "object", "required": ["event", "data"],
+                "description": "events header, frame, end, error; data is the record as JSON",
+                "properties": {"event": {"type": "string", "enum": ["header", "frame", "end", "error"]},
+                               "data": {"type": "string", "contentMediaType": "application/json"},
+                               "id": {"type": "string"}}}},
             "application/octet-stream": {"schema": {"type": "string", "format": "binary",
                                                     "description": "SSF1 little-endian float32 stream"}},
             "model/gltf-binary": {"schema": {"type": "string", "format": "binary"}},
@@ -180,4 +230,8 @@ MORPH_RESPONSES: dict[int | str, dict[str, Any]] = {
     },
     406: {"description": "No format in Accept can be produced", **_PROBLEM},
     **ERROR_RESPONSES,
+    503: {"description": "Too many morphs at once: the queue is full or the wait ran out (see Retry-After)",
+          "headers": {"Retry-After": {"description": "seconds to wait before retrying",
+                                      "schema": {"type": "integer", "minimum": 1}}}, **_PROBLEM},
 }
+AUTH_RESPONSES: dict[int | str, dict[str, Any]] = {401: ERROR_RESPONSES[401]}

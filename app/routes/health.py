@@ -2,17 +2,19 @@
 
 `/healthz` answers without touching the core (for load balancers and the test fixture that
 waits for uvicorn). `/v1/info` tells a client what this deployment accepts: methods, formats,
-limits and the settings with secrets masked. `/v1/stats` counts this worker's decoded frames
-and streams, which is how the tests see that a stream stops when its client goes away.
+limits and the settings with secrets masked; like /healthz it needs no API key (a client
+discovers the deployment with it). `/v1/stats` counts this worker's decoded frames and
+streams, which is how the tests see that a stream stops when its client goes away; it needs
+the API key when keys are configured.
 """
 
 from __future__ import annotations
 
-from fastapi import APIRouter
+from fastapi import APIRouter, Depends
 
 from app import schemas
 from app.files.meshes import MESH_FORMATS
-from app.routes import StatsDep
+from app.routes import AUTH_RESPONSES, StatsDep, require_api_key
 from app.settings import SettingsDep
 from shapespace import __version__
 from shapespace.mesh import METHODS
@@ -45,6 +47,7 @@ async def info(settings: SettingsDep) -> dict:
     }
 
 
-@service_router.get("/stats", response_model=schemas.Stats, summary="Counters of this worker process")
+@service_router.get("/stats", response_model=schemas.Stats, summary="Counters of this worker process",
+                    dependencies=[Depends(require_api_key)], responses=AUTH_RESPONSES)
 async def stats(counters: StatsDep) -> dict[str, int]:
     return counters.snapshot()

@@ -1,0 +1,294 @@
+"""Back-pressure: a bounded number of morphs at once per worker, a bounded queue, a work budget.
+
+A morph request (``POST /v1/meshes/morph``, ``POST /v1/skeletons/morph``) takes a slot of its
+worker's `Admission` before its body is read, right after the API key and Content-Type checks,
+and holds it for the whole response: parsing and building the core morph, every decoded frame
+of a stream or of a glTF document, until the last byte is sent, the stream fails or the client
+goes away.
+`AdmissionMiddleware` releases the slot when the request's ASGI call returns, whatever ended it.
+
+When every slot is taken the request waits in a FIFO queue of at most `morph_queue_size`
+requests for at most `queue_timeout_seconds`; a slot freed by a finished request is handed to
+the oldest waiter directly. Only when the queue is full, or the wait runs out, the answer is
+503 problem+json with ``Retry-After`` (seconds, estimated from the recent hold times). Waiting
+requests hold no body in memory: it stays in the socket until they are admitted.
+
+`check_work` is the per-request compute budget: frames x points (vertices or joints) over
+`max_work` is refused with 422 before any frame is decoded.
+
+Each slot has its own build thread (`Admission.build`): the morph is built there, and when the
+request ends its last reference is dropped there too. This is not style: scipy's SuperLU
+(the factorisation of the `lsq` method) tracks its memory per thread, and a factor freed on
+another thread than the one that made it is never freed (scipy issue #15921); built in a
+pool thread and freed on the event loop, every mesh morph leaked its factorisation (about
+0.5 MB for a 1,500-vertex mesh, growing with the mesh).
+
+Everything here runs on the worker's event loop (one per uvicorn worker), so plain counters
+suffice; the admission state is per app, and so per worker process.
+"""
+
+from __future__ import annotations
+
+import asyncio
+import gc
+import math
+import sys
+import time
+import traceback
+from collections import deque
+from collections.abc import Callable
+from concurrent.futures import ThreadPoolExecutor
+from typing import Any, Protocol, TypeVar
+
+import anyio
+from starlette.requests import Request
+from starlette.types import ASGIApp, Receive, Scope, Send
+
+from app.problems import Problem, field_error
+from app.settings import Settings
+
+SCOPE_KEY = "shapespace.admission"
+RETRY_AFTER_MAX = 120
+T = TypeVar("T")
+
+
+class Observer(Protocol):
+    """What the metrics want to know (app.observability.Metrics implements it)."""
+
+    def admission_changed(self, running: int, waiting: int) -> None: ...
+
+    def admission_waited(self, seconds: float) -> None: ...
+
+    def admission_rejected(self, reason: str) -> None: ...
+
+
+class Overloaded(Problem):
+    """503: no slot within the queue's bounds."""
+
+    def __init__(self, reason: str, detail: str, retry_after: int):
+        super().__init__(503, "Service Unavailable", detail, slug="overloaded",
+                         errors=[field_error(None, detail)], headers={"Retry-After": str(retry_after)})
+        self.reason = reason
+
+
+class _Waiter:
+    __slots__ = ("event", "slot")
+
+    def __init__(self) -> None:
+        self.event = anyio.Event()
+        self.slot: int | None = None  # set when a slot is handed over
+
+
+class Ticket:
+    """A held slot (`slot` indexes its build thread); `release` is idempotent."""
+
+    __slots__ = ("_admission", "_since", "slot", "released")
+
+    def __init__(self, admission: Admission, slot: int):
+        self._admission = admission
+        self._since = time.monotonic()
+        self.slot = slot
+        self.released = False
+
+    def release(self) -> None:
+        if not self.released:
+            self.released = True
+            self._admission._release(self.slot, time.monotonic() - self._since)
+
+
+class RequestState:
+    """Per request: the tickets it holds and what must be dropped on a build thread."""
+
+    __slots__ = ("tickets", "kept")
+
+    def __init__(self) -> None:
+        self.tickets: list[Ticket] = []
+        self.kept: list[tuple[ThreadPoolExecutor, list]] = []
+
+    def close(self) -> None:
+        """Give back the slots and drop the kept objects on the threads that built them."""
+        for ticket in self.tickets:
+            ticket.release()
+        kept, self.kept = self.kept, []
+        for executor, box in kept:
+            try:
+                executor.submit(_drop, box)
+            except RuntimeError:  # the executor is shut down (interpreter exit)
+                box.clear()
+
+
+def _drop(box: list, patience: float = 1.0) -> None:
+    """Drop the one object in `box`, here, once nothing else refers to it.
+
+    When a request ends, other references to its job may linger a moment: a worker thread that
+    decoded the last frame still holds that step's function (anyio reports the result to the
+    event loop before it deletes the function), and a stream cut by its client leaves its
+    generator's frame in the traceback of the CancelledError that ended it, a reference cycle
+    that only the garbage collector frees, on whatever thread it happens to run. Whoever lets
+    go last frees the job on their thread. So: wait until this box is the only holder,
+    collecting the young generations here if a few milliseconds are not enough (that frees such
+    a cycle), then everything, for at most `patience` s.
+    """
+    obj = box.pop()
+    start = time.monotonic()
+    schedule = [(0.005, 1), (0.05, 2)]  # (after s, collect generations up to): the cycle is young
+    while sys.getrefcount(obj) > 2:  # `obj` and getrefcount's argument
+        waited = time.monotonic() - start
+        if waited > patience:
+            break
+        if schedule and waited > schedule[0][0]:
+            gc.collect(schedule.pop(0)[1])
+        else:
+            time.sleep(0.001)
+    del obj
+
+
+def _call(fn: Callable[..., T], args: tuple) -> T:
+    try:
+        return fn(*args)
+    except BaseException as exc:
+        # The traceback's frames hold what the call built; free it here, not on the event loop.
+        traceback.clear_frames(exc.__traceback__)
+        raise
+
+
+class Admission:
+    """`slots` morphs at once, at most `queue_size` waiting, each for at most `timeout` s."""
+
+    def __init__(self, slots: int, queue_size: int, timeout: float, observer: Observer | None = None):
+        self.slots = slots
+        self.queue_size = queue_size
+        self.timeout = timeout
+        self.observer = observer
+        self.running = 0
+        self._waiters: deque[_Waiter] = deque()
+        self._free = list(range(slots))[::-1]
+        self._threads: dict[int, ThreadPoolExecutor] = {}
+        self._hold = 1.0  # moving average of the seconds a slot is held, for Retry-After
+
+    @classmethod
+    def from_settings(cls, settings: Settings, observer: Observer | None = None) -> Admission:
+        return cls(settings.max_concurrent_morphs, settings.morph_queue_size, settings.queue_timeout_seconds,
+                   observer)
+
+    @property
+    def waiting(self) -> int:
+        return len(self._waiters)
+
+    def retry_after(self) -> int:
+        """Seconds until a slot is likely free for one more request: the queue ahead, at the
+        recent hold time per slot."""
+        estimate = self._hold * (self.waiting + 1) / self.slots
+        return int(min(RETRY_AFTER_MAX, max(1, math.ceil(estimate))))
+
+    def _changed(self) -> None:
+        if self.observer is not None:
+            self.observer.admission_changed(self.running, self.waiting)
+
+    def _reject(self, reason: str, detail: str) -> Overloaded:
+        if self.observer is not None:
+            self.observer.admission_rejected(reason)
+        return Overloaded(reason, detail, self.retry_after())
+
+    async def acquire(self) -> Ticket:
+        """A slot at once, or after waiting in the queue; `Overloaded` (503) otherwise."""
+        if self.running < self.slots and not self._waiters:
+            self.running += 1
+            self._changed()
+            return Ticket(self, self._free.pop())
+        if len(self._waiters) >= self.queue_size:
+            raise self._reject("queue_full", f"the service is busy: {self.running} morphs are running and "
+                               f"{self.waiting} waiting, the most this worker queues (morph_queue_size); "
+                               "retry after the time in Retry-After")
+        waiter = _Waiter()
+        self._waiters.append(waiter)
+        self._changed()
+        start = time.monotonic()
+        try:
+            with anyio.move_on_after(self.timeout):
+                await waiter.event.wait()
+        except BaseException:
+            # Cancelled while waiting (the server is stopping): give back a slot handed over meanwhile.
+            if waiter.slot is not None:
+                self._release(waiter.slot, self._hold)
+            else:
+                self._waiters.remove(waiter)
+                self._changed()
+            raise
+        if self.observer is not None:
+            self.observer.admission_waited(time.monotonic() - start)
+        if waiter.slot is None:
+            self._waiters.remove(waiter)
+            self._changed()
+            raise self._reject("timeout", f"the service is busy: no morph slot became free within "
+                               f"{self.timeout:g} s (queue_timeout_seconds); retry after the time in Retry-After")
+        return Ticket(self, waiter.slot)
+
+    def _release(self, slot: int, held: float) -> None:
+        self._hold = 0.8 * self._hold + 0.2 * held
+        if self._waiters:
+            # Hand the slot to the oldest waiter: `running` stays the same.
+            waiter = self._waiters.popleft()
+            waiter.slot = slot
+            waiter.event.set()
+        else:
+            self.running -= 1
+            self._free.append(slot)
+        self._changed()
+
+    def thread(self, slot: int) -> ThreadPoolExecutor:
+        """The build thread of a slot (started on first use)."""
+        executor = self._threads.get(slot)
+        if executor is None:
+            executor = self._threads[slot] = ThreadPoolExecutor(1, thread_name_prefix=f"shapespace-build-{slot}")
+        return executor
+
+    async def build(self, ticket: Ticket, request: Request, fn: Callable[..., T], *args: Any) -> T:
+        """`fn(*args)` on the ticket's build thread; the result is kept until the request ends
+        and then dropped on that thread (see the module doc)."""
+        executor = self.thread(ticket.slot)
+        result = await asyncio.get_running_loop().run_in_executor(executor, _call, fn, args)
+        state = request.scope.get(SCOPE_KEY)
+        if state is not None:
+            state.kept.append((executor, [result]))
+        return result
+
+
+class AdmissionMiddleware:
+    """Gives every HTTP request a `RequestState` and closes it when the request ends.
+
+    The ASGI call returns only after the whole response (a stream's last byte included) has
+    been sent, the stream failed, or the client went away, so this is where a slot comes back.
+    """
+
+    def __init__(self, app: ASGIApp):
+        self.app = app
+
+    async def __call__(self, scope: Scope, receive: Receive, send: Send) -> None:
+        if scope["type"] != "http":
+            await self.app(scope, receive, send)
+            return
+        state = scope[SCOPE_KEY] = RequestState()
+        try:
+            await self.app(scope, receive, send)
+        finally:
+            state.close()
+
+
+async def admit(request: Request) -> Ticket:
+    """Take a slot of this app's `Admission` for the request (released when the request ends)."""
+    ticket = await request.app.state.admission.acquire()
+    state = request.scope.get(SCOPE_KEY)
+    if state is not None:
+        state.tickets.append(ticket)
+    return ticket
+
+
+def check_work(frames: int, points: int, settings: Settings, *, what: str) -> None:
+    """422 when frames x points is over the compute budget `max_work`."""
+    work = frames * points
+    if work > settings.max_work:
+        detail = (f"{frames:,} frames of {points:,} {what} is {work:,} {what[:-1]}-frames of work, more than the "
+                  f"budget of {settings.max_work:,} (max_work); ask for fewer frames")
+        raise Problem(422, "Work budget exceeded", detail, slug="work-budget-exceeded",
+                      errors=[field_error("frames", detail)])
