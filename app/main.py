@@ -102,10 +102,6 @@ async def _no_receive() -> Message:
     return {"type": "http.disconnect"}
 
 
-# Paths under /v1 that need no API key (besides /healthz and /metrics, which are outside /v1).
-OPEN_PATHS = ("/v1/info",)
-
-
 async def _client_gone(request: Request, exc: ClientDisconnect) -> Response:
     """The client left while its body was being read: nobody reads an answer; 499 (nginx's
     "client closed request") keeps the access log and the metrics honest."""
@@ -126,7 +122,7 @@ def build_openapi(app: FastAPI) -> dict[str, Any]:
                 "Bearer": {"type": "http", "scheme": "bearer"},
                 "ApiKey": {"type": "apiKey", "in": "header", "name": "X-API-Key"}}
             for path, operations in schema.get("paths", {}).items():
-                if path.startswith("/v1/") and path not in OPEN_PATHS:
+                if path.startswith("/v1/"):
                     for operation in operations.values():
                         operation["security"] = [{"Bearer": []}, {"ApiKey": []}]
         app.openapi_schema = schema

@@ -17,7 +17,8 @@ def test_healthz(client):
 
 def test_info_reports_methods_formats_limits_and_masks_secrets(make_client):
     c = make_client(api_keys=["very-secret"], max_frames=77)
-    r = c.get("/v1/info")
+    assert c.get("/v1/info").status_code == 401
+    r = c.get("/v1/info", headers={"Authorization": "Bearer very-secret"})
     assert r.status_code == 200
     info = r.json()
     assert info["version"] == shapespace.__version__

@@ -1,8 +1,8 @@
 """Optional API keys and CORS.
 
-With SHAPESPACE_API_KEYS set, every /v1 route but /v1/info needs ``Authorization: Bearer <key>``
-(or ``X-API-Key``), else 401 problem+json with ``WWW-Authenticate: Bearer``; /healthz, /metrics
-and /v1/info stay open. The key is compared with every configured key by hmac.compare_digest.
+With SHAPESPACE_API_KEYS set, every /v1 route needs ``Authorization: Bearer <key>`` (or
+``X-API-Key``), else 401 problem+json with ``WWW-Authenticate: Bearer``; /healthz and /metrics
+stay open. The key is compared with every configured key by hmac.compare_digest.
 CORS headers appear only when origins are configured.
 """
 
@@ -19,7 +19,7 @@ MESH = {"faces": [[0, 1, 2], [0, 2, 3]], "pose0": [[0, 0, 0], [1, 0, 0], [1, 1, 
         "pose1": [[0, 0, 0], [1, 0, 0], [1, 1, 0], [0, 0, 1]], "frames": 3}
 PROTECTED = [("POST", "/v1/skeletons/morph", SKELETON), ("POST", "/v1/skeletons/encode", {**SKELETON, "frames": None}),
              ("POST", "/v1/meshes/morph", MESH), ("POST", "/v1/meshes/encode", {**MESH, "frames": None}),
-             ("GET", "/v1/stats", None)]
+             ("GET", "/v1/stats", None), ("GET", "/v1/info", None)]
 
 
 def call(c, method, path, body, headers=None):
@@ -62,7 +62,7 @@ def test_a_wrong_key_is_called_invalid(keyed):
     assert "error=" not in r.headers["www-authenticate"] and "required" in r.json()["detail"]
 
 
-@pytest.mark.parametrize("path", ["/healthz", "/metrics", "/v1/info"])
+@pytest.mark.parametrize("path", ["/healthz", "/metrics"])
 def test_open_routes_stay_open(keyed, path):
     assert keyed.get(path).status_code == 200
 
@@ -104,7 +104,7 @@ def test_openapi_declares_the_key_schemes_on_protected_operations(keyed):
         "ApiKey": {"type": "apiKey", "in": "header", "name": "X-API-Key"}}
     for path, operations in doc["paths"].items():
         for operation in operations.values():
-            if path in ("/healthz", "/v1/info"):
+            if path == "/healthz":
                 assert "security" not in operation, path
             else:
                 assert operation["security"] == [{"Bearer": []}, {"ApiKey": []}], path

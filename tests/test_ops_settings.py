@@ -83,7 +83,7 @@ def test_bad_operations_settings_are_refused(monkeypatch, name, value):
 
 def test_info_shows_every_setting_with_keys_masked(make_client):
     c = make_client(api_keys=["s3cret-key"], max_concurrent_morphs=4, max_work=123)
-    r = c.get("/v1/info")
+    r = c.get("/v1/info", headers={"Authorization": "Bearer s3cret-key"})
     assert r.status_code == 200 and "s3cret-key" not in r.text
     shown = r.json()["settings"]
     assert set(shown) == set(Settings.model_fields)

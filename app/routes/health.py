@@ -2,10 +2,9 @@
 
 `/healthz` answers without touching the core (for load balancers and the test fixture that
 waits for uvicorn). `/v1/info` tells a client what this deployment accepts: methods, formats,
-limits and the settings with secrets masked; like /healthz it needs no API key (a client
-discovers the deployment with it). `/v1/stats` counts this worker's decoded frames and
-streams, which is how the tests see that a stream stops when its client goes away; it needs
-the API key when keys are configured.
+limits and the settings with secrets masked. `/v1/stats` counts this worker's decoded frames
+and streams, which is how the tests see that a stream stops when its client goes away. Both,
+like every /v1 route, need the API key when keys are configured; /healthz never does.
 """
 
 from __future__ import annotations
@@ -28,7 +27,8 @@ async def healthz() -> dict[str, str]:
     return {"status": "ok"}
 
 
-@service_router.get("/info", response_model=schemas.Info, summary="Version, methods, formats and limits")
+@service_router.get("/info", response_model=schemas.Info, summary="Version, methods, formats and limits",
+                    dependencies=[Depends(require_api_key)], responses=AUTH_RESPONSES)
 async def info(settings: SettingsDep) -> dict:
     return {
         "name": "shapespace",
