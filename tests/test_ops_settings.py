@@ -1,4 +1,4 @@
-"""Operations settings: every SHAPESPACE_ variable is documented in docs/operations.md's one
+"""Operations settings: every SHAPESPACE_ variable is documented in the README's one
 table with its real default and shows in /v1/info; `python -m app.main` hands uvicorn the
 graceful shutdown timeout, JSON logging, no uvicorn access log, and (with several workers) a
 fresh prometheus multiprocess directory."""
@@ -16,13 +16,13 @@ import app.main
 from app import observability
 from app.settings import Settings
 
-DOC = Path(__file__).resolve().parents[1] / "docs" / "operations.md"
+DOC = Path(__file__).resolve().parents[1] / "README.md"
 NEW = {"max_work": 200_000_000, "max_concurrent_morphs": 2, "morph_queue_size": 32, "queue_timeout_seconds": 30.0,
        "shutdown_timeout_seconds": 25, "access_log": True, "metrics_enabled": True}
 
 
 def settings_table() -> dict[str, str]:
-    """{variable: default cell} of the settings table in docs/operations.md."""
+    """{variable: default cell} of the settings table in the README."""
     rows = {}
     for line in DOC.read_text().splitlines():
         m = re.match(r"\|\s*`(SHAPESPACE_[A-Z_]+)`\s*\|([^|]*)\|([^|]*)\|", line)
