@@ -209,8 +209,9 @@ def test_api_keys(make_client):
     assert c.post("/v1/meshes/morph", json=MESH, headers={"x-api-key": "k2"}).status_code == 200
     assert c.post("/v1/meshes/morph", json=MESH, headers={"authorization": "Bearer k1"}).status_code == 200
     assert c.get("/healthz").status_code == 200
-    info = c.get("/v1/info").json()
-    assert info["settings"]["api_keys"] == ["********", "********"] and "k1" not in c.get("/v1/info").text
+    assert_problem(c.get("/v1/info"), 401)
+    r = c.get("/v1/info", headers={"authorization": "Bearer k2"})
+    assert r.json()["settings"]["api_keys"] == ["********", "********"] and "k1" not in r.text
     assert c.get("/openapi.json").json()["components"]["securitySchemes"]["ApiKey"]["name"] == "X-API-Key"
 
 

@@ -378,13 +378,7 @@ def test_skeleton_rotations_come_back_as_orientations(server):
     identity = np.tile([0.0, 0.0, 0.0, 1.0], (len(parents), 1))
     turned = np.tile([0.0, 0.0, np.sin(0.4), np.cos(0.4)], (len(parents), 1))
     with Client(server) as client:
-        stream = client.morph_skeleton(parents, p0, p1, frames=3, rotations0=identity, rotations1=turned)
-        try:
-            frames = list(stream)
-        except APIError as exc:
-            if exc.field in ("rotations0", "rotations1"):
-                pytest.skip("this service does not take joint rotations")
-            raise
+        frames = list(client.morph_skeleton(parents, p0, p1, frames=3, rotations0=identity, rotations1=turned))
     for frame in frames:
         assert frame.orientations.shape == (len(parents), 4)
         np.testing.assert_allclose(np.linalg.norm(frame.orientations, axis=1), 1.0, atol=1e-9)

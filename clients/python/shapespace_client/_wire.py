@@ -10,6 +10,8 @@ sync and async streams share all of it; they only differ in how they fetch the n
 
 from __future__ import annotations
 
+import abc
+
 import json
 import struct
 from collections import deque
@@ -81,14 +83,16 @@ def _frame_from_record(record: dict) -> Frame:
     return Frame(int(record["index"]), float(record["t"]), positions, orientations)
 
 
-class _Decoder:
+class _Decoder(abc.ABC):
     """Bytes in, records out; `close` flushes at the end of the body."""
 
+    @abc.abstractmethod
     def feed(self, chunk: bytes) -> list[tuple[str, Any]]:
-        raise NotImplementedError
+        """The records completed by `chunk`."""
 
+    @abc.abstractmethod
     def close(self) -> list[tuple[str, Any]]:
-        raise NotImplementedError
+        """The records left at the end of the body (raises if it was cut mid-record)."""
 
 
 def _record(obj: Any) -> tuple[str, Any]:
