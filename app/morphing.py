@@ -7,7 +7,7 @@ and frame counts and the estimated output size checked against `Settings`, and t
 finiteness, method). Any of these failing is a 4xx with nothing streamed yet. What is left for
 the response is `MorphJob.decode_frames` (or `decode`), the per-frame work.
 
-Uploaded files are read with `app.files` (meshes, glTF morph targets and skins, BVH) into the
+Uploaded files are read with `shapespace.io` (meshes, glTF morph targets and skins, BVH) into the
 same arrays a JSON body gives. Everything here is synchronous and CPU-bound; the routes run it
 in a worker thread.
 """
@@ -24,11 +24,11 @@ import numpy as np
 from pydantic import BaseModel, ValidationError
 
 from app import schemas, streaming
-from app.files import bvh as bvh_files
-from app.files import gltf as gltf_files
-from app.files import meshes as mesh_files
-from app.files.errors import FileFormatError
-from app.gltf_writer import mesh_animation, skeleton_animation
+from shapespace.io import bvh as bvh_files
+from shapespace.io import gltf as gltf_files
+from shapespace.io import meshes as mesh_files
+from shapespace.io.errors import FileFormatError
+from shapespace.io.gltf_writer import mesh_animation, skeleton_animation
 from app.problems import Problem, field_error, from_validation, invalid
 from app.settings import Settings
 from shapespace import MeshMorph, SkeletonMorph

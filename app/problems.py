@@ -22,7 +22,7 @@ from fastapi.responses import Response
 from pydantic import ValidationError
 from starlette.exceptions import HTTPException as StarletteHTTPException
 
-from app.files.errors import FileFormatError
+from shapespace.io.errors import FileFormatError
 from shapespace.errors import (
     BudgetExceededError,
     IndexRangeError,

@@ -8,7 +8,7 @@ response task; the step in flight finishes, no further step starts. A failure af
 byte cannot change the status any more, so it becomes a final error record (and no end record).
 
 Document formats (glb, gltf) are whole files: the frames are decoded in the same steps (the
-request's disconnection is polled between steps), then `app.gltf_writer` writes the file.
+request's disconnection is polled between steps), then `shapespace.io.gltf_writer` writes the file.
 
 A skeleton morph with joint orientations (`MorphJob.orientations`, also the header's
 ``"orientations"``) decodes them in the same worker-thread step as the positions
@@ -24,20 +24,18 @@ f32 positions[count * 3]``; kind 2 end ``u32 frames``; kind 3 error: JSON, space
 from __future__ import annotations
 
 import logging
-import struct
 import threading
-from abc import ABC, abstractmethod
 from collections.abc import AsyncIterator
 from typing import Any
 
 import anyio
 import numpy as np
-import orjson
 from fastapi import Request
 from fastapi.responses import Response, StreamingResponse
 
 from app.problems import Problem, field_error, problem_of
 from app.schemas import DOCUMENT_FORMATS, FORMATS
+from shapespace.io.streams import ENCODERS, Encoder, estimate_bytes
 
 log = logging.getLogger("app")
 
@@ -51,16 +49,6 @@ MEDIA_TO_FORMAT = {media: name for name, media in FORMATS.items()} | {
     "*/*": "json",
 }
 STREAM_HEADERS = {"Cache-Control": "no-store", "X-Accel-Buffering": "no"}
-
-# Output size estimate: bytes per coordinate in text (shortest float64 repr and a separator).
-TEXT_COORDINATE = 25
-TEXT_POINT = 3 * TEXT_COORDINATE + 3
-TEXT_QUATERNION = 4 * TEXT_COORDINATE + 3
-TEXT_INDEX = 8
-FRAME_OVERHEAD = 64
-HEADER_OVERHEAD = 4096
-GLTF_SKELETON_JOINT = 1200 + 64 + 320  # node, accessors, channels as JSON; bind matrix; bone mesh
-GLTF_MESH_FRAME = 160
 
 
 class Stats:
@@ -116,142 +104,8 @@ def choose_format(explicit: str | None, accept: str | None) -> str:
     raise Problem(406, "Not Acceptable", detail, slug="not-acceptable", errors=[field_error("format", detail)])
 
 
-def estimate_bytes(fmt: str, kind: str, n: int, k: int, faces: int, *, orientations: bool = False) -> int:
-    """An upper estimate of the response size of k frames of n points (and `faces` triangles);
-    `orientations`: the text frames also carry a quaternion per joint (f32 and glTF sizes are
-    the same either way: f32 carries positions only, glTF always has rotation channels)."""
-    header = HEADER_OVERHEAD + faces * 3 * TEXT_INDEX + n * 32 * (kind == "skeleton") + k * TEXT_COORDINATE
-    if fmt in ("json", "ndjson", "sse"):
-        return header + k * (n * (TEXT_POINT + TEXT_QUATERNION * orientations) + FRAME_OVERHEAD)
-    if fmt == "f32":
-        return header + k * (24 + 12 * n)
-    if kind == "mesh":
-        size = HEADER_OVERHEAD + 12 * n + 12 * faces + k * (12 * n + 8 + GLTF_MESH_FRAME) + 4 * k * k
-    else:
-        size = HEADER_OVERHEAD + n * GLTF_SKELETON_JOINT + k * (4 + 28 * n)
-    return size if fmt == "glb" else size * 4 // 3 + HEADER_OVERHEAD
-
-
-def _json(value: Any) -> bytes:
-    return orjson.dumps(value, option=orjson.OPT_SERIALIZE_NUMPY)
-
-
-def _padded(data: bytes) -> bytes:
-    return data + b" " * (-len(data) % 4)
-
-
-def _frame_record(record: dict[str, Any], positions: np.ndarray, orientations: np.ndarray | None) -> dict[str, Any]:
-    record["positions"] = positions
-    if orientations is not None:
-        record["orientations"] = orientations
-    return record
-
-
 def error_record(problem: Problem) -> dict[str, Any]:
     return {"type": "error", "status": problem.status, "title": problem.title, "detail": problem.detail}
-
-
-class Encoder(ABC):
-    """Bytes of the records of one stream format."""
-
-    @abstractmethod
-    def header(self, head: dict) -> bytes:
-        """The header record (`MorphJob.header`)."""
-
-    @abstractmethod
-    def frame(self, index: int, t: float, positions: np.ndarray, orientations: np.ndarray | None = None) -> bytes:
-        """One frame: its index, its time, its (n, 3) float64 positions and, for a skeleton
-        with orientations, its (n, 4) unit quaternions xyzw."""
-
-    @abstractmethod
-    def end(self, frames: int) -> bytes:
-        """The closing record after the last frame."""
-
-    @abstractmethod
-    def error(self, record: dict) -> bytes:
-        """The closing record of a stream that failed after its first byte."""
-
-
-class JSONEncoder(Encoder):
-    """One JSON document, written incrementally: {"header": ..., "frames": [...]} (+ "error")."""
-
-    def header(self, head: dict) -> bytes:
-        return b'{"header":' + _json(head) + b',"frames":['
-
-    def frame(self, index: int, t: float, positions: np.ndarray, orientations: np.ndarray | None = None) -> bytes:
-        record = _json(_frame_record({"index": index, "t": t}, positions, orientations))
-        return record if index == 0 else b"," + record
-
-    def end(self, frames: int) -> bytes:
-        return b"]}"
-
-    def error(self, record: dict) -> bytes:
-        return b'],"error":' + _json(record) + b"}"
-
-
-class NDJSONEncoder(Encoder):
-    """One JSON record per line: header, frames, then end or error."""
-
-    def header(self, head: dict) -> bytes:
-        return _json(head) + b"\n"
-
-    def frame(self, index: int, t: float, positions: np.ndarray, orientations: np.ndarray | None = None) -> bytes:
-        return _json(_frame_record({"type": "frame", "index": index, "t": t}, positions, orientations)) + b"\n"
-
-    def end(self, frames: int) -> bytes:
-        return _json({"type": "end", "frames": frames}) + b"\n"
-
-    def error(self, record: dict) -> bytes:
-        return _json(record) + b"\n"
-
-
-class SSEEncoder(NDJSONEncoder):
-    """The NDJSON records as server-sent events named header, frame, end and error."""
-
-    @staticmethod
-    def _event(name: str, line: bytes) -> bytes:
-        return b"event: " + name.encode() + b"\ndata: " + line[:-1] + b"\n\n"
-
-    def header(self, head: dict) -> bytes:
-        return self._event("header", super().header(head))
-
-    def frame(self, index: int, t: float, positions: np.ndarray, orientations: np.ndarray | None = None) -> bytes:
-        line = super().frame(index, t, positions, orientations)
-        return b"id: " + str(index).encode() + b"\n" + self._event("frame", line)
-
-    def end(self, frames: int) -> bytes:
-        return self._event("end", super().end(frames))
-
-    def error(self, record: dict) -> bytes:
-        return self._event("error", super().error(record))
-
-
-class F32Encoder(Encoder):
-    """The binary SSF1 stream (see the module docstring and docs/api.md)."""
-
-    MAGIC = b"SSF1"
-    FRAME, END, ERROR = 1, 2, 3
-
-    def header(self, head: dict) -> bytes:
-        text = _padded(_json(head))
-        return self.MAGIC + struct.pack("<I", len(text)) + text
-
-    def frame(self, index: int, t: float, positions: np.ndarray, orientations: np.ndarray | None = None) -> bytes:
-        """Positions only: orientations are not part of the f32 layout (the header's
-        ``"orientations"`` says whether the morph has them; ask json, ndjson or sse for them)."""
-        data = np.ascontiguousarray(positions, dtype="<f4").tobytes()
-        return struct.pack("<IIIId", self.FRAME, 16 + len(data), index, 0, t) + data
-
-    def end(self, frames: int) -> bytes:
-        return struct.pack("<III", self.END, 4, frames)
-
-    def error(self, record: dict) -> bytes:
-        text = _padded(_json(record))
-        return struct.pack("<II", self.ERROR, len(text)) + text
-
-
-ENCODERS: dict[str, type[Encoder]] = {"json": JSONEncoder, "ndjson": NDJSONEncoder, "sse": SSEEncoder,
-                                      "f32": F32Encoder}
 
 
 async def frame_stream(job, encoder: Encoder, header: bytes, stats: Stats) -> AsyncIterator[bytes]:

@@ -1,6 +1,6 @@
 """Run the Khronos glTF validator (tests/node/validate.mjs) on GLB or glTF bytes.
 
-Tests use it to check that what app/gltf_writer.py writes is valid glTF 2.0;
+Tests use it to check that what shapespace/io/gltf_writer.py writes is valid glTF 2.0;
 the validator is the reference implementation of the spec's rules.
 """
 

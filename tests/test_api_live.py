@@ -22,7 +22,7 @@ import numpy as np
 import pytest
 
 import shapespace
-from app.files import read_mesh, read_skin_poses
+from shapespace.io import read_mesh, read_skin_poses
 from tests import gltf_validator
 from tests.shapes import DATA, fold, grid_sheet, strip
 

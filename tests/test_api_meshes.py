@@ -15,7 +15,7 @@ import pytest
 import trimesh
 
 import shapespace
-from app.gltf_writer import mesh_animation
+from shapespace.io.gltf_writer import mesh_animation
 from tests.shapes import DATA, fold, grid_sheet, strip
 
 MEDIA = {"json": "application/json", "ndjson": "application/x-ndjson", "sse": "text/event-stream",

@@ -19,7 +19,7 @@ from scipy.spatial.transform import Rotation
 
 import shapespace
 from app import morphing
-from app.files import bvh_poses, read_bvh, read_skin_poses
+from shapespace.io import bvh_poses, read_bvh, read_skin_poses
 from app.settings import Settings
 from app.streaming import estimate_bytes
 from tests import gltf_validator

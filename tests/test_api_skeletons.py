@@ -13,7 +13,7 @@ import numpy as np
 import pytest
 
 import shapespace
-from app.files import bvh_poses, read_bvh, read_skin_poses
+from shapespace.io import bvh_poses, read_bvh, read_skin_poses
 from tests.shapes import DATA, random_tree
 
 BVH = DATA / "bvh" / "01_01.bvh"

@@ -1,4 +1,4 @@
-"""The ``shapespace`` command (app/cli.py), run as a subprocess, locally and with --server.
+"""The ``shapespace`` command (shapespace/cli.py), run as a subprocess, locally and with --server.
 
 Locally the CLI runs the service's own request code and the core in its process; with
 ``--server`` it goes through the Python client to the session's real uvicorn. Both must give
@@ -44,8 +44,8 @@ def cli_env() -> dict[str, str]:
 
 
 def shapespace(*args: object, timeout: float = 300) -> subprocess.CompletedProcess:
-    """``python -m app.cli ARGS`` (stdout as bytes, stderr as text)."""
-    proc = subprocess.run([sys.executable, "-m", "app.cli", *map(str, args)], cwd=ROOT, env=cli_env(),
+    """``python -m shapespace.cli ARGS`` (stdout as bytes, stderr as text)."""
+    proc = subprocess.run([sys.executable, "-m", "shapespace.cli", *map(str, args)], cwd=ROOT, env=cli_env(),
                           capture_output=True, timeout=timeout, check=False)
     proc.stderr = proc.stderr.decode(errors="replace")
     return proc
@@ -126,7 +126,7 @@ def test_obj_folder_has_one_file_per_frame(server, tmp_path, where):
         assert sum(line.startswith("f ") for line in lines) == HAND_FACES
     first = np.array([[float(x) for x in line.split()[1:]] for line in files[0].read_text().splitlines()
                       if line.startswith("v ")])
-    from app.files import read_mesh
+    from shapespace.io import read_mesh
 
     v0, _ = read_mesh(HAND0.read_bytes(), filename=HAND0.name)
     np.testing.assert_allclose(first, v0, atol=1e-12)  # frame 0 is pose0, written exactly
@@ -211,7 +211,7 @@ def test_serve_runs_the_service():
     with socket.socket() as s:
         s.bind(("127.0.0.1", 0))
         port = s.getsockname()[1]
-    proc = subprocess.Popen([sys.executable, "-m", "app.cli", "serve", "--host", "127.0.0.1", "--port", str(port),
+    proc = subprocess.Popen([sys.executable, "-m", "shapespace.cli", "serve", "--host", "127.0.0.1", "--port", str(port),
                              "--log-level", "warning"], cwd=ROOT, env=cli_env(), stdout=subprocess.PIPE,
                             stderr=subprocess.STDOUT)
     try:
@@ -237,7 +237,7 @@ def test_serve_runs_the_service():
 
 
 def test_progress_bar_draws_on_a_terminal_only():
-    from app.cli import Progress
+    from shapespace.cli import Progress
 
     class Terminal(io.StringIO):
         def isatty(self) -> bool:

@@ -29,7 +29,7 @@ import numpy as np
 import pytest
 
 import shapespace
-from app.files import bvh_poses, read_bvh, read_mesh
+from shapespace.io import bvh_poses, read_bvh, read_mesh
 from tests import gltf_validator
 from tests.shapes import DATA, fold, grid_sheet, random_tree
 

@@ -1,4 +1,4 @@
-"""Tests for the upload readers in ``app.files``.
+"""Tests for the upload readers in ``shapespace.io``.
 
 Three kinds of checks:
 
@@ -28,7 +28,7 @@ import numpy as np
 import pytest
 from scipy.spatial.transform import Rotation
 
-from app.files import (
+from shapespace.io import (
     MESH_FORMATS,
     FileFormatError,
     animation_info,

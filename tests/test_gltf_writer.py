@@ -1,4 +1,4 @@
-"""Tests for app/gltf_writer.py: Khronos-valid output that decodes back to the input motion.
+"""Tests for shapespace/io/gltf_writer.py: Khronos-valid output that decodes back to the input motion.
 
 Files are decoded here with struct/numpy rather than with the writer's own code, so a
 layout mistake cannot cancel itself out; gltflib reading them back is checked separately.
@@ -17,7 +17,7 @@ import pytest
 from gltflib import GLTF
 from scipy.spatial.transform import Rotation
 
-from app.gltf_writer import mesh_animation, skeleton_animation
+from shapespace.io.gltf_writer import mesh_animation, skeleton_animation
 from tests import gltf_validator
 
 needs_node = pytest.mark.skipif(shutil.which("node") is None, reason="node is not on PATH")

@@ -26,7 +26,7 @@ from hypothesis import strategies as st
 from schemathesis.generation.meta import TestPhase
 from schemathesis.specs.openapi.checks import positive_data_acceptance
 
-from app.gltf_writer import mesh_animation
+from shapespace.io.gltf_writer import mesh_animation
 from bench.load import Server
 from tests.shapes import DATA
 

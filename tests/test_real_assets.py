@@ -4,7 +4,7 @@ parts, non-manifold edges) and CMU motion capture (zero-length bones)."""
 import numpy as np
 import pytest
 
-from app.files import bvh, gltf
+from shapespace.io import bvh, gltf
 from shapespace import MeshMorph, SkeletonMorph
 from shapespace.metrics import frame_report
 

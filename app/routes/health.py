@@ -12,7 +12,7 @@ from __future__ import annotations
 from fastapi import APIRouter, Depends
 
 from app import schemas
-from app.files.meshes import MESH_FORMATS
+from shapespace.io.meshes import MESH_FORMATS
 from app.routes import AUTH_RESPONSES, StatsDep, require_api_key
 from app.settings import SettingsDep
 from shapespace import __version__

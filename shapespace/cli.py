@@ -10,9 +10,9 @@
 `morph` runs the core in this process, or, with ``--server URL``, sends the files to a
 service through the Python client (``shapespace_client``); the flags, the checks and the
 output are the same either way. Locally the input goes through the service's own request
-code (`app.morphing`: the file readers of `app.files`, the same defaults, checks and limits,
+code (`app.morphing`: the file readers of `shapespace.io`, the same defaults, checks and limits,
 the header the service would send), the frames through the core and the glTF through
-`app.gltf_writer`.
+`shapespace.io.gltf_writer`.
 
 Which input is which:
 
@@ -413,7 +413,7 @@ class LocalMorph:
                                 None if rotations is None else rotations[i - start])
 
     def document(self, fmt: str, progress: Progress) -> bytes:
-        """The glTF animation: every frame decoded here, then written by `app.gltf_writer`."""
+        """The glTF animation: every frame decoded here, then written by `shapespace.io.gltf_writer`."""
         frames = []
         rotations = []
         for frame in self.frames():
@@ -605,8 +605,8 @@ def _write_obj_folder(folder: Path, header: dict, frames: Iterator[FrameData]) -
 
 
 def _encode_inputs(inputs: Inputs, args: argparse.Namespace) -> tuple[str, dict[str, Any]]:
-    """The endpoint (mesh or skeleton) and the JSON body of the encode request, read with app.files."""
-    from app.files import bvh_poses, read_bvh, read_mesh, read_morph_targets, read_skin_poses
+    """The endpoint (mesh or skeleton) and the JSON body of the encode request, read with shapespace.io."""
+    from shapespace.io import bvh_poses, read_bvh, read_mesh, read_morph_targets, read_skin_poses
 
     f = inputs.fields
     files = inputs.files()
@@ -722,7 +722,7 @@ def exit_status(exc: BaseException) -> tuple[int, str]:
     core = sys.modules.get("shapespace.errors")
     if core is not None and isinstance(exc, core.ShapeSpaceError):
         return 2, str(exc)
-    files = sys.modules.get("app.files.errors")
+    files = sys.modules.get("shapespace.io.errors")
     if files is not None and isinstance(exc, files.FileFormatError):
         return 2, str(exc)
     problems = sys.modules.get("app.problems")
