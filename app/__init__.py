@@ -1,5 +1,7 @@
-"""The shapespace HTTP service: FastAPI routers over the numpy core in `shapespace`.
+"""The shapespace HTTP service: FastAPI routers over the core in `shapespace`.
 
-`app.main:app` is the ASGI app; `shapespace.io` reads uploads, `shapespace.io.gltf_writer` writes glTF,
-`app.morphing` turns requests into core morphs and `app.streaming` writes their frames.
+HTTP only: settings, routes, dependencies, schemas, streaming responses, admission and
+observability. `app.main:app` is the ASGI app; `app.translate` turns request bodies into the
+core's specs and jobs (`shapespace.jobs`, files read by `shapespace.io`), `app.streaming`
+sends their frames, and `app.problems` maps every error to problem+json.
 """

@@ -1,4 +1,4 @@
-"""Back-pressure: a bounded number of morphs at once per worker, a bounded queue, a work budget.
+"""Back-pressure: a bounded number of morphs at once per worker, and a bounded queue.
 
 A morph request (``POST /v1/meshes/morph``, ``POST /v1/skeletons/morph``) takes a slot of its
 worker's `Admission` before its body is read, right after the API key and Content-Type checks,
@@ -13,8 +13,8 @@ the oldest waiter directly. Only when the queue is full, or the wait runs out, t
 503 problem+json with ``Retry-After`` (seconds, estimated from the recent hold times). Waiting
 requests hold no body in memory: it stays in the socket until they are admitted.
 
-`check_work` is the per-request compute budget: frames x points (vertices or joints) over
-`max_work` is refused with 422 before any frame is decoded.
+The per-request compute budget (frames x points over `max_work`) is the job layer's
+(`shapespace.jobs.check_work`): refused with 422 before the morph is built.
 
 Each slot has its own build thread (`Admission.build`): the morph is built there, and when the
 request ends its last reference is dropped there too. This is not style: scipy's SuperLU
@@ -282,13 +282,3 @@ async def admit(request: Request) -> Ticket:
     if state is not None:
         state.tickets.append(ticket)
     return ticket
-
-
-def check_work(frames: int, points: int, settings: Settings, *, what: str) -> None:
-    """422 when frames x points is over the compute budget `max_work`."""
-    work = frames * points
-    if work > settings.max_work:
-        detail = (f"{frames:,} frames of {points:,} {what} is {work:,} {what[:-1]}-frames of work, more than the "
-                  f"budget of {settings.max_work:,} (max_work); ask for fewer frames")
-        raise Problem(422, "Work budget exceeded", detail, slug="work-budget-exceeded",
-                      errors=[field_error("frames", detail)])

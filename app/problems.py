@@ -22,23 +22,35 @@ from fastapi.responses import Response
 from pydantic import ValidationError
 from starlette.exceptions import HTTPException as StarletteHTTPException
 
-from shapespace.io.errors import FileFormatError
 from shapespace.errors import (
     BudgetExceededError,
+    ChoiceError,
     IndexRangeError,
     InputShapeError,
+    LimitExceededError,
+    MismatchedPosesError,
+    MissingInputError,
     NonFiniteError,
+    OutputTooLargeError,
     ShapeSpaceError,
     TimeRangeError,
     TopologyError,
     UnknownMethodError,
+    WorkLimitError,
 )
+from shapespace.io.errors import FileFormatError, UnsupportedFormatError
 
 PROBLEM_MEDIA_TYPE = "application/problem+json"
 TYPE_PREFIX = "urn:shapespace:problem:"
 MAX_ERRORS = 20
 
-_CORE_TITLES: dict[type, tuple[str, str]] = {
+_CORE_TITLES: dict[type, tuple[str, str]] = {  # subclasses before their bases: the first match wins
+    ChoiceError: ("invalid-request", "Invalid request"),
+    MissingInputError: ("invalid-request", "Invalid request"),
+    OutputTooLargeError: ("output-too-large", "Output too large"),
+    WorkLimitError: ("work-budget-exceeded", "Work budget exceeded"),
+    LimitExceededError: ("limit-exceeded", "Limit exceeded"),
+    MismatchedPosesError: ("mismatched-poses", "Poses do not correspond"),
     InputShapeError: ("invalid-shape", "Arrays of the wrong shape or size"),
     IndexRangeError: ("index-out-of-range", "Index out of range"),
     NonFiniteError: ("non-finite", "Non-finite coordinate"),
@@ -183,9 +195,15 @@ def problem_of(exc: BaseException) -> Problem:
     if isinstance(exc, ShapeSpaceError):
         slug, title = next(((s, t) for cls, (s, t) in _CORE_TITLES.items() if isinstance(exc, cls)),
                            ("invalid-input", "Invalid input"))
-        return Problem(422, title, str(exc), slug=slug, errors=[field_error(exc.field, str(exc), exc.index)])
+        fields = exc.fields or (exc.field,)
+        return Problem(422, title, str(exc), slug=slug,
+                       errors=[field_error(f, str(exc), exc.index if f == exc.field else None) for f in fields])
     if isinstance(exc, FileFormatError):
-        return Problem(422, "Unreadable file", str(exc), slug="unreadable-file", errors=[field_error(None, str(exc))])
+        detail = f"{exc.field}: {exc}" if exc.field else str(exc)
+        if isinstance(exc, UnsupportedFormatError):
+            return Problem(415, "Unsupported file type", detail, slug="unsupported-file-type",
+                           errors=[field_error(exc.field, detail)])
+        return Problem(422, "Unreadable file", detail, slug="unreadable-file", errors=[field_error(exc.field, detail)])
     if isinstance(exc, StarletteHTTPException):
         phrase = HTTPStatus(exc.status_code).phrase if exc.status_code in HTTPStatus._value2member_map_ else "Error"
         detail = exc.detail if isinstance(exc.detail, str) else phrase

@@ -1,6 +1,6 @@
 """HTTP schemas: what a request may hold and what a response holds, as pydantic models.
 
-These are wire types only (lists of numbers, names); `app.morphing` turns them into numpy
+These are wire types only (lists of numbers, names); `app.translate` turns them into numpy
 arrays and core objects. JSON request models are strict: a number field takes JSON numbers
 only (``false`` and ``"1.5"`` are refused, integers are fine where floats are expected), NaN and
 Infinity tokens are refused, unknown fields are refused. Points are 3-tuples validated straight
@@ -8,8 +8,10 @@ from the request bytes by pydantic-core (`model_validate_json`), which for a 166
 costs less than `json.loads` alone. Multipart form values are strings by nature, so the
 upload form models parse them (``"10"`` -> 10, ``"true"``, ``"0,0.5,1"``) but keep the same ranges.
 
-The method names come from `shapespace.mesh.METHODS` when this module is imported, so a method
-the core adds is accepted and documented without a change here.
+The output formats come from `shapespace.io.registry.OUTPUTS`, the method names and their
+options from `shapespace.methods`, and the upload parameters' defaults from the file inputs'
+registry, when this module is imported: a format, method or option added there is accepted and
+documented here without a change.
 """
 
 from __future__ import annotations
@@ -17,27 +19,20 @@ from __future__ import annotations
 import json
 from typing import Annotated, Any, Literal
 
-from pydantic import AllowInfNan, BaseModel, ConfigDict, Field, Strict, field_validator
+from pydantic import AllowInfNan, BaseModel, ConfigDict, Field, Strict, create_model, field_validator
 
-from shapespace.mesh import METHODS
+from shapespace.io.registry import OUTPUTS, parameters
+from shapespace.methods import DEFAULT_METHOD, METHODS, OPTIONS
 
 MAX_COORDINATE = 1e15
 """Largest coordinate magnitude accepted: squared lengths and float32 output stay finite."""
 MAX_INDEX = 2**31 - 1
 """Largest vertex or joint index accepted (indices become int64 arrays and 32-bit glTF indices)."""
 
-FORMATS: dict[str, str] = {
-    "json": "application/json",
-    "ndjson": "application/x-ndjson",
-    "sse": "text/event-stream",
-    "f32": "application/octet-stream",
-    "glb": "model/gltf-binary",
-    "gltf": "model/gltf+json",
-}
-DOCUMENT_FORMATS = ("glb", "gltf")
+FORMATS: dict[str, str] = {name: entry.media_type for name, entry in OUTPUTS.items()}
 
-FormatName = Literal["json", "ndjson", "sse", "f32", "glb", "gltf"]
-MethodName = Literal[METHODS]  # type: ignore[valid-type]
+FormatName = Literal[tuple(OUTPUTS)]  # type: ignore[valid-type]
+MethodName = Literal[tuple(METHODS)]  # type: ignore[valid-type]
 
 Coordinate = Annotated[float, Strict(), AllowInfNan(False), Field(ge=-MAX_COORDINATE, le=MAX_COORDINATE)]
 Point = tuple[Coordinate, Coordinate, Coordinate]
@@ -47,7 +42,6 @@ ParentIndex = Annotated[int, Strict(), Field(ge=-1, le=MAX_INDEX)]
 UnitTime = Annotated[float, Strict(), AllowInfNan(False), Field(ge=0.0, le=1.0)]
 FrameCount = Annotated[int, Strict(), Field(ge=2)]
 Fps = Annotated[float, Strict(), AllowInfNan(False), Field(gt=0.0, le=1000.0)]
-Candidates = Annotated[int, Strict(), Field(ge=1, le=64)]
 WeldTolerance = Annotated[float, Strict(), AllowInfNan(False), Field(gt=0.0, le=MAX_COORDINATE)]
 JointName = Annotated[str, Strict(), Field(min_length=1, max_length=256)]
 QuaternionComponent = Annotated[float, Strict(), AllowInfNan(False), Field(ge=-MAX_COORDINATE, le=MAX_COORDINATE)]
@@ -124,6 +118,20 @@ class SkeletonEncodeRequest(_Skeleton):
     pose1: Annotated[list[Point], Field(min_length=1)] | None = None
 
 
+def _options_model(name: str, base: type[BaseModel], strict: bool) -> type[BaseModel]:
+    """A model with one optional integer field per mesh option of `shapespace.methods.OPTIONS`,
+    its range and help from the registry (absent: the option's default)."""
+    def field_of(option):
+        users = ", ".join(m.name for m in METHODS.values() if option in m.options)
+        number = Annotated[int, Strict(), Field(ge=option.minimum, le=option.maximum)] if strict else \
+            Annotated[int, Field(ge=option.minimum, le=option.maximum)]
+        return (number | None, Field(None, description=f"{option.help} (methods {users}; default {option.default})"))
+    return create_model(name, __base__=base, **{o.name: field_of(o) for o in OPTIONS.values()})
+
+
+_JSONMeshOptions = _options_model("_JSONMeshOptions", _Strict, strict=True)
+
+
 class _Mesh(_Strict):
     faces: Annotated[list[Triangle], Field(min_length=1)]
     pose0: Annotated[list[Point], Field(min_length=1)]
@@ -132,7 +140,7 @@ class _Mesh(_Strict):
         False, description="merge vertices coincident in both poses; a number is the tolerance")
 
 
-class MeshMorphRequest(_Timing, _Mesh):
+class MeshMorphRequest(_Timing, _Mesh, _JSONMeshOptions):
     """Morph a triangle mesh between two poses (JSON body of POST /v1/meshes/morph)."""
 
     model_config = ConfigDict(json_schema_extra={"examples": [
@@ -142,8 +150,7 @@ class MeshMorphRequest(_Timing, _Mesh):
     ]})
 
     pose1: Annotated[list[Point], Field(min_length=1)]
-    method: MethodName = "auto"
-    candidates: Candidates | None = Field(None, description="averaging budget K (method 'averaging')")
+    method: MethodName = DEFAULT_METHOD
 
 
 class MeshEncodeRequest(_Mesh):
@@ -191,15 +198,24 @@ class _Form(BaseModel):
         return _time_list(value)
 
 
-class MeshUploadForm(_Form):
+def _parameter(kind: str, name: str) -> Any:
+    """The form field of a file input's parameter: absent means the registry's default."""
+    entry = parameters(kind)[name]
+    default = "required for a morph" if entry.default is None else f"default {entry.default!r}"
+    return Field(None, description=f"{entry.help} ({default})")
+
+
+_FormMeshOptions = _options_model("_FormMeshOptions", _Form, strict=False)
+
+
+class MeshUploadForm(_FormMeshOptions):
     """The form fields of a multipart mesh morph (besides the files)."""
 
-    method: MethodName = "auto"
+    method: MethodName = DEFAULT_METHOD
     weld: bool | Annotated[float, AllowInfNan(False), Field(gt=0.0, le=MAX_COORDINATE)] = Field(
         True, description="true, false or a tolerance; uploads weld by default (UV seams)")
-    candidates: Annotated[int, Field(ge=1, le=64)] | None = None
-    file_type: str | None = Field(None, description="mesh format of both files when the names do not tell it")
-    target: str = Field("0", description="morph target of `model`: a name or a 0-based index")
+    file_type: str | None = _parameter("mesh", "file_type")
+    target: str | None = _parameter("mesh", "target")
 
     @field_validator("weld", mode="before")
     @classmethod
@@ -216,11 +232,12 @@ class MeshUploadForm(_Form):
 class SkeletonUploadForm(_Form):
     """The form fields of a multipart skeleton morph (besides the file)."""
 
-    frame0: _FormFrame | None = Field(None, description="0-based BVH frame of pose0")
-    frame1: _FormFrame | None = Field(None, description="0-based BVH frame of pose1")
-    time0: _FormSeconds | None = Field(None, description="glTF animation time of pose0, seconds")
-    time1: _FormSeconds | None = Field(None, description="glTF animation time of pose1, seconds")
-    animation: str = Field("0", description="glTF animation: a name or a 0-based index")
+    frame0: _FormFrame | None = _parameter("skeleton", "frame0")
+    frame1: _FormFrame | None = _parameter("skeleton", "frame1")
+    time0: _FormSeconds | None = _parameter("skeleton", "time0")
+    time1: _FormSeconds | None = _parameter("skeleton", "time1")
+    animation: str | None = _parameter("skeleton", "animation")
+    file_type: str | None = _parameter("skeleton", "file_type")
 
 
 # Responses (documentation and response-schema checks; the routes write bytes themselves).
@@ -322,6 +339,8 @@ class Info(BaseModel):
     name: str
     version: str
     methods: list[str]
+    method_options: dict[str, dict[str, dict[str, Any]]] = Field(
+        description="per method, the options it reads: default, minimum, maximum, help")
     formats: dict[str, str]
     upload_formats: dict[str, list[str]]
     limits: dict[str, int]

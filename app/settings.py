@@ -13,14 +13,16 @@ are described, with every other variable, in the one table of docs/operations.md
 from __future__ import annotations
 
 import json
+from dataclasses import fields
 from typing import Annotated, Any, Literal
 
 from fastapi import Depends, Request
 from pydantic import Field, SecretStr, field_validator
 from pydantic_settings import BaseSettings, NoDecode, SettingsConfigDict
 
-MIB = 1 << 20
-GIB = 1 << 30
+from shapespace.specs import GIB, MIB, Limits
+
+_JOB = Limits()
 
 
 def _split_list(value: Any) -> Any:
@@ -45,12 +47,13 @@ class Settings(BaseSettings):
     cors_origins: Annotated[list[str], NoDecode] = []
     api_keys: Annotated[list[SecretStr], NoDecode] = []
     max_body_bytes: Annotated[int, Field(gt=0)] = 128 * MIB
-    max_vertices: Annotated[int, Field(gt=0)] = 250_000
-    max_joints: Annotated[int, Field(gt=0)] = 10_000
-    max_frames: Annotated[int, Field(ge=2)] = 2_000
-    max_output_bytes: Annotated[int, Field(gt=0)] = 2 * GIB
+    # the job limits: defaults are the core's `shapespace.specs.Limits`
+    max_vertices: Annotated[int, Field(gt=0)] = _JOB.max_vertices
+    max_joints: Annotated[int, Field(gt=0)] = _JOB.max_joints
+    max_frames: Annotated[int, Field(ge=2)] = _JOB.max_frames
+    max_output_bytes: Annotated[int, Field(gt=0)] = _JOB.max_output_bytes
     # compute budget: frames x points (vertices or joints) of one morph request
-    max_work: Annotated[int, Field(gt=0)] = 200_000_000
+    max_work: Annotated[int, Field(gt=0)] = _JOB.max_work
     # back-pressure (app.admission), per worker process
     max_concurrent_morphs: Annotated[int, Field(ge=1)] = 2
     morph_queue_size: Annotated[int, Field(ge=0)] = 32
@@ -75,7 +78,13 @@ class Settings(BaseSettings):
             "max_joints": self.max_joints,
             "max_frames": self.max_frames,
             "max_output_bytes": self.max_output_bytes,
+            "max_work": self.max_work,
         }
+
+    @property
+    def job_limits(self) -> Limits:
+        """The limits every morph and encode job of this service is held to."""
+        return Limits(**{f.name: getattr(self, f.name) for f in fields(Limits)})
 
     def public(self) -> dict[str, Any]:
         """Every setting, with each API key replaced by a mask of fixed length."""

@@ -33,14 +33,11 @@ from scipy.spatial.transform import Rotation
 
 from . import kernels, topology, validation
 from .alignment import RigidAlignment
-from .errors import BudgetExceededError, TopologyError, UnknownMethodError
+from .errors import BudgetExceededError, TopologyError
 from .lsq import LeastSquaresSolver, rest_triangles
+from .methods import BUDGET, CANDIDATES, FIRST_EDGES, ITERATIONS, METHODS
+from .methods import method as registered_method
 from .sphere import DirectionSlerp, normalize, to_spherical
-
-METHODS = ("auto", "polygon", "lsq", "averaging", "exponential", "linear")
-DEFAULT_CANDIDATES = 4
-DEFAULT_EXPONENTIAL_BUDGET = 2_000_000
-DEFAULT_ITERATIONS = 0
 
 
 @dataclass(frozen=True)
@@ -180,7 +177,7 @@ class MeshSpace:
         direction, _ = normalize(pose[self.root_w] - first)
         return MeshPoint(first, direction, lengths, normals)
 
-    def decode(self, point: MeshPoint, method: str = "averaging", *, candidates: int = DEFAULT_CANDIDATES,
+    def decode(self, point: MeshPoint, method: str = "averaging", *, candidates: int = CANDIDATES.default,
                fallback: np.ndarray | None = None, offsets: np.ndarray | None = None) -> np.ndarray:
         """Vertex positions (n, 3) of a shape-space point by a walk of the spanning forest.
 
@@ -193,7 +190,7 @@ class MeshSpace:
                 self.arc_face, self.arc_euw, self.arc_eux, self.arc_ewx, point.edge_lengths, point.normals)
         if method == "exponential":
             if offsets is None:
-                offsets = np.concatenate([[0], np.cumsum(self.candidate_counts(DEFAULT_EXPONENTIAL_BUDGET))])
+                offsets = np.concatenate([[0], np.cumsum(self.candidate_counts(BUDGET.default))])
             sums, counts = kernels.walk_exponential(*args, offsets.astype(np.int64))
         else:
             sums, counts = kernels.walk_averaging(*args, 1 if method == "polygon" else int(candidates))
@@ -269,22 +266,12 @@ class MeshMorph:
     """
 
     def __init__(self, faces, pose0, pose1, *, method: str = "auto", align: bool = True,
-                 weld: bool | float = False, candidates: int = DEFAULT_CANDIDATES,
-                 budget: int = DEFAULT_EXPONENTIAL_BUDGET, iterations: int = DEFAULT_ITERATIONS, first_edges: int = 1,
-                 roots=None):
-        if method not in METHODS:
-            raise UnknownMethodError(f"unknown method {method!r}; expected one of {', '.join(METHODS)}",
-                                     field="method")
-        if not isinstance(candidates, (int, np.integer)) or isinstance(candidates, bool) or candidates < 1:
-            raise validation.InputShapeError(f"candidates must be an integer >= 1, got {candidates!r}",
-                                             field="candidates")
-        if not isinstance(iterations, (int, np.integer)) or isinstance(iterations, bool) or not 0 <= iterations <= 50:
-            raise validation.InputShapeError(f"iterations must be an integer in [0, 50], got {iterations!r}",
-                                             field="iterations")
-        self.iterations = int(iterations)
-        if not isinstance(first_edges, (int, np.integer)) or isinstance(first_edges, bool) or not 1 <= first_edges <= 64:
-            raise validation.InputShapeError(f"first_edges must be an integer in [1, 64], got {first_edges!r}",
-                                             field="first_edges")
+                 weld: bool | float = False, candidates: int = CANDIDATES.default, budget: int = BUDGET.default,
+                 iterations: int = ITERATIONS.default, first_edges: int = FIRST_EDGES.default, roots=None):
+        registered_method(method)
+        candidates, budget = CANDIDATES.check(candidates), BUDGET.check(budget)
+        self.iterations = ITERATIONS.check(iterations)
+        first_edges = FIRST_EDGES.check(first_edges)
         self.pose0 = validation.points("pose0", pose0)
         n = self.pose0.shape[0]
         self.pose1 = validation.points("pose1", pose1, n)

@@ -12,7 +12,8 @@ from __future__ import annotations
 import numpy as np
 import pytest
 
-from app import morphing
+from app import translate
+from shapespace.jobs import MorphJob
 from tests.shapes import strip
 
 FACES = strip(5).tolist()
@@ -175,8 +176,7 @@ def test_unexpected_failure_is_a_500_without_traceback(client, monkeypatch):
     def broken(*args, **kwargs):
         raise KeyError("secret internals")
 
-    monkeypatch.setattr(morphing, "mesh_encoding", broken)
-    monkeypatch.setattr("app.routes.meshes.morphing.mesh_encoding", broken)
+    monkeypatch.setattr(translate, "mesh_encoding", broken)
     r = client.post("/v1/meshes/encode", json={"faces": FACES, "pose0": POSE0})
     problem = assert_problem(r, 500, words="logged")
     assert "secret" not in r.text and "Traceback" not in r.text and "KeyError" not in r.text
@@ -185,14 +185,14 @@ def test_unexpected_failure_is_a_500_without_traceback(client, monkeypatch):
 
 @pytest.mark.parametrize("fmt", ["json", "ndjson", "sse", "f32"])
 def test_failure_after_the_first_byte_ends_with_an_error_record(client, decode_stream, monkeypatch, fmt):
-    real = morphing.MorphJob.decode
+    real = MorphJob.decode
 
-    def failing(self, times):
+    def failing(self, times, previous=None):
         if times[0] > 0.4:
             raise RuntimeError("the decoded frame has non-finite coordinates")
-        return real(self, times)
+        return real(self, times, previous)
 
-    monkeypatch.setattr(morphing.MorphJob, "decode", failing)
+    monkeypatch.setattr(MorphJob, "decode", failing)
     r = client.post("/v1/meshes/morph", json={**MESH, "frames": 5, "format": fmt})
     assert r.status_code == 200
     header, frames, last = decode_stream(r.content, fmt)
@@ -245,17 +245,17 @@ def test_weld_tolerance_too_small_for_the_coordinates(client):
 
 @pytest.mark.parametrize("fmt", ["json", "ndjson", "sse", "f32", "glb", "gltf"])
 def test_output_estimate_bounds_the_real_size(client, fmt):
-    from app.streaming import estimate_bytes
+    from shapespace.io.registry import output
     from tests.shapes import grid_sheet, random_tree
 
     verts, faces = grid_sheet(12, 12)
     mesh = {"faces": faces.tolist(), "pose0": verts.tolist(), "pose1": (verts[:, [1, 0, 2]] * 2).tolist(),
             "frames": 40, "format": fmt}
     r = client.post("/v1/meshes/morph", json=mesh)
-    assert r.status_code == 200 and len(r.content) <= estimate_bytes(fmt, "mesh", len(verts), 40, len(faces))
+    assert r.status_code == 200 and len(r.content) <= output(fmt).estimate("mesh", len(verts), 40, len(faces), False)
     rng = np.random.default_rng(1)
     n = 300
     skeleton = {"parents": random_tree(n, rng).tolist(), "pose0": rng.normal(size=(n, 3)).tolist(),
                 "pose1": rng.normal(size=(n, 3)).tolist(), "frames": 30, "format": fmt}
     r = client.post("/v1/skeletons/morph", json=skeleton)
-    assert r.status_code == 200 and len(r.content) <= estimate_bytes(fmt, "skeleton", n, 30, 0)
+    assert r.status_code == 200 and len(r.content) <= output(fmt).estimate("skeleton", n, 30, 0, False)

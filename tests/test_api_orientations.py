@@ -18,10 +18,10 @@ import pytest
 from scipy.spatial.transform import Rotation
 
 import shapespace
-from app import morphing
+from app import translate
 from shapespace.io import bvh_poses, read_bvh, read_skin_poses
 from app.settings import Settings
-from app.streaming import estimate_bytes
+from shapespace.io.registry import output
 from tests import gltf_validator
 from tests.conftest import PARSERS
 from tests.shapes import DATA, random_tree
@@ -115,21 +115,21 @@ def test_signs_stay_continuous_across_decoding_batches(client):
         np.linspace(0, 1, 120)), atol=1e-12)
 
 
-def test_decode_frames_follows_the_previous_batch_sign():
-    job = morphing.skeleton_job_from_json(json.dumps({**TWIST, "frames": 4}).encode(), None, Settings())
+def test_decode_follows_the_previous_batch_sign():
+    job = translate.skeleton_job_from_json(json.dumps({**TWIST, "frames": 4}).encode(), None, Settings())
     assert job.orientations
-    positions, first = job.decode_frames(np.array([0.0, 0.5]))
-    np.testing.assert_allclose(positions, job.decode(np.array([0.0, 0.5])))
-    _, plain = job.decode_frames(np.array([0.75, 1.0]), first[-1])
+    positions, first = job.decode(np.array([0.0, 0.5]))
+    np.testing.assert_allclose(positions, job.morph(np.array([0.0, 0.5])))
+    _, plain = job.decode(np.array([0.75, 1.0]), first[-1])
     previous = first[-1].copy()
     previous[1] *= -1.0  # as if the batch before had ended with the other sign of joint 1
-    _, follow = job.decode_frames(np.array([0.75, 1.0]), previous)
+    _, follow = job.decode(np.array([0.75, 1.0]), previous)
     np.testing.assert_array_equal(follow[:, 1], -plain[:, 1])
     np.testing.assert_array_equal(follow[:, [0, 2, 3]], plain[:, [0, 2, 3]])
     assert (np.einsum("ij,ij->i", follow[0], previous) > 0).all()
     no_rotations = {k: v for k, v in TWIST.items() if not k.startswith("rotations")}
-    job = morphing.skeleton_job_from_json(json.dumps({**no_rotations, "frames": 2}).encode(), None, Settings())
-    assert not job.orientations and job.decode_frames(np.array([0.5]))[1] is None
+    job = translate.skeleton_job_from_json(json.dumps({**no_rotations, "frames": 2}).encode(), None, Settings())
+    assert not job.orientations and job.decode(np.array([0.5]))[1] is None
 
 
 def test_without_rotations_the_header_says_false(client, decode_stream):
@@ -154,7 +154,7 @@ def test_f32_carries_positions_only(client, decode_stream):
 
 def test_text_output_estimate_counts_the_orientations(make_client):
     k, n = 3, 4
-    plain, rotated = (estimate_bytes("ndjson", "skeleton", n, k, 0, orientations=o) for o in (False, True))
+    plain, rotated = (output("ndjson").estimate("skeleton", n, k, 0, o) for o in (False, True))
     assert rotated > plain
     c = make_client(max_output_bytes=(plain + rotated) // 2)
     ok = c.post("/v1/skeletons/morph", json={**{k_: v for k_, v in TWIST.items() if not k_.startswith("rot")},
@@ -357,4 +357,4 @@ def test_output_estimate_bounds_the_size_with_orientations(client, fmt):
                "rotations1": Rotation.random(n, random_state=6).as_quat().tolist(), "frames": k, "format": fmt}
     r = client.post("/v1/skeletons/morph", json=request)
     assert r.status_code == 200, r.text
-    assert len(r.content) <= estimate_bytes(fmt, "skeleton", n, k, 0, orientations=True)
+    assert len(r.content) <= output(fmt).estimate("skeleton", n, k, 0, True)

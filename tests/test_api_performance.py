@@ -13,7 +13,7 @@ import time
 import numpy as np
 import orjson
 
-from app import morphing, schemas
+from app import schemas, translate
 from tests.shapes import fold, grid_sheet
 
 
@@ -33,7 +33,7 @@ def test_parsing_a_166k_vertex_body_costs_about_one_json_parse():
                         option=orjson.OPT_SERIALIZE_NUMPY)
 
     def parse() -> tuple:
-        req = morphing.parse_json(schemas.MeshMorphRequest, body)
+        req = translate.parse_json(schemas.MeshMorphRequest, body)
         return (np.asarray(req.faces, dtype=np.int64), np.asarray(req.pose0, dtype=np.float64),
                 np.asarray(req.pose1, dtype=np.float64))
 

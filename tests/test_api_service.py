@@ -22,12 +22,17 @@ def test_info_reports_methods_formats_limits_and_masks_secrets(make_client):
     assert r.status_code == 200
     info = r.json()
     assert info["version"] == shapespace.__version__
-    assert info["methods"] == list(shapespace.mesh.METHODS)
+    assert info["methods"] == ["auto", "polygon", "lsq", "averaging", "exponential", "linear"]
+    assert info["method_options"]["lsq"] == {
+        "iterations": {"default": 0, "minimum": 0, "maximum": 50, "help": shapespace.methods.ITERATIONS.help},
+        "first_edges": {"default": 1, "minimum": 1, "maximum": 64, "help": shapespace.methods.FIRST_EDGES.help}}
+    assert set(info["method_options"]["averaging"]) == {"candidates", "first_edges"}
+    assert info["method_options"]["linear"] == {}
     assert info["formats"] == {"json": "application/json", "ndjson": "application/x-ndjson",
                                "sse": "text/event-stream", "f32": "application/octet-stream",
                                "glb": "model/gltf-binary", "gltf": "model/gltf+json"}
     assert info["limits"] == {"max_body_bytes": 128 << 20, "max_vertices": 250_000, "max_joints": 10_000,
-                              "max_frames": 77, "max_output_bytes": 2 << 30}
+                              "max_frames": 77, "max_output_bytes": 2 << 30, "max_work": 200_000_000}
     assert info["settings"]["api_keys"] == ["********"] and "very-secret" not in r.text
     assert info["settings"]["max_frames"] == 77 and info["settings"]["cors_origins"] == []
     assert "obj" in info["upload_formats"]["meshes.pose0"] and info["upload_formats"]["skeletons.bvh"] == ["bvh"]

@@ -144,7 +144,12 @@ def test_bvh_upload(client, decode_stream):
     np.testing.assert_allclose(frames[0], positions[0], atol=1e-4)
 
     missing = client.post("/v1/skeletons/morph", files={"bvh": ("01_01.bvh", data)}, data={"frames": "2"})
-    assert missing.status_code == 422 and "frame0" in missing.json()["detail"]
+    assert missing.status_code == 422 and "missing: frame1" in missing.json()["detail"]
+    assert [e["field"] for e in missing.json()["errors"]] == ["frame1"]
+    default = client.post("/v1/skeletons/morph", files={"bvh": ("01_01.bvh", data)},
+                          data={"frame1": "600", "frames": "4", "format": "f32"})
+    assert default.status_code == 200, default.text  # frame0 defaults to 0, as on the command line
+    assert decode_stream(default.content, "f32")[1].tolist() == frames.tolist()
     beyond = client.post("/v1/skeletons/morph", files={"bvh": ("01_01.bvh", data)},
                          data={"frame0": "0", "frame1": "9999", "frames": "2"})
     assert beyond.status_code == 422 and "2751" in beyond.json()["detail"]
@@ -193,4 +198,5 @@ def test_upload_needs_exactly_one_file(client):
     assert r.status_code == 422 and r.json()["errors"][0]["field"] == "other"
     both = client.post("/v1/skeletons/morph", data={"frames": "2", "frame0": "0", "frame1": "1"},
                        files={"bvh": ("a.bvh", BVH.read_bytes()), "model": ("m.glb", CESIUM.read_bytes())})
-    assert both.status_code == 422 and "exactly one file" in both.json()["detail"]
+    assert both.status_code == 422 and "exactly one input" in both.json()["detail"]
+    assert [e["field"] for e in both.json()["errors"]] == ["bvh", "model"]

@@ -5,9 +5,9 @@ The morph endpoints take JSON or multipart at one path, so they read the body th
 schemas are declared with `request_body` and added to the OpenAPI components by
 `app.main` (`OPENAPI_MODELS`, `UPLOAD_SCHEMAS`).
 
-`require_api_key` guards the /v1 routes (all but /v1/info) when keys are configured. The morph
-dependency takes a back-pressure slot (`app.admission`) after the key check and before the
-body is read, and refuses work over the compute budget (`max_work`) before any frame is decoded.
+`require_api_key` guards every /v1 route when keys are configured. The morph dependency takes a
+back-pressure slot (`app.admission`) after the key check and before the body is read; the job
+layer refuses work over the compute budget (`max_work`) before the morph is built.
 """
 
 from __future__ import annotations
@@ -26,10 +26,12 @@ from starlette.exceptions import HTTPException
 from starlette.formparsers import MultiPartException
 
 from app import admission, schemas
-from app.morphing import MorphJob, Upload
 from app.problems import PROBLEM_MEDIA_TYPE, Problem, field_error, invalid
 from app.settings import SettingsDep
 from app.streaming import Stats
+from shapespace.io.inputs import Upload
+from shapespace.io.registry import OUTPUTS
+from shapespace.jobs import MorphJob
 
 MAX_FORM_FIELDS = 32
 MAX_FORM_FILES = 8
@@ -118,18 +120,6 @@ async def read_form(request: Request, file_fields: tuple[str, ...]) -> tuple[dic
     return fields, files
 
 
-def _checked(build: Callable[..., MorphJob], settings, *args: Any) -> MorphJob:
-    """`build(*args)`, refused (422) when over the compute budget `max_work`."""
-    job = build(*args)
-    frames, points, kind = int(job.times.size), job.count, job.kind
-    try:
-        admission.check_work(frames, points, settings, what="vertices" if kind == "mesh" else "joints")
-    except Problem:
-        del job  # freed here, on the build thread
-        raise
-    return job
-
-
 def morph_job_dependency(from_json: Callable[..., MorphJob], from_upload: Callable[..., MorphJob],
                          file_fields: tuple[str, ...]) -> Callable[..., Awaitable[MorphJob]]:
     """A dependency that turns a JSON or multipart morph request into a `MorphJob`.
@@ -137,7 +127,7 @@ def morph_job_dependency(from_json: Callable[..., MorphJob], from_upload: Callab
     A wrong Content-Type is refused first; then the request waits for a slot (503 if none within
     the queue's bounds) and only then reads its body. Body validation and the core's
     precomputation are CPU work: they run on the slot's build thread (`Admission.build`, which
-    also frees the job when the request ends). A job over `max_work` is 422.
+    also frees the job when the request ends).
     """
 
     async def morph_job(request: Request, settings: SettingsDep, stats: StatsDep) -> MorphJob:
@@ -148,11 +138,9 @@ def morph_job_dependency(from_json: Callable[..., MorphJob], from_upload: Callab
         try:
             if kind == "json":
                 body = await request.body()
-                return await gate.build(ticket, request, _checked, from_json, settings, body, accept, settings,
-                                        stats.decoded)
+                return await gate.build(ticket, request, from_json, body, accept, settings, stats.decoded)
             fields, files = await read_form(request, file_fields)
-            return await gate.build(ticket, request, _checked, from_upload, settings, fields, files, accept,
-                                    settings, stats.decoded)
+            return await gate.build(ticket, request, from_upload, fields, files, accept, settings, stats.decoded)
         except BaseException:
             ticket.release()
             raise
@@ -210,23 +198,9 @@ ERROR_RESPONSES: dict[int | str, dict[str, Any]] = {
 }
 MORPH_RESPONSES: dict[int | str, dict[str, Any]] = {
     200: {
-        "description": "The frames, streamed in the negotiated format (see docs/api.md)",
-        "content": {
-            "application/json": {"schema": _ref("MorphDocument")},
-            "application/x-ndjson": {"schema": {"type": "string", "description": "header, frame..., end|error"}},
-            # one server-sent event (how OpenAPI tools read text/event-stream): its name, its id
-            # (frames), and the record as JSON in data
-            "text/event-stream": {"schema": {
-                "type": "object", "required": ["event", "data"],
-                "description": "events header, frame, end, error; data is the record as JSON",
-                "properties": {"event": {"type": "string", "enum": ["header", "frame", "end", "error"]},
-                               "data": {"type": "string", "contentMediaType": "application/json"},
-                               "id": {"type": "string"}}}},
-            "application/octet-stream": {"schema": {"type": "string", "format": "binary",
-                                                    "description": "SSF1 little-endian float32 stream"}},
-            "model/gltf-binary": {"schema": {"type": "string", "format": "binary"}},
-            "model/gltf+json": {"schema": {"type": "object"}},
-        },
+        "description": "The frames, in the negotiated format (see docs/api.md): "
+        + "; ".join(f"{o.name}: {o.summary}" for o in OUTPUTS.values()),
+        "content": {o.media_type: {"schema": o.openapi} for o in OUTPUTS.values()},
     },
     406: {"description": "No format in Accept can be produced", **_PROBLEM},
     **ERROR_RESPONSES,

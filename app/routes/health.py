@@ -12,11 +12,11 @@ from __future__ import annotations
 from fastapi import APIRouter, Depends
 
 from app import schemas
-from shapespace.io.meshes import MESH_FORMATS
 from app.routes import AUTH_RESPONSES, StatsDep, require_api_key
 from app.settings import SettingsDep
 from shapespace import __version__
-from shapespace.mesh import METHODS
+from shapespace.io.registry import upload_formats
+from shapespace.methods import METHODS
 
 router = APIRouter(tags=["health"])
 service_router = APIRouter(tags=["service"])
@@ -34,14 +34,10 @@ async def info(settings: SettingsDep) -> dict:
         "name": "shapespace",
         "version": __version__,
         "methods": list(METHODS),
+        "method_options": {m.name: {o.name: {"default": o.default, "minimum": o.minimum, "maximum": o.maximum,
+                                             "help": o.help} for o in m.options} for m in METHODS.values()},
         "formats": dict(schemas.FORMATS),
-        "upload_formats": {
-            "meshes.pose0": list(MESH_FORMATS),
-            "meshes.pose1": list(MESH_FORMATS),
-            "meshes.model": ["glb", "gltf"],
-            "skeletons.bvh": ["bvh"],
-            "skeletons.model": ["glb", "gltf"],
-        },
+        "upload_formats": upload_formats(),
         "limits": settings.limits,
         "settings": settings.public(),
     }

@@ -12,8 +12,7 @@ from typing import Annotated
 from fastapi import APIRouter, Depends, Request
 from fastapi.responses import Response
 
-from app import morphing, schemas, streaming
-from app.morphing import MorphJob
+from app import schemas, streaming, translate
 from app.routes import (
     ERROR_RESPONSES,
     MORPH_RESPONSES,
@@ -24,11 +23,12 @@ from app.routes import (
     require_api_key,
 )
 from app.settings import SettingsDep
+from shapespace.jobs import MorphJob
 
 router = APIRouter(prefix="/meshes", tags=["meshes"], dependencies=[Depends(require_api_key)])
 
 MeshJobDep = Annotated[MorphJob, Depends(morph_job_dependency(
-    morphing.mesh_job_from_json, morphing.mesh_job_from_upload, ("pose0", "pose1", "model")))]
+    translate.mesh_job_from_json, translate.mesh_job_from_upload, ("pose0", "pose1", "model")))]
 
 
 @router.post("/morph", summary="Morph a triangle mesh between two poses",
@@ -40,4 +40,4 @@ async def morph(job: MeshJobDep, request: Request, stats: StatsDep) -> Response:
 @router.post("/encode", summary="Shape-space point of a mesh pose", response_model=schemas.MeshEncoding,
              openapi_extra=request_body(schemas.MeshEncodeRequest), responses=ERROR_RESPONSES)
 async def encode(request: Request, settings: SettingsDep) -> Response:
-    return await encoding_response(request, settings, morphing.mesh_encoding)
+    return await encoding_response(request, settings, translate.mesh_encoding)

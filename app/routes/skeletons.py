@@ -13,8 +13,7 @@ from typing import Annotated
 from fastapi import APIRouter, Depends, Request
 from fastapi.responses import Response
 
-from app import morphing, schemas, streaming
-from app.morphing import MorphJob
+from app import schemas, streaming, translate
 from app.routes import (
     ERROR_RESPONSES,
     MORPH_RESPONSES,
@@ -25,11 +24,12 @@ from app.routes import (
     require_api_key,
 )
 from app.settings import SettingsDep
+from shapespace.jobs import MorphJob
 
 router = APIRouter(prefix="/skeletons", tags=["skeletons"], dependencies=[Depends(require_api_key)])
 
 SkeletonJobDep = Annotated[MorphJob, Depends(morph_job_dependency(
-    morphing.skeleton_job_from_json, morphing.skeleton_job_from_upload, ("bvh", "model")))]
+    translate.skeleton_job_from_json, translate.skeleton_job_from_upload, ("bvh", "model")))]
 
 
 @router.post("/morph", summary="Morph a skeleton between two poses",
@@ -42,4 +42,4 @@ async def morph(job: SkeletonJobDep, request: Request, stats: StatsDep) -> Respo
 @router.post("/encode", summary="Shape-space point of a skeleton pose", response_model=schemas.SkeletonEncoding,
              openapi_extra=request_body(schemas.SkeletonEncodeRequest), responses=ERROR_RESPONSES)
 async def encode(request: Request, settings: SettingsDep) -> Response:
-    return await encoding_response(request, settings, morphing.skeleton_encoding)
+    return await encoding_response(request, settings, translate.skeleton_encoding)

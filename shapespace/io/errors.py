@@ -12,7 +12,7 @@ from __future__ import annotations
 import functools
 from typing import Callable, TypeVar
 
-__all__ = ["FileFormatError", "display_name", "guard"]
+__all__ = ["FileFormatError", "UnsupportedFormatError", "display_name", "guard"]
 
 _F = TypeVar("_F", bound=Callable)
 
@@ -26,22 +26,38 @@ class FileFormatError(ValueError):
     """Bad input file: ``str(err)`` is ``"<file>: <where>: <problem>"``.
 
     ``filename``, ``where`` and ``problem`` are also kept as attributes so that the service can
-    put them into structured error responses.
+    put them into structured error responses; ``field`` is the input field the file came in
+    (``pose0``, ``bvh``, ...), set by `shapespace.io.inputs`, None for a file read directly.
     """
 
-    def __init__(self, problem: str, *, filename: str | None = None, where: str | None = None):
+    def __init__(self, problem: str, *, filename: str | None = None, where: str | None = None,
+                 field: str | None = None):
         self.filename = display_name(filename)
         self.where = where
         self.problem = problem
+        self.field = field
         text = f"{self.filename}: {where}: {problem}" if where else f"{self.filename}: {problem}"
         super().__init__(text)
 
     def __reduce__(self):
-        return (_rebuild, (self.problem, self.filename, self.where))
+        return (_rebuild, (type(self), self.problem, self.filename, self.where, self.field))
 
 
-def _rebuild(problem: str, filename: str, where: str | None) -> FileFormatError:
-    return FileFormatError(problem, filename=filename, where=where)
+class UnsupportedFormatError(FileFormatError):
+    """A file whose format (from its name or an explicit file type) the input does not take."""
+
+    def __init__(self, problem: str, *, filename: str | None = None, field: str | None = None):
+        super().__init__(problem, filename=filename, field=field)
+        self.args = (problem,)
+
+    def __str__(self) -> str:
+        return self.problem
+
+
+def _rebuild(cls: type, problem: str, filename: str, where: str | None, field: str | None) -> FileFormatError:
+    if cls is UnsupportedFormatError:
+        return cls(problem, filename=filename, field=field)
+    return cls(problem, filename=filename, where=where, field=field)
 
 
 def guard(func: _F) -> _F:

@@ -19,6 +19,8 @@ from typing import Any
 import numpy as np
 import orjson
 
+from .entries import Output
+
 # Output size estimate: bytes per coordinate in text (shortest float64 repr and a separator).
 TEXT_COORDINATE = 25
 TEXT_POINT = 3 * TEXT_COORDINATE + 3
@@ -26,24 +28,22 @@ TEXT_QUATERNION = 4 * TEXT_COORDINATE + 3
 TEXT_INDEX = 8
 FRAME_OVERHEAD = 64
 HEADER_OVERHEAD = 4096
-GLTF_SKELETON_JOINT = 1200 + 64 + 320  # node, accessors, channels as JSON; bind matrix; bone mesh
-GLTF_MESH_FRAME = 160
 
 
-def estimate_bytes(fmt: str, kind: str, n: int, k: int, faces: int, *, orientations: bool = False) -> int:
-    """An upper estimate of the response size of k frames of n points (and `faces` triangles);
-    `orientations`: the text frames also carry a quaternion per joint (f32 and glTF sizes are
-    the same either way: f32 carries positions only, glTF always has rotation channels)."""
-    header = HEADER_OVERHEAD + faces * 3 * TEXT_INDEX + n * 32 * (kind == "skeleton") + k * TEXT_COORDINATE
-    if fmt in ("json", "ndjson", "sse"):
-        return header + k * (n * (TEXT_POINT + TEXT_QUATERNION * orientations) + FRAME_OVERHEAD)
-    if fmt == "f32":
-        return header + k * (24 + 12 * n)
-    if kind == "mesh":
-        size = HEADER_OVERHEAD + 12 * n + 12 * faces + k * (12 * n + 8 + GLTF_MESH_FRAME) + 4 * k * k
-    else:
-        size = HEADER_OVERHEAD + n * GLTF_SKELETON_JOINT + k * (4 + 28 * n)
-    return size if fmt == "glb" else size * 4 // 3 + HEADER_OVERHEAD
+def _header_bytes(kind: str, n: int, k: int, faces: int) -> int:
+    return HEADER_OVERHEAD + faces * 3 * TEXT_INDEX + n * 32 * (kind == "skeleton") + k * TEXT_COORDINATE
+
+
+def text_bytes(kind: str, n: int, k: int, faces: int, orientations: bool) -> int:
+    """Upper estimate of a JSON, NDJSON or SSE morph of k frames of n points (`orientations`:
+    a quaternion per joint too)."""
+    return _header_bytes(kind, n, k, faces) + k * (n * (TEXT_POINT + TEXT_QUATERNION * orientations)
+                                                    + FRAME_OVERHEAD)
+
+
+def f32_bytes(kind: str, n: int, k: int, faces: int, orientations: bool) -> int:
+    """Upper estimate of an f32 morph: positions only, whatever `orientations` says."""
+    return _header_bytes(kind, n, k, faces) + k * (24 + 12 * n)
 
 
 def _json(value: Any) -> bytes:
@@ -160,5 +160,25 @@ class F32Encoder(Encoder):
         return struct.pack("<II", self.ERROR, len(text)) + text
 
 
-ENCODERS: dict[str, type[Encoder]] = {"json": JSONEncoder, "ndjson": NDJSONEncoder, "sse": SSEEncoder,
-                                      "f32": F32Encoder}
+_RECORDS = {"type": "string", "description": "header, frame..., end|error"}
+_SSE_EVENT = {  # one server-sent event as OpenAPI tools read text/event-stream: name, id (frames), JSON data
+    "type": "object", "required": ["event", "data"],
+    "description": "events header, frame, end, error; data is the record as JSON",
+    "properties": {"event": {"type": "string", "enum": ["header", "frame", "end", "error"]},
+                   "data": {"type": "string", "contentMediaType": "application/json"},
+                   "id": {"type": "string"}}}
+_SSF1 = {"type": "string", "format": "binary", "description": "SSF1 little-endian float32 stream"}
+
+STREAM_OUTPUTS: dict[str, Output] = {o.name: o for o in (
+    Output("json", "application/json", 'one document {"header", "frames": [{"index", "t", "positions"}]}',
+           text_bytes, {"$ref": "#/components/schemas/MorphDocument"}, encoder=JSONEncoder, suffixes=(".json",)),
+    Output("ndjson", "application/x-ndjson", "a header record, one frame record per frame as it is decoded, "
+           "then end (or a final error)", text_bytes, _RECORDS, encoder=NDJSONEncoder,
+           aliases=("application/jsonl", "application/jsonlines", "application/x-jsonlines"),
+           suffixes=(".ndjson", ".jsonl")),
+    Output("sse", "text/event-stream", "the same records as server-sent events", text_bytes, _SSE_EVENT,
+           encoder=SSEEncoder, suffixes=(".sse",)),
+    Output("f32", "application/octet-stream", "little-endian binary framing: JSON header, then per frame "
+           "index, t and float32 positions; for large meshes", f32_bytes, _SSF1, encoder=F32Encoder,
+           suffixes=(".f32", ".ssf")),
+)}

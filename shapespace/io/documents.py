@@ -1,0 +1,49 @@
+"""Document outputs: the whole morph as one glTF 2.0 animation (GLB, or .gltf with the buffer
+embedded), written by `shapespace.io.gltf_writer` after the last frame is decoded."""
+
+from __future__ import annotations
+
+import numpy as np
+
+from .entries import Output
+from .gltf_writer import mesh_animation, skeleton_animation
+from .streams import HEADER_OVERHEAD
+
+GLTF_SKELETON_JOINT = 1200 + 64 + 320  # node, accessors, channels as JSON; bind matrix; bone mesh
+GLTF_MESH_FRAME = 160
+
+
+def glb_bytes(kind: str, n: int, k: int, faces: int, orientations: bool) -> int:
+    """Upper estimate of a GLB morph: meshes as a morph target per frame, skeletons as joint
+    channels (rotation channels always, so `orientations` does not change it)."""
+    if kind == "mesh":
+        return HEADER_OVERHEAD + 12 * n + 12 * faces + k * (12 * n + 8 + GLTF_MESH_FRAME) + 4 * k * k
+    return HEADER_OVERHEAD + n * GLTF_SKELETON_JOINT + k * (4 + 28 * n)
+
+
+def gltf_bytes(kind: str, n: int, k: int, faces: int, orientations: bool) -> int:
+    """Upper estimate of an embedded .gltf: the GLB's buffer in base64, plus the JSON."""
+    return glb_bytes(kind, n, k, faces, orientations) * 4 // 3 + HEADER_OVERHEAD
+
+
+def _writer(binary: bool):
+    def write(job, frames: np.ndarray, rotations: np.ndarray | None = None) -> bytes:
+        """The job's animation from its (k, n, 3) frames and, for a skeleton, (k, n, 4) world
+        joint orientations (None: identity joints)."""
+        if job.kind == "mesh":
+            return mesh_animation(job.morph.faces, job.morph.pose0, frames, fps=job.fps, binary=binary,
+                                  name=job.name)
+        return skeleton_animation(job.morph.topology.parents, job.names, frames, frames_rotations=rotations,
+                                  fps=job.fps, binary=binary, name=job.name)
+    return write
+
+
+_ANIMATION = ("an animation at fps: meshes as one morph target per frame stepped by a weights channel; "
+              "skeletons as a joint hierarchy with a skin, translation and rotation channels and a bone mesh")
+
+DOCUMENT_OUTPUTS: dict[str, Output] = {o.name: o for o in (
+    Output("glb", "model/gltf-binary", f"binary glTF 2.0: {_ANIMATION}", glb_bytes,
+           {"type": "string", "format": "binary"}, write=_writer(True), suffixes=(".glb",)),
+    Output("gltf", "model/gltf+json", f"glTF 2.0 JSON with the buffer embedded: {_ANIMATION}", gltf_bytes,
+           {"type": "object"}, write=_writer(False), suffixes=(".gltf",)),
+)}

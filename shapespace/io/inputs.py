@@ -1,0 +1,200 @@
+"""File inputs: which files make which spec, read the same way for the service and the CLI.
+
+An input is chosen by the fields its files come in (``pose0`` and ``pose1``; ``model``; ``bvh``)
+and the morph's kind (`choose_input`). Each reader turns `Upload`s and parameters into a `MeshSpec` or
+`SkeletonSpec` with the library's defaults for everything the files do not say (method,
+alignment, welding), which the caller then replaces with what its user asked for.
+
+A file the reader cannot take is an `UnsupportedFormatError`, one it cannot read a
+`FileFormatError`; both carry the field the file came in.
+"""
+
+from __future__ import annotations
+
+import re
+from collections.abc import Callable, Mapping
+from dataclasses import dataclass
+from pathlib import PurePath
+from typing import Any
+
+import numpy as np
+
+from ..errors import ChoiceError, MismatchedPosesError, MissingInputError
+from ..specs import Limits, MeshSpec, SkeletonSpec, check_count
+from .bvh import bvh_poses, read_bvh
+from .entries import Input, Parameter
+from .errors import FileFormatError, UnsupportedFormatError
+from .gltf import read_morph_targets, read_skin_poses
+from .meshes import MESH_FORMATS, mesh_format, read_mesh
+
+GLTF_SUFFIXES = ("glb", "gltf")
+
+
+@dataclass(frozen=True)
+class Upload:
+    """One input file in memory: the field it came in, its name (for its format and for
+    messages) and its bytes."""
+
+    field: str
+    filename: str | None
+    data: bytes
+
+
+def output_name(filename: str | None, default: str) -> str:
+    """`<stem>-morph` from an input file's name (safe characters only), else `default`."""
+    stem = PurePath(filename).stem if filename else ""
+    stem = re.sub(r"[^A-Za-z0-9._-]+", "_", stem).strip("._")[:64]
+    return f"{stem}-morph" if stem else default
+
+
+def _read(upload: Upload, reader: Callable[[], Any]) -> Any:
+    """Run a reader; its FileFormatError is tagged with the upload's field."""
+    try:
+        return reader()
+    except FileFormatError as exc:
+        exc.field = upload.field
+        raise
+
+
+def _suffix(upload: Upload, file_type: str | None, allowed: tuple[str, ...]) -> str:
+    """The format of `upload` (from `file_type`, else its name), or UnsupportedFormatError."""
+    if file_type is not None:
+        fmt, where = file_type.strip().lower().lstrip("."), "file_type"
+    else:
+        fmt, where = PurePath(upload.filename or "").suffix.lower().lstrip("."), "the file name"
+    if fmt not in allowed:
+        told = f"{fmt!r} (from {where})" if fmt else f"a file without an extension ({upload.filename or 'unnamed'})"
+        raise UnsupportedFormatError(f"cannot read {told}; this field takes {', '.join(allowed)} "
+                                     "(name the file with its extension or set file_type)",
+                                     filename=upload.filename, field=upload.field)
+    return fmt
+
+
+def _mesh_file(upload: Upload, file_type: str | None) -> tuple[np.ndarray, np.ndarray]:
+    try:
+        mesh_format(upload.filename, file_type)
+    except FileFormatError as exc:
+        raise UnsupportedFormatError(exc.problem, filename=upload.filename, field=upload.field) from None
+    return _read(upload, lambda: read_mesh(upload.data, filename=upload.filename, file_type=file_type))
+
+
+def _same_mesh(a: Upload, v0: np.ndarray, f0: np.ndarray, b: Upload, v1: np.ndarray, f1: np.ndarray) -> None:
+    """The two uploads must be one mesh in two poses: same vertex count, same faces."""
+    name0, name1 = a.filename or a.field, b.filename or b.field
+    if len(v0) != len(v1):
+        raise MismatchedPosesError(f"pose0 ({name0}) has {len(v0):,} vertices but pose1 ({name1}) has {len(v1):,}; "
+                                   "the two files must be the same mesh in two poses", field=b.field)
+    if f0.shape != f1.shape:
+        raise MismatchedPosesError(f"pose0 ({name0}) has {len(f0):,} triangles but pose1 ({name1}) has "
+                                   f"{len(f1):,}; the two files must have the same faces", field=b.field)
+    differ = np.flatnonzero((f0 != f1).any(axis=1))
+    if differ.size:
+        i = int(differ[0])
+        raise MismatchedPosesError(f"pose0 ({name0}) and pose1 ({name1}) have different faces: {differ.size:,} of "
+                                   f"{len(f0):,} differ, the first is face {i}: {f0[i].tolist()} vs "
+                                   f"{f1[i].tolist()}", field=b.field, index=i)
+
+
+def read_mesh_files(files: Mapping[str, Upload], params: Mapping[str, Any], limits: Limits) -> MeshSpec:
+    """Two mesh files of one connectivity (pose1 absent: one pose, for encoding)."""
+    first = files["pose0"]
+    v0, f0 = _mesh_file(first, params.get("file_type"))
+    check_count(first.field, "vertices", len(v0), limits.max_vertices, "max_vertices")
+    pose1 = None
+    if "pose1" in files:
+        second = files["pose1"]
+        v1, f1 = _mesh_file(second, params.get("file_type"))
+        _same_mesh(first, v0, f0, second, v1, f1)
+        pose1 = v1
+    return MeshSpec(f0, v0, pose1, name=output_name(first.filename, "mesh-morph"), source=first.field)
+
+
+def read_targets_file(files: Mapping[str, Upload], params: Mapping[str, Any], limits: Limits) -> MeshSpec:
+    """A glTF/GLB mesh and one of its morph targets (`target` None: the mesh alone, one pose)."""
+    model = files["model"]
+    _suffix(model, params.get("file_type"), GLTF_SUFFIXES)
+    name = output_name(model.filename, "mesh-morph")
+    if params.get("target") is None:
+        v0, f0 = _read(model, lambda: read_mesh(model.data, filename=model.filename, file_type=params.get("file_type")))
+        check_count(model.field, "vertices", len(v0), limits.max_vertices, "max_vertices")
+        return MeshSpec(f0, v0, None, name=name, source=model.field)
+    faces, pose0, pose1, _ = _read(model, lambda: read_morph_targets(model.data, filename=model.filename,
+                                                                      target=params["target"]))
+    check_count(model.field, "vertices", len(pose0), limits.max_vertices, "max_vertices")
+    return MeshSpec(faces, pose0, pose1, name=name, source=model.field)
+
+
+def read_bvh_file(files: Mapping[str, Upload], params: Mapping[str, Any], limits: Limits) -> SkeletonSpec:
+    """A BVH clip posed at `frame0` and `frame1` (None: one pose, for encoding)."""
+    upload = files["bvh"]
+    _suffix(upload, None, ("bvh",))
+    clip = _read(upload, lambda: read_bvh(upload.data, filename=upload.filename))
+    check_count(upload.field, "joints", len(clip.names), limits.max_joints, "max_joints")
+    frames = [params["frame0"]] + ([params["frame1"]] if params.get("frame1") is not None else [])
+    positions, rotations = _read(upload, lambda: bvh_poses(clip, frames))
+    return _skeleton(clip.parents, clip.names, positions, rotations, upload)
+
+
+def read_skin_file(files: Mapping[str, Upload], params: Mapping[str, Any], limits: Limits) -> SkeletonSpec:
+    """The joints of a glTF/GLB skin at the animation times `time0` and `time1` (None: one pose)."""
+    model = files["model"]
+    _suffix(model, params.get("file_type"), GLTF_SUFFIXES)
+    t0, t1 = params["time0"], params.get("time1")
+    poses = _read(model, lambda: read_skin_poses(model.data, filename=model.filename,
+                                                 times=(t0, t0 if t1 is None else t1),
+                                                 animation=params["animation"]))
+    check_count(model.field, "joints", len(poses.names), limits.max_joints, "max_joints")
+    keep = 1 if t1 is None else 2
+    return _skeleton(poses.parents, poses.names, poses.positions[:keep], poses.rotations[:keep], model)
+
+
+def _skeleton(parents, names, positions: np.ndarray, rotations: np.ndarray, upload: Upload) -> SkeletonSpec:
+    two = positions.shape[0] > 1
+    return SkeletonSpec(np.asarray(parents, dtype=np.int64), list(names), positions[0],
+                        positions[1] if two else None, rotations[0], rotations[1] if two else None,
+                        name=output_name(upload.filename, "skeleton-morph"), source=upload.field)
+
+
+FILE_TYPE = Parameter("file_type", str, None, "format of the files when their names do not tell it")
+FILE_INPUTS: dict[str, Input] = {i.name: i for i in (
+    Input("mesh-files", "mesh", ("pose0", "pose1"), MESH_FORMATS,
+          "two files of one mesh in two poses (same vertex count and faces)", read_mesh_files, (FILE_TYPE,)),
+    Input("morph-targets", "mesh", ("model",), GLTF_SUFFIXES,
+          "one glTF/GLB mesh with morph targets: pose0 the base, pose1 the base plus the target", read_targets_file,
+          (Parameter("target", str, "0", "morph target: a name or a 0-based index", required=True), FILE_TYPE)),
+    Input("bvh", "skeleton", ("bvh",), ("bvh",), "a BVH clip posed at two frames", read_bvh_file,
+          (Parameter("frame0", int, 0, "0-based BVH frame of pose0"),
+           Parameter("frame1", int, None, "0-based BVH frame of pose1", required=True))),
+    Input("skin", "skeleton", ("model",), GLTF_SUFFIXES,
+          "one glTF/GLB with a skin and an animation, its joints at two times", read_skin_file,
+          (Parameter("time0", float, 0.0, "animation time of pose0, seconds"),
+           Parameter("time1", float, None, "animation time of pose1, seconds", required=True),
+           Parameter("animation", str, "0", "animation: a name or a 0-based index"), FILE_TYPE)),
+)}
+
+def choose_input(kind: str, files: Mapping[str, Upload]) -> Input:
+    """The input of `kind` ('mesh' or 'skeleton') whose file fields the given ones are (its
+    first field at least), or ChoiceError naming every way."""
+    given = set(files)
+    matches = [i for i in FILE_INPUTS.values() if i.kind == kind and i.files[0] in given and given <= set(i.files)]
+    if len(matches) != 1:
+        fields = tuple(dict.fromkeys(f for i in FILE_INPUTS.values() if i.kind == kind for f in i.files))
+        ways = "; or ".join(f"{' and '.join(i.files)} ({i.summary})" for i in FILE_INPUTS.values() if i.kind == kind)
+        raise ChoiceError(f"upload the files of exactly one input: {ways}", fields=fields)
+    return matches[0]
+
+
+def read_input(kind: str, files: Mapping[str, Upload], params: Mapping[str, Any], limits: Limits, *,
+               need_pose1: bool = True) -> MeshSpec | SkeletonSpec:
+    """The spec of the files: the input chosen by `choose_input`, its parameters with their
+    defaults, read by its reader. `need_pose1` False allows one pose (encoding)."""
+    chosen = choose_input(kind, files)
+    values = {p.name: params[p.name] if params.get(p.name) is not None else
+              p.default if need_pose1 or not p.required else None for p in chosen.parameters}
+    if need_pose1:
+        needed = [*chosen.files, *(p.name for p in chosen.parameters if p.required)]
+        absent = [name for name in needed if name not in files and values.get(name) is None]
+        if absent:
+            raise MissingInputError(f"{chosen.summary}: give {' and '.join(needed)}; missing: {', '.join(absent)}",
+                                    fields=tuple(absent))
+    return chosen.read(files, values, limits)

@@ -1,0 +1,282 @@
+"""Morph jobs: a spec, a timing and an output format become a checked, built morph that yields
+its header, its frames in batches, and its finished document.
+
+The service and the command line both run morphs through here, so the checks (limits, output
+size, compute), the defaults and the header are the same for both. Everything before the first
+frame happens in `mesh_job` / `skeleton_job`: the counts and the estimated output size are
+checked against `Limits` before the core object is built (which then checks the geometry), so
+a refused job costs no precomputation. What is left is per-frame work: `MorphJob.batches`.
+
+>>> import numpy as np
+>>> spec = MeshSpec(np.array([[0, 1, 2], [0, 2, 3]]), np.array([[0, 0, 0], [1, 0, 0], [1, 1, 0], [0, 1, 0.]]),
+...                 np.array([[0, 0, 0], [1, 0, 0], [1, 1, 0], [0, 0, 1.]]))
+>>> job = mesh_job(spec, Timing(frames=3), "ndjson")
+>>> [batch.start for batch in job.batches()], job.header()["method"]
+([0, 1, 2], 'polygon')
+"""
+
+from __future__ import annotations
+
+from collections.abc import Callable, Iterator
+from dataclasses import dataclass
+from typing import Any
+
+import numpy as np
+
+from .errors import MissingInputError, OutputTooLargeError, ShapeSpaceError, WorkLimitError
+from .io.registry import output
+from .kinematics import continuous_quaternions
+from .mesh import MeshMorph
+from .methods import resolve_options
+from .skeleton import SkeletonMorph
+from .specs import Limits, MeshSpec, SkeletonSpec, Timing, check_count
+
+SKELETON_BATCH_POINTS = 20_000
+
+
+@dataclass(frozen=True, eq=False)
+class Batch:
+    """Consecutive frames `start` .. `start + len(times) - 1`: positions (b, n, 3) and, for a
+    skeleton with orientations, unit quaternions (b, n, 4) xyzw, else None."""
+
+    start: int
+    times: np.ndarray
+    positions: np.ndarray
+    rotations: np.ndarray | None
+
+
+@dataclass(eq=False)
+class MorphJob:
+    """A built morph and what to answer with; decoding is the only work left.
+
+    `morph` is a core `MeshMorph` or `SkeletonMorph`; frames come out in the caller's vertex or
+    joint order. `on_decode(count)` is called after every decoded batch (a counter).
+    """
+
+    kind: str
+    morph: MeshMorph | SkeletonMorph
+    times: np.ndarray
+    fps: float
+    format: str
+    name: str
+    names: list[str] | None = None
+    on_decode: Callable[[int], None] | None = None
+
+    @property
+    def count(self) -> int:
+        """Points per frame: vertices or joints."""
+        return int(self.morph.pose0.shape[0])
+
+    @property
+    def orientations(self) -> bool:
+        """True for a skeleton morph with joint orientations (built with both rotations)."""
+        return self.kind == "skeleton" and bool(self.morph.has_orientations)
+
+    @property
+    def batch(self) -> int:
+        """Frames per decoding step: one mesh frame, or enough skeleton frames for a few ms."""
+        if self.kind == "mesh":
+            return 1
+        return int(min(64, max(1, SKELETON_BATCH_POINTS // self.count)))
+
+    def header(self) -> dict[str, Any]:
+        """The header record (also the `header` of a JSON document and of an f32 stream)."""
+        head: dict[str, Any] = {
+            "type": "header",
+            "kind": self.kind,
+            "count": self.count,
+            "frames": int(self.times.size),
+            "times": self.times.tolist(),
+            "fps": self.fps,
+        }
+        if self.kind == "mesh":
+            head["method"] = self.morph.method
+            head["faces"] = self.morph.faces
+        else:
+            head["method"] = None
+            head["names"] = self.names
+            head["parents"] = self.morph.topology.parents
+            head["orientations"] = self.orientations
+        head["diagnostics"] = self.morph.diagnostics
+        return head
+
+    def decode(self, times: np.ndarray, previous: np.ndarray | None = None) -> tuple[np.ndarray, np.ndarray | None]:
+        """Positions (T, n, 3) at `times` and, when the morph has them, orientations (T, n, 4)
+        sign-continuous with `previous` (n, 4), the orientations of the frame before. CPU work:
+        a worker thread's, never an event loop's. Non-finite results are an error, never output.
+        """
+        times = np.asarray(times, dtype=np.float64)
+        frames = np.ascontiguousarray(self.morph(times))
+        if self.on_decode is not None:
+            self.on_decode(int(frames.shape[0]))
+        if not np.isfinite(frames).all():
+            raise RuntimeError("the decoded frame has non-finite coordinates")
+        if not self.orientations:
+            return frames, None
+        rotations = self.morph.orientations(times)
+        if not np.isfinite(rotations).all():
+            raise RuntimeError("the decoded frame has non-finite joint orientations")
+        return frames, continuous_quaternions(rotations, previous)
+
+    def batches(self) -> Iterator[Batch]:
+        """Every frame, a step (`batch` frames) at a time, orientations continuous across steps.
+
+        Each `next` decodes one step, so a caller can run each step on a worker thread and stop
+        between steps (a client gone)."""
+        previous = None
+        for start in range(0, self.times.size, self.batch):
+            times = self.times[start:start + self.batch]
+            positions, rotations = self.decode(times, previous)
+            if rotations is not None:
+                previous = rotations[-1]
+            yield Batch(start, times, positions, rotations)
+
+    def document(self, frames: np.ndarray, rotations: np.ndarray | None = None) -> bytes:
+        """The whole animation in the job's document format, from every frame (k, n, 3) and,
+        for a skeleton with orientations, (k, n, 4) world joint orientations."""
+        return output(self.format).write(self, frames, rotations)
+
+    def render(self) -> bytes:
+        """The document decoded and written in one call (for scripts and the command line)."""
+        batches = list(self.batches())
+        positions = np.concatenate([b.positions for b in batches])
+        rotations = np.concatenate([b.rotations for b in batches]) if self.orientations else None
+        return self.document(positions, rotations)
+
+
+def check_output(fmt: str, kind: str, n: int, k: int, faces: int, limits: Limits, *, orientations: bool) -> None:
+    """OutputTooLargeError when the format's estimate of k frames of n points is over the limit."""
+    size = output(fmt).estimate(kind, n, k, faces, orientations)
+    if size > limits.max_output_bytes:
+        raise OutputTooLargeError(f"the {fmt} output would be about {size:,} bytes ({k} frames of {n:,} points), "
+                                  f"more than the limit of {limits.max_output_bytes:,} (max_output_bytes); "
+                                  "ask for fewer frames or a more compact format", field="frames")
+
+
+def check_work(frames: int, points: int, limits: Limits, *, what: str) -> None:
+    """WorkLimitError when frames x points is over the compute budget `max_work`."""
+    work = frames * points
+    if work > limits.max_work:
+        raise WorkLimitError(f"{frames:,} frames of {points:,} {what} is {work:,} {what[:-1]}-frames of work, more "
+                             f"than the budget of {limits.max_work:,} (max_work); ask for fewer frames",
+                             field="frames")
+
+
+def _pose1(spec: MeshSpec | SkeletonSpec) -> np.ndarray:
+    if spec.pose1 is None:
+        raise MissingInputError("a morph needs pose1, the second pose", field="pose1")
+    return spec.pose1
+
+
+def _renamed(build: Callable[[], Any], rename: dict[str, str]) -> Any:
+    """Build a core object; a core error on a renamed input names the caller's field."""
+    try:
+        return build()
+    except ShapeSpaceError as exc:
+        if exc.field in rename:
+            exc.field = rename[exc.field]
+            exc.fields = (exc.field,)
+        raise
+
+
+def build_mesh(spec: MeshSpec, *, method: str | None = None) -> MeshMorph:
+    """The core morph of a mesh spec (`method` overrides the spec's; encoding uses 'linear')."""
+    options = resolve_options({k: v for k, v in spec.options.items() if v is not None})
+    pose1 = spec.pose0 if spec.pose1 is None else spec.pose1
+    return MeshMorph(spec.faces, spec.pose0, pose1, method=method or spec.method,
+                     align=spec.align and spec.pose1 is not None, weld=spec.weld, **options)
+
+
+def build_skeleton(spec: SkeletonSpec) -> SkeletonMorph:
+    """The core morph of a skeleton spec; with both rotations it also interpolates orientations."""
+    if (spec.rotations0 is None) != (spec.rotations1 is None):
+        given, missing = ("rotations0", "rotations1") if spec.rotations1 is None else ("rotations1", "rotations0")
+        raise MissingInputError(f"{missing} is missing: {given} was given, and joint rotations go with both poses "
+                                "(give rotations0 and rotations1, or neither)", field=missing)
+    pose1 = spec.pose0 if spec.pose1 is None else spec.pose1
+    return _renamed(lambda: SkeletonMorph(spec.parents, spec.pose0, pose1, align=spec.align and spec.pose1 is not None,
+                                          rotations0=spec.rotations0, rotations1=spec.rotations1),
+                    {"parents": spec.source} if spec.source != "parents" else {})
+
+
+def mesh_job(spec: MeshSpec, timing: Timing, fmt: str, limits: Limits = Limits(),
+             on_decode: Callable[[int], None] | None = None) -> MorphJob:
+    """A checked, built mesh morph that answers in `fmt` (a registered output)."""
+    n = int(spec.pose0.shape[0])
+    check_count(spec.source, "vertices", n, limits.max_vertices, "max_vertices")
+    _pose1(spec)
+    times = timing.resolve(limits)
+    check_output(fmt, "mesh", n, times.size, int(spec.faces.shape[0]), limits, orientations=False)
+    check_work(times.size, n, limits, what="vertices")
+    return MorphJob("mesh", build_mesh(spec), times, timing.fps, fmt, spec.name, None, on_decode)
+
+
+def skeleton_job(spec: SkeletonSpec, timing: Timing, fmt: str, limits: Limits = Limits(),
+                 on_decode: Callable[[int], None] | None = None) -> MorphJob:
+    """A checked, built skeleton morph that answers in `fmt` (a registered output)."""
+    n = int(spec.parents.shape[0])
+    check_count(spec.source, "joints", n, limits.max_joints, "max_joints")
+    _pose1(spec)
+    times = timing.resolve(limits)
+    check_output(fmt, "skeleton", n, times.size, 0, limits, orientations=spec.rotations0 is not None)
+    check_work(times.size, n, limits, what="joints")
+    return MorphJob("skeleton", build_skeleton(spec), times, timing.fps, fmt, spec.name, spec.names, on_decode)
+
+
+def _alignment(alignment) -> dict[str, Any]:
+    return {"rotation": alignment.rotation.as_quat(), "center0": alignment.center0, "center1": alignment.center1}
+
+
+def skeleton_encoding(spec: SkeletonSpec, limits: Limits = Limits()) -> dict[str, Any]:
+    """The shape-space point of pose0 (and of the aligned pose1) of a skeleton, as plain data."""
+    check_count(spec.source, "joints", int(spec.parents.shape[0]), limits.max_joints, "max_joints")
+    morph = build_skeleton(SkeletonSpec(spec.parents, spec.names, spec.pose0, spec.pose1, align=spec.align,
+                                        source=spec.source))
+    topo = morph.topology
+
+    def point(p) -> dict[str, Any]:
+        return {"root": p.root, "lengths": p.lengths, "directions": p.directions, "spherical": p.spherical}
+
+    return {
+        "kind": "skeleton",
+        "root": topo.root,
+        "bones": topo.bones,
+        "bone_parents": topo.parents[topo.bones],
+        "names": spec.names,
+        "point0": point(morph.point0),
+        "point1": None if spec.pose1 is None else point(morph.point1),
+        "alignment": None if spec.pose1 is None else _alignment(morph.alignment),
+        "diagnostics": morph.diagnostics,
+    }
+
+
+def mesh_encoding(spec: MeshSpec, limits: Limits = Limits()) -> dict[str, Any]:
+    """The shape-space point of pose0 (and of the aligned pose1) of a mesh, in caller indices.
+
+    Built as a 'linear' morph: encoding does not depend on the method, and 'linear' skips the
+    method's own precomputation (the least-squares factorisation of 'lsq').
+    """
+    check_count(spec.source, "vertices", int(spec.pose0.shape[0]), limits.max_vertices, "max_vertices")
+    morph = build_mesh(spec, method="linear")
+    space, keep = morph.space, morph.keep
+
+    def point(p) -> dict[str, Any]:
+        return {
+            "first_vertices": p.first_vertices,
+            "first_directions": p.first_directions,
+            "spherical_directions": p.spherical_directions,
+            "edge_lengths": p.edge_lengths,
+            "normals": p.normals,
+            "spherical_normals": p.spherical_normals,
+        }
+
+    return {
+        "kind": "mesh",
+        "edges": keep[space.edges],
+        "first_edges": np.stack([keep[space.root_u], keep[space.root_w]], axis=1),
+        "point0": point(morph.point0),
+        "point1": None if spec.pose1 is None else point(morph.point1),
+        "alignment": None if spec.pose1 is None else _alignment(morph.alignment),
+        "diagnostics": {k: v for k, v in morph.diagnostics.items() if k != "method"},
+    }
+

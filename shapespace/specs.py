@@ -1,0 +1,104 @@
+"""Typed descriptions of a morph: what to morph (a spec), when (a timing), within what (limits).
+
+A spec is plain data, arrays plus options, made by whoever read the input: the HTTP layer from
+a JSON body, `shapespace.io.inputs` from files, a script from its own arrays. `shapespace.jobs`
+turns a spec into a running morph. Specs check nothing themselves: the job checks the limits,
+the core checks the geometry.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass, field
+from typing import Any
+
+import numpy as np
+
+from .errors import ChoiceError, LimitExceededError
+from .methods import DEFAULT_METHOD
+
+MIB, GIB = 1 << 20, 1 << 30
+
+
+@dataclass(frozen=True)
+class Limits:
+    """What one job may ask for; over a limit is a `LimitExceededError` naming the setting."""
+
+    max_vertices: int = 250_000
+    max_joints: int = 10_000
+    max_frames: int = 2_000
+    max_output_bytes: int = 2 * GIB
+    max_work: int = 200_000_000
+    """frames x points (vertices or joints): the compute budget of one morph"""
+
+
+@dataclass(frozen=True)
+class Timing:
+    """The frames wanted: `frames` evenly spaced times in [0, 1], or explicit `times`; `fps` is
+    the playback rate of document outputs (frame i at i / fps seconds)."""
+
+    frames: int | None = None
+    times: tuple[float, ...] | None = None
+    fps: float = 30.0
+
+    def resolve(self, limits: Limits) -> np.ndarray:
+        """Frame times (k,): i / (k - 1) for `frames`, else `times`; exactly one must be given."""
+        if (self.frames is None) == (self.times is None):
+            both = "both were given" if self.frames is not None else "neither was given"
+            raise ChoiceError(f"give exactly one of frames (an integer >= 2) and times (numbers in [0, 1]); {both}",
+                              fields=("frames", "times"))
+        name = "frames" if self.frames is not None else "times"
+        k = self.frames if self.frames is not None else len(self.times)
+        if k > limits.max_frames:
+            raise LimitExceededError(f"{name}: {k} frames asked for, the limit is {limits.max_frames} (max_frames)",
+                                     field=name)
+        if self.frames is not None:
+            return np.linspace(0.0, 1.0, self.frames)
+        return np.asarray(self.times, dtype=np.float64)
+
+
+@dataclass(frozen=True, eq=False)
+class MeshSpec:
+    """A triangle mesh in two poses and how to morph it.
+
+    faces (m, 3) int vertex indices; pose0, pose1 (n, 3) float64 positions (pose1 None: one
+    pose, for encoding only); `method` and `options` name a registered method and its options
+    (`shapespace.methods`); `name` names the output; `source` is the input field that holds the
+    vertices, for error messages.
+    """
+
+    faces: np.ndarray
+    pose0: np.ndarray
+    pose1: np.ndarray | None
+    method: str = DEFAULT_METHOD
+    align: bool = True
+    weld: bool | float = False
+    options: dict[str, Any] = field(default_factory=dict)
+    name: str = "mesh-morph"
+    source: str = "pose0"
+
+
+@dataclass(frozen=True, eq=False)
+class SkeletonSpec:
+    """A joint tree in two poses and how to morph it.
+
+    parents (n,) int, -1 at the root; names n joint names; pose0, pose1 (n, 3) float64 world
+    joint positions (pose1 None: one pose, for encoding only); rotations0, rotations1 (n, 4)
+    world joint orientations, quaternions xyzw, both or neither; `source` is the input field
+    that holds the hierarchy, for error messages.
+    """
+
+    parents: np.ndarray
+    names: list[str]
+    pose0: np.ndarray
+    pose1: np.ndarray | None
+    rotations0: np.ndarray | None = None
+    rotations1: np.ndarray | None = None
+    align: bool = True
+    name: str = "skeleton-morph"
+    source: str = "parents"
+
+
+def check_count(field: str, what: str, n: int, limit: int, setting: str) -> None:
+    """LimitExceededError when `n` `what` (vertices, joints) of `field` exceed `limit`."""
+    if n > limit:
+        raise LimitExceededError(f"{field} has {n:,} {what}, the limit is {limit:,} ({setting})", field=field)
