@@ -20,7 +20,7 @@ from fastapi import Depends, Request
 from pydantic import Field, SecretStr, field_validator
 from pydantic_settings import BaseSettings, NoDecode, SettingsConfigDict
 
-from shapespace.specs import GIB, MIB, Limits
+from shapespace.specs import MIB, Limits
 
 _JOB = Limits()
 

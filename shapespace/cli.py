@@ -9,10 +9,11 @@
 
 `morph` runs the core in this process, or, with ``--server URL``, sends the files to a
 service through the Python client (``shapespace_client``); the flags, the checks and the
-output are the same either way. Locally the input goes through the service's own request
-code (`app.morphing`: the file readers of `shapespace.io`, the same defaults, checks and limits,
-the header the service would send), the frames through the core and the glTF through
-`shapespace.io.gltf_writer`.
+output are the same either way. Locally the files go through the file inputs of
+`shapespace.io.inputs` and the job layer `shapespace.jobs` (the same readers, defaults,
+checks and limits, and the header the service would send); the choices of ``--method``, the
+method options' flags and ``--format`` are read from the registries (`shapespace.methods`,
+`shapespace.io.registry`). Nothing here needs the web layer; ``serve`` imports it when run.
 
 Which input is which:
 
@@ -36,18 +37,29 @@ import os
 import sys
 import time
 from collections.abc import Callable, Iterator, Sequence
-from dataclasses import dataclass, field
+from dataclasses import dataclass, field, replace
 from pathlib import Path
 from typing import Any, NoReturn
 
 import numpy as np
 
+from shapespace.errors import ShapeSpaceError
+from shapespace.io.errors import FileFormatError
+from shapespace.io.inputs import GLTF_SUFFIXES, Upload, read_input
+from shapespace.io.registry import MESH_FORMATS, OUTPUTS
+from shapespace.jobs import mesh_encoding, mesh_job, skeleton_encoding, skeleton_job
+from shapespace.methods import DEFAULT_METHOD, METHODS, OPTIONS
+from shapespace.specs import Limits, MeshSpec, SkeletonSpec, Timing
+
 PROG = "shapespace"
 DEFAULT_FRAMES = 30
-MESH_SUFFIXES = ("obj", "ply", "off", "stl", "glb", "gltf")
-GLTF_SUFFIXES = ("glb", "gltf")
-OUTPUT_SUFFIXES = {".glb": "glb", ".gltf": "gltf", ".ndjson": "ndjson", ".jsonl": "ndjson"}
-TRANSPORTS = ("auto", "ndjson", "f32", "sse", "json")
+LIMITS = Limits()
+DOCUMENTS = tuple(name for name, entry in OUTPUTS.items() if entry.document)
+OBJ_FOLDER = "obj"
+"""The command line's own output: one OBJ file per frame in a folder."""
+FORMATS = (*OUTPUTS, OBJ_FOLDER)
+OUTPUT_SUFFIXES = {suffix: name for name, entry in OUTPUTS.items() for suffix in entry.suffixes}
+TRANSPORTS = ("auto", *(name for name, entry in OUTPUTS.items() if not entry.document))
 
 
 class CLIError(Exception):
@@ -110,6 +122,19 @@ def _positive_int(minimum: int) -> Callable[[str], int]:
     return parse
 
 
+def _ranged(option) -> Callable[[str], int]:
+    """argparse type of a method option: an integer in the option's range."""
+    def parse(text: str) -> int:
+        try:
+            value = int(text)
+        except ValueError:
+            raise argparse.ArgumentTypeError(f"{text!r} is not an integer") from None
+        if not option.minimum <= value <= option.maximum:
+            raise argparse.ArgumentTypeError(f"{value} is outside {option.minimum}..{option.maximum}")
+        return value
+    return parse
+
+
 def _seconds(text: str) -> float:
     try:
         value = float(text)
@@ -146,7 +171,7 @@ def _add_input_flags(p: argparse.ArgumentParser, *, encode: bool) -> None:
     m = p.add_argument_group("mesh files")
     m.add_argument("--target", help="one glTF/GLB with morph targets: target name or 0-based index "
                    "(pose 1 = base + target" + ("" if encode else "; default 0") + ")")
-    m.add_argument("--file-type", choices=MESH_SUFFIXES, help="mesh format of both files when the names do not tell")
+    m.add_argument("--file-type", choices=MESH_FORMATS, help="mesh format of both files when the names do not tell")
     m.add_argument("--weld", action=argparse.BooleanOptionalAction, default=None,
                    help="merge vertices that coincide in both poses, e.g. UV seams (default: "
                    + ("off, as the encode endpoint)" if encode else "on, as for uploads)"))
@@ -183,10 +208,10 @@ def build_parser() -> argparse.ArgumentParser:
         "Inputs: two mesh files (OBJ, PLY, OFF, STL, GLB, glTF) of one mesh in two poses; or one .bvh\n"
         "with --frame1 (and --frame0); or one skinned .glb/.gltf with --time1 (and --time0, --animation);\n"
         "or one .glb/.gltf with morph targets (--target).\n\n"
-        "Outputs (--format, else from -o's suffix: .glb, .gltf, .ndjson/.jsonl, anything else a folder):\n"
-        "  ndjson  the service's NDJSON records (header, frames, end), to -o or to stdout\n"
-        "  glb     a glTF 2.0 animation (GLB); gltf the same as JSON with an embedded buffer\n"
-        "  obj     one OBJ per frame in the folder -o (skeletons as points and bone lines)\n\n"
+        "Outputs (--format, else from -o's suffix; a folder or no suffix: obj):\n"
+        + "".join(f"  {o.name:<7} {', '.join(o.suffixes)}: {o.summary}\n" for o in OUTPUTS.values())
+        + f"  {OBJ_FOLDER:<7} one OBJ per frame in the folder -o (skeletons as points and bone lines)\n"
+        "Streams go to -o or to stdout (default ndjson).\n\n"
         "Runs locally unless --server URL is given; the output is the same either way (over --transport\n"
         "f32, the service's default above 5,000 vertices, positions are float32).",
         epilog="examples:\n"
@@ -199,16 +224,22 @@ def build_parser() -> argparse.ArgumentParser:
     timing.add_argument("--frames", type=_positive_int(2),
                         help=f"k frames at t = i / (k - 1) (default {DEFAULT_FRAMES})")
     timing.add_argument("--times", type=_times, help="explicit morph times in [0, 1], comma-separated: 0,0.25,1")
-    morph.add_argument("--method", default="auto", help="mesh method: auto (default), polygon, lsq, averaging, "
-                       "exponential, linear")
-    morph.add_argument("--candidates", type=_positive_int(1), help="averaging budget K (method averaging)")
+    morph.add_argument("--method", default=DEFAULT_METHOD, choices=tuple(METHODS),
+                       help=f"mesh method (default {DEFAULT_METHOD}): " + "; ".join(
+                           f"{m.name}: {m.summary}" for m in METHODS.values()))
+    options = morph.add_argument_group("mesh method options (default: the method's own)")
+    for option in OPTIONS.values():
+        users = ", ".join(m.name for m in METHODS.values() if option in m.options)
+        options.add_argument(f"--{option.name.replace('_', '-')}", dest=option.name, type=_ranged(option),
+                             help=f"{option.help}; {option.minimum}..{option.maximum}, default {option.default} "
+                             f"(methods {users})")
     morph.add_argument("--fps", type=_fps, default=30.0, help="glTF playback rate: frame i at i / fps s (default 30)")
-    morph.add_argument("--format", choices=("glb", "gltf", "ndjson", "obj"), help="output format (see above)")
-    morph.add_argument("-o", "--output", metavar="OUT", help="output file (glb, gltf, ndjson) or folder (obj); "
-                       "ndjson goes to stdout without it")
+    morph.add_argument("--format", choices=FORMATS, help="output format (see above)")
+    morph.add_argument("-o", "--output", metavar="OUT", help="output file (every format but obj) or folder (obj); "
+                       "streams go to stdout without it")
     morph.add_argument("--transport", choices=TRANSPORTS, default="auto",
-                       help="--server stream format: auto (f32 above 5,000 vertices, else ndjson), ndjson, f32, "
-                       "sse, json")
+                       help="--server stream format: auto (f32 above 5,000 vertices, else ndjson), "
+                       + ", ".join(TRANSPORTS[1:]))
     morph.add_argument("-q", "--quiet", action="store_true", help="no progress bar (it shows only on a terminal)")
     morph.set_defaults(run=cmd_morph)
 
@@ -229,22 +260,20 @@ def build_parser() -> argparse.ArgumentParser:
 
 @dataclass
 class Inputs:
-    """What the positional files and flags describe, for the local code and the client alike.
+    """What the positional files and flags describe, for the local run and the client alike.
 
-    ``kind`` is mesh or skeleton; ``source`` one of pair (two mesh files), targets (one glTF
-    with morph targets), bvh, skin; ``fields`` the multipart form fields a service upload would
-    carry (strings, as the service reads them).
+    ``kind`` is mesh or skeleton; ``paths`` the files by the input field they go in (``pose0``,
+    ``pose1``, ``model``, ``bvh``: the fields of `shapespace.io.inputs`); ``params`` the input's
+    parameters given on the command line (frame0, time1, target, file_type, ...).
     """
 
     kind: str
-    source: str
-    paths: list[Path]
-    fields: dict[str, str] = field(default_factory=dict)
+    paths: dict[str, Path]
+    params: dict[str, Any] = field(default_factory=dict)
 
-    def files(self) -> dict[str, tuple[str, bytes]]:
-        """The uploads by form field, read from disk."""
-        names = {"pair": ("pose0", "pose1"), "targets": ("model",), "bvh": ("bvh",), "skin": ("model",)}[self.source]
-        return {name: (path.name, path.read_bytes()) for name, path in zip(names, self.paths)}
+    def uploads(self) -> dict[str, Upload]:
+        """The files by field, read from disk."""
+        return {name: Upload(name, path.name, path.read_bytes()) for name, path in self.paths.items()}
 
 
 def _suffix(path: Path, file_type: str | None = None) -> str:
@@ -260,41 +289,27 @@ def _existing(name: str, label: str) -> Path:
     return path
 
 
-def _form(value: Any) -> str:
-    if isinstance(value, bool):
-        return "true" if value else "false"
-    return repr(value) if isinstance(value, float) else str(value)
-
-
 def classify(args: argparse.Namespace, *, encode: bool = False) -> Inputs:
     """Which input the files and flags describe (see the module docstring); CLIError if unclear."""
     p0 = _existing(args.pose0, "POSE0")
     p1 = _existing(args.pose1, "POSE1") if args.pose1 else None
     skeleton_frames = args.frame0 is not None or args.frame1 is not None
     skeleton_times = args.time0 is not None or args.time1 is not None or args.animation is not None
-    fields: dict[str, str] = {"align": _form(bool(args.align))}
     s0 = _suffix(p0, args.file_type)
     if p1 is not None:
         if skeleton_frames or skeleton_times or args.target is not None:
             raise CLIError("two files are one mesh in two poses: --frame0/--frame1, --time0/--time1, --animation "
                            "and --target go with a single file")
         for path in (p0, p1):
-            if _suffix(path, args.file_type) not in MESH_SUFFIXES:
-                raise CLIError(f"{path}: not a mesh file (give {', '.join(MESH_SUFFIXES)}, or --file-type)")
-        if args.file_type:
-            fields["file_type"] = args.file_type
-        if args.weld is not None:
-            fields["weld"] = _form(args.weld)
-        return Inputs("mesh", "pair", [p0, p1], fields)
+            if _suffix(path, args.file_type) not in MESH_FORMATS:
+                raise CLIError(f"{path}: not a mesh file (give {', '.join(MESH_FORMATS)}, or --file-type)")
+        return Inputs("mesh", {"pose0": p0, "pose1": p1}, {"file_type": args.file_type})
     if s0 == "bvh":
         if skeleton_times or args.target is not None:
             raise CLIError(f"{p0}: a BVH takes --frame0/--frame1, not --time0/--time1/--animation/--target")
         if args.frame1 is None and not encode:
             raise CLIError(f"{p0}: give --frame1 (and --frame0, default 0): the BVH frames of the two poses")
-        fields["frame0"] = str(args.frame0 or 0)
-        if args.frame1 is not None:
-            fields["frame1"] = str(args.frame1)
-        return Inputs("skeleton", "bvh", [p0], fields)
+        return Inputs("skeleton", {"bvh": p0}, {"frame0": args.frame0, "frame1": args.frame1})
     if s0 in GLTF_SUFFIXES:
         if skeleton_frames:
             raise CLIError(f"{p0}: --frame0/--frame1 are BVH frames; a skinned glTF takes --time0/--time1 (seconds)")
@@ -303,26 +318,36 @@ def classify(args: argparse.Namespace, *, encode: bool = False) -> Inputs:
                 raise CLIError(f"{p0}: --target (morph targets) and --time0/--time1 (a skin) exclude each other")
             if args.time1 is None and not encode:
                 raise CLIError(f"{p0}: give --time1 (and --time0, default 0): the animation times of the two poses")
-            fields["time0"] = _form(float(args.time0 or 0.0))
-            if args.time1 is not None:
-                fields["time1"] = _form(float(args.time1))
-            if args.animation is not None:
-                fields["animation"] = args.animation
-            return Inputs("skeleton", "skin", [p0], fields)
-        if args.weld is not None:
-            fields["weld"] = _form(args.weld)
-        if encode and args.target is None:
-            return Inputs("mesh", "single", [p0], fields)
-        fields["target"] = args.target if args.target is not None else "0"
-        return Inputs("mesh", "targets", [p0], fields)
-    if s0 in MESH_SUFFIXES:
+            return Inputs("skeleton", {"model": p0}, {"time0": args.time0, "time1": args.time1,
+                                                      "animation": args.animation, "file_type": args.file_type})
+        return Inputs("mesh", {"model": p0}, {"target": args.target, "file_type": args.file_type})
+    if s0 in MESH_FORMATS:
         if encode and not (skeleton_frames or skeleton_times or args.target is not None):
-            if args.weld is not None:
-                fields["weld"] = _form(args.weld)
-            return Inputs("mesh", "single", [p0], fields)
+            return Inputs("mesh", {"pose0": p0}, {"file_type": args.file_type})
         raise CLIError(f"{p0}: one mesh file is one pose; give POSE1 too (or a .glb/.gltf with morph targets)")
-    raise CLIError(f"{p0}: cannot tell what this is from its name; give a mesh ({', '.join(MESH_SUFFIXES)}, or "
+    raise CLIError(f"{p0}: cannot tell what this is from its name; give a mesh ({', '.join(MESH_FORMATS)}, or "
                    "--file-type), a .bvh, or a .glb/.gltf")
+
+
+def weld_default(encode: bool) -> bool:
+    """Morphs of files weld (UV seams), as the service's uploads do; encoding does not, as the
+    service's encode endpoint does not."""
+    return not encode
+
+
+def _options(args: argparse.Namespace) -> dict[str, int]:
+    """The mesh method options given as flags (absent: the registry's defaults)."""
+    return {name: getattr(args, name) for name in OPTIONS if getattr(args, name, None) is not None}
+
+
+def read_spec(inputs: Inputs, args: argparse.Namespace, *, encode: bool = False) -> MeshSpec | SkeletonSpec:
+    """The spec of the files and flags, read by the same file inputs the service uses."""
+    spec = read_input(inputs.kind, inputs.uploads(), inputs.params, LIMITS, need_pose1=not encode)
+    if inputs.kind == "skeleton":
+        return replace(spec, align=args.align)
+    weld = weld_default(encode) if args.weld is None else args.weld
+    return replace(spec, method=getattr(args, "method", DEFAULT_METHOD), align=args.align, weld=weld,
+                   options=_options(args))
 
 
 # -- progress -----------------------------------------------------------------------------------
@@ -383,50 +408,6 @@ class FrameData:
     orientations: np.ndarray | None = None
 
 
-class LocalMorph:
-    """A morph run in this process by the service's own request code (`app.morphing`)."""
-
-    def __init__(self, inputs: Inputs, fields: dict[str, str], fmt: str):
-        from app import morphing
-        from app.settings import Settings
-
-        uploads = {name: morphing.Upload(name, filename, data) for name, (filename, data) in inputs.files().items()}
-        build = morphing.mesh_job_from_upload if inputs.kind == "mesh" else morphing.skeleton_job_from_upload
-        self.job = build({**fields, "format": fmt}, uploads, None, Settings())
-        self.header = self.job.header()
-
-    def frames(self) -> Iterator[FrameData]:
-        """Decode every frame, one step (a mesh frame, or a batch of skeleton frames) at a time."""
-        job, times = self.job, self.job.times
-        decode_frames = getattr(job, "decode_frames", None)
-        previous = None
-        for start in range(0, times.size, job.batch):
-            stop = min(start + job.batch, times.size)
-            if decode_frames is not None:
-                positions, rotations = decode_frames(times[start:stop], previous)
-                if rotations is not None and rotations.shape[0]:
-                    previous = rotations[-1]
-            else:
-                positions, rotations = job.decode(times[start:stop]), None
-            for i in range(start, stop):
-                yield FrameData(i, float(times[i]), positions[i - start],
-                                None if rotations is None else rotations[i - start])
-
-    def document(self, fmt: str, progress: Progress) -> bytes:
-        """The glTF animation: every frame decoded here, then written by `shapespace.io.gltf_writer`."""
-        frames = []
-        rotations = []
-        for frame in self.frames():
-            frames.append(frame.positions)
-            if frame.orientations is not None:
-                rotations.append(frame.orientations)
-            progress.update()
-        positions = np.stack(frames)
-        if rotations:
-            return self.job.document(positions, np.stack(rotations))
-        return self.job.document(positions)
-
-
 def _client_module():
     """`shapespace_client`, installed, or from this checkout's clients/python."""
     try:
@@ -440,23 +421,25 @@ def _client_module():
     return shapespace_client
 
 
-def _client_call(client: Any, inputs: Inputs, fields: dict[str, str], transport: str):
-    """The client's morph stream for the inputs (the same form fields the local run uses)."""
-    timing: dict[str, Any] = ({"frames": int(fields["frames"])} if "frames" in fields
-                              else {"times": [float(t) for t in fields["times"].split(",")]})
-    common = {"align": fields["align"] == "true", "fps": float(fields["fps"]), "format": transport, **timing}
+def _client_call(client: Any, inputs: Inputs, args: argparse.Namespace, transport: str):
+    """The client's morph stream for the inputs (the same files, flags and defaults as locally)."""
+    timing: dict[str, Any] = {"frames": _frame_count(args)} if args.times is None else {"times": args.times}
+    common = {"align": bool(args.align), "fps": float(args.fps), "format": transport, **timing}
+    p = inputs.params
     if inputs.kind == "mesh":
-        mesh = {"method": fields.get("method", "auto"), "weld": fields.get("weld", "true") == "true",
-                "candidates": int(fields["candidates"]) if "candidates" in fields else None,
-                "file_type": fields.get("file_type"), **common}
-        if inputs.source == "pair":
-            return client.morph_mesh_files(inputs.paths[0], inputs.paths[1], **mesh)
-        return client.morph_mesh_files(inputs.paths[0], target=fields["target"], **mesh)
-    if inputs.source == "bvh":
-        return client.morph_skeleton_file(inputs.paths[0], frame0=int(fields["frame0"]), frame1=int(fields["frame1"]),
-                                          **common)
-    return client.morph_skeleton_file(inputs.paths[0], time0=float(fields["time0"]), time1=float(fields["time1"]),
-                                      animation=fields.get("animation"), **common)
+        weld = weld_default(False) if args.weld is None else args.weld
+        mesh = {"method": args.method, "weld": weld, "file_type": p.get("file_type"), **_options(args), **common}
+        if "pose1" in inputs.paths:
+            return client.morph_mesh_files(inputs.paths["pose0"], inputs.paths["pose1"], **mesh)
+        return client.morph_mesh_files(inputs.paths["model"], target=p["target"] or "0", **mesh)
+    if "bvh" in inputs.paths:
+        return client.morph_skeleton_file(inputs.paths["bvh"], frame0=p["frame0"] or 0, frame1=p["frame1"], **common)
+    return client.morph_skeleton_file(inputs.paths["model"], time0=p["time0"] or 0.0, time1=p["time1"],
+                                      animation=p.get("animation"), **common)
+
+
+def _frame_count(args: argparse.Namespace) -> int:
+    return args.frames if args.frames is not None else DEFAULT_FRAMES
 
 
 def _output_format(args: argparse.Namespace) -> str:
@@ -469,57 +452,58 @@ def _output_format(args: argparse.Namespace) -> str:
     if suffix in OUTPUT_SUFFIXES:
         return OUTPUT_SUFFIXES[suffix]
     if out.is_dir() or not suffix or args.output.endswith(("/", os.sep)):
-        return "obj"
+        return OBJ_FOLDER
     raise CLIError(f"-o {args.output}: cannot tell the format from the suffix {suffix}; give --format "
-                   "(glb, gltf, ndjson, obj)")
+                   f"({', '.join(FORMATS)})")
 
 
 def cmd_morph(args: argparse.Namespace) -> int:
     """``shapespace morph``: see the module docstring."""
     inputs = classify(args)
     fmt = _output_format(args)
-    if fmt == "obj" and not args.output:
+    if fmt == OBJ_FOLDER and not args.output:
         raise CLIError("--format obj writes one file per frame: give the folder with -o")
-    if fmt in ("glb", "gltf") and not args.output and sys.stdout.isatty():
+    if fmt in DOCUMENTS and not args.output and sys.stdout.isatty():
         raise CLIError(f"{fmt} is a binary/large document: give -o FILE (or redirect stdout)")
-    fields = dict(inputs.fields)
-    if args.times is not None:
-        fields["times"] = ",".join(repr(t) for t in args.times)
-    else:
-        fields["frames"] = str(args.frames if args.frames is not None else DEFAULT_FRAMES)
-    fields["fps"] = _form(float(args.fps))
-    if inputs.kind == "mesh":
-        fields["method"] = args.method
-        if args.candidates is not None:
-            fields["candidates"] = str(args.candidates)
-    elif args.method != "auto" or args.candidates is not None or args.weld is not None or args.file_type:
-        raise CLIError("--method, --candidates, --weld and --file-type are mesh options; the input is a skeleton")
-    total = int(fields["frames"]) if "frames" in fields else len(args.times)
+    if inputs.kind == "skeleton" and (args.method != DEFAULT_METHOD or _options(args) or args.weld is not None
+                                      or args.file_type):
+        raise CLIError("--method, the method options, --weld and --file-type are mesh options; the input is a "
+                       "skeleton")
+    total = _frame_count(args) if args.times is None else len(args.times)
     progress = Progress(total, "morph", enabled=False if args.quiet else None)
     try:
         if args.server:
-            _morph_remote(args, inputs, fields, fmt, progress)
+            _morph_remote(args, inputs, fmt, progress)
         else:
-            _morph_local(args, inputs, fields, fmt, progress)
+            _morph_local(args, inputs, fmt, progress)
     finally:
         progress.close()
     return 0
 
 
-def _morph_local(args, inputs: Inputs, fields: dict[str, str], fmt: str, progress: Progress) -> None:
-    job_format = fmt if fmt in ("glb", "gltf") else "ndjson"
-    morph = LocalMorph(inputs, fields, job_format)
-    if fmt in ("glb", "gltf"):
-        _write_bytes(args.output, morph.document(fmt, progress))
+def _morph_local(args, inputs: Inputs, fmt: str, progress: Progress) -> None:
+    spec = read_spec(inputs, args)
+    timing = Timing(_frame_count(args), None, float(args.fps)) if args.times is None else \
+        Timing(None, tuple(args.times), float(args.fps))
+    build = mesh_job if inputs.kind == "mesh" else skeleton_job
+    job = build(spec, timing, fmt if fmt in DOCUMENTS else "ndjson", LIMITS)
+    frames = (FrameData(batch.start + i, float(t), batch.positions[i],
+                        None if batch.rotations is None else batch.rotations[i])
+              for batch in job.batches() for i, t in enumerate(batch.times))
+    if fmt in DOCUMENTS:
+        done = list(_counted(frames, progress))
+        positions = np.stack([f.positions for f in done])
+        rotations = np.stack([f.orientations for f in done]) if job.orientations else None
+        _write_bytes(args.output, job.document(positions, rotations))
         return
-    _write_frames(fmt, args.output, morph.header, _counted(morph.frames(), progress))
+    _write_frames(fmt, args.output, job.header(), _counted(frames, progress))
 
 
-def _morph_remote(args, inputs: Inputs, fields: dict[str, str], fmt: str, progress: Progress) -> None:
+def _morph_remote(args, inputs: Inputs, fmt: str, progress: Progress) -> None:
     client_module = _client_module()
     with client_module.Client(args.server, args.api_key, timeout=args.timeout) as client:
-        stream = _client_call(client, inputs, fields, args.transport)
-        if fmt in ("glb", "gltf"):
+        stream = _client_call(client, inputs, args, args.transport)
+        if fmt in DOCUMENTS:
             _write_bytes(args.output, stream.download(fmt))
             return
         with stream:
@@ -551,26 +535,22 @@ def _write_bytes(output: str | None, data: bytes) -> None:
 
 
 def _write_frames(fmt: str, output: str | None, header: dict, frames: Iterator[FrameData]) -> None:
-    if fmt == "ndjson":
-        _write_ndjson(output, header, frames)
-    else:
+    if fmt == OBJ_FOLDER:
         _write_obj_folder(Path(output), header, frames)
+    else:
+        _write_stream(OUTPUTS[fmt].encoder(), output, header, frames)
 
 
-def _write_ndjson(output: str | None, header: dict, frames: Iterator[FrameData]) -> None:
-    """The records of the service's NDJSON stream: header, one frame per line, end."""
+def _write_stream(encoder: Any, output: str | None, header: dict, frames: Iterator[FrameData]) -> None:
+    """The records of a stream format, as the service sends them: header, each frame, end."""
     stream = sys.stdout.buffer if output is None else open(output, "wb")
     try:
-        stream.write(_json_bytes(header) + b"\n")
+        stream.write(encoder.header(header))
         count = 0
         for frame in frames:
-            record: dict[str, Any] = {"type": "frame", "index": frame.index, "t": frame.t,
-                                      "positions": frame.positions}
-            if frame.orientations is not None:
-                record["orientations"] = frame.orientations
-            stream.write(_json_bytes(record) + b"\n")
+            stream.write(encoder.frame(frame.index, frame.t, frame.positions, frame.orientations))
             count += 1
-        stream.write(_json_bytes({"type": "end", "frames": count}) + b"\n")
+        stream.write(encoder.end(count))
         stream.flush()
     finally:
         if output is not None:
@@ -604,69 +584,21 @@ def _write_obj_folder(folder: Path, header: dict, frames: Iterator[FrameData]) -
 # -- encode -------------------------------------------------------------------------------------
 
 
-def _encode_inputs(inputs: Inputs, args: argparse.Namespace) -> tuple[str, dict[str, Any]]:
-    """The endpoint (mesh or skeleton) and the JSON body of the encode request, read with shapespace.io."""
-    from shapespace.io import bvh_poses, read_bvh, read_mesh, read_morph_targets, read_skin_poses
-
-    f = inputs.fields
-    files = inputs.files()
-    align = f["align"] == "true"
-    weld = f.get("weld", "false") == "true"
-    if inputs.source in ("pair", "single"):
-        name0, data0 = files.get("pose0") or files.get("model") or next(iter(files.values()))
-        v0, f0 = read_mesh(data0, filename=name0, file_type=args.file_type)
-        body: dict[str, Any] = {"faces": f0, "pose0": v0, "align": align, "weld": weld}
-        if inputs.source == "pair":
-            name1, data1 = files["pose1"]
-            v1, f1 = read_mesh(data1, filename=name1, file_type=args.file_type)
-            if len(v0) != len(v1) or f0.shape != f1.shape or not np.array_equal(f0, f1):
-                raise CLIError(f"{name0} ({len(v0):,} vertices, {len(f0):,} triangles) and {name1} ({len(v1):,} "
-                               f"vertices, {len(f1):,} triangles) are not one mesh in two poses")
-            body["pose1"] = v1
-        return "mesh", body
-    if inputs.source == "targets":
-        name, data = files["model"]
-        faces, v0, v1, _ = read_morph_targets(data, filename=name, target=f["target"])
-        return "mesh", {"faces": faces, "pose0": v0, "pose1": v1, "align": align, "weld": weld}
-    if inputs.source == "bvh":
-        name, data = files["bvh"]
-        clip = read_bvh(data, filename=name)
-        picked = [int(f["frame0"])] + ([int(f["frame1"])] if "frame1" in f else [])
-        positions, _ = bvh_poses(clip, picked)
-        parents, names = np.asarray(clip.parents), list(clip.names)
-    else:
-        name, data = files["model"]
-        t0 = float(f["time0"])
-        t1 = float(f["time1"]) if "time1" in f else t0
-        poses = read_skin_poses(data, filename=name, times=(t0, t1), animation=f.get("animation", 0))
-        positions, parents, names = poses.positions, np.asarray(poses.parents), list(poses.names)
-        if "time1" not in f:
-            positions = positions[:1]
-    body = {"parents": parents, "names": names, "pose0": positions[0], "align": align}
-    if len(positions) > 1:
-        body["pose1"] = positions[1]
-    return "skeleton", body
-
-
 def cmd_encode(args: argparse.Namespace) -> int:
     """``shapespace encode``: the shape-space point as the service's encode JSON."""
     inputs = classify(args, encode=True)
-    kind, body = _encode_inputs(inputs, args)
+    spec = read_spec(inputs, args, encode=True)
     if args.server:
         client_module = _client_module()
         with client_module.Client(args.server, args.api_key, timeout=args.timeout) as client:
-            if kind == "mesh":
-                result = client.encode_mesh(body["faces"], body["pose0"], body.get("pose1"), align=body["align"],
-                                            weld=body["weld"])
+            if inputs.kind == "mesh":
+                result = client.encode_mesh(spec.faces, spec.pose0, spec.pose1, align=spec.align, weld=spec.weld)
             else:
-                result = client.encode_skeleton(body["parents"], body["pose0"], body.get("pose1"), names=body["names"],
-                                                align=body["align"])
+                result = client.encode_skeleton(spec.parents, spec.pose0, spec.pose1, names=spec.names,
+                                                align=spec.align)
     else:
-        from app import morphing
-        from app.settings import Settings
-
-        encode = morphing.mesh_encoding if kind == "mesh" else morphing.skeleton_encoding
-        result = encode(_json_bytes(body), Settings())
+        encode = mesh_encoding if inputs.kind == "mesh" else skeleton_encoding
+        result = encode(spec, LIMITS)
     if args.pretty:
         import json
 
@@ -719,15 +651,10 @@ def exit_status(exc: BaseException) -> tuple[int, str]:
         return exc.code, str(exc)
     if isinstance(exc, FileNotFoundError):
         return 2, f"{exc.filename}: no such file"
-    core = sys.modules.get("shapespace.errors")
-    if core is not None and isinstance(exc, core.ShapeSpaceError):
+    if isinstance(exc, ShapeSpaceError):
         return 2, str(exc)
-    files = sys.modules.get("shapespace.io.errors")
-    if files is not None and isinstance(exc, files.FileFormatError):
-        return 2, str(exc)
-    problems = sys.modules.get("app.problems")
-    if problems is not None and isinstance(exc, problems.Problem):
-        return (2 if 400 <= exc.status < 500 else 1), exc.detail or exc.title
+    if isinstance(exc, FileFormatError):
+        return 2, f"{exc.field}: {exc}" if exc.field else str(exc)
     client = sys.modules.get("shapespace_client")
     if client is not None and isinstance(exc, client.APIError):
         where = "" if exc.is_client_error else f"the service answered {exc.status} {exc.title}: "

@@ -35,7 +35,7 @@ from . import kernels, topology, validation
 from .alignment import RigidAlignment
 from .errors import BudgetExceededError, TopologyError
 from .lsq import LeastSquaresSolver, rest_triangles
-from .methods import BUDGET, CANDIDATES, FIRST_EDGES, ITERATIONS, METHODS
+from .methods import BUDGET, CANDIDATES, FIRST_EDGES, ITERATIONS
 from .methods import method as registered_method
 from .sphere import DirectionSlerp, normalize, to_spherical
 

@@ -121,7 +121,7 @@ def test_weld_and_candidates_reach_the_core(client, decode_stream):
 
 def test_every_core_method_is_accepted(client):
     faces, p0, p1 = strip_poses(8)
-    for method in shapespace.mesh.METHODS:
+    for method in shapespace.methods.METHODS:
         r = client.post("/v1/meshes/morph", json=body(faces, p0, p1, frames=2, method=method))
         assert r.status_code == 200, (method, r.text)
         expected = shapespace.MeshMorph(faces, p0, p1, method=method).method

@@ -60,7 +60,7 @@ def test_openapi_documents_both_body_kinds_and_every_format(client):
     assert morph["responses"]["422"]["content"] == {
         "application/problem+json": {"schema": {"$ref": "#/components/schemas/Problem"}}}
     schemas = doc["components"]["schemas"]
-    assert schemas["MeshMorphRequest"]["properties"]["method"]["enum"] == list(shapespace.mesh.METHODS)
+    assert schemas["MeshMorphRequest"]["properties"]["method"]["enum"] == list(shapespace.methods.METHODS)
     upload = schemas["MeshMorphUpload"]["properties"]
     assert upload["pose0"] == {"type": "string", "format": "binary", "description": upload["pose0"]["description"]}
     assert upload["weld"]["default"] is True

@@ -176,7 +176,7 @@ def test_bad_input_exits_2_with_one_line(server, tmp_path, where):
     garbage = tmp_path / "garbage.off"
     garbage.write_text("OFF\nthis is not a mesh\n")
     bad_input(shapespace("morph", garbage, HAND10, "--frames", 3, *extra), "garbage.off")
-    bad_input(shapespace("encode", HAND0, CACTUS, *extra), "not one mesh")
+    bad_input(shapespace("encode", HAND0, CACTUS, *extra), "must be the same mesh")
 
 
 def test_other_failures_exit_1_and_usage_errors_exit_2():
