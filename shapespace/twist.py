@@ -22,6 +22,7 @@ import numpy as np
 from scipy.spatial.transform import Rotation
 
 from . import validation
+from .kinematics import continuous_quaternions
 from .sphere import DirectionSlerp, normalize
 
 
@@ -94,13 +95,8 @@ class TwistInterpolator:
         q = rest * twist * swing * q0
         if frame_rotations is not None:
             q = Rotation.from_quat(np.repeat(frame_rotations.as_quat(), n, axis=0)) * q
-        return hemisphere_continuous(q.as_quat().reshape(n_t, n, 4))
+        return continuous_quaternions(q.as_quat().reshape(n_t, n, 4))
 
 
-def hemisphere_continuous(quats: np.ndarray) -> np.ndarray:
-    """Flip signs of (T, n, 4) quaternions so each is within 90 degrees (4-D) of the previous."""
-    out = quats / np.linalg.norm(quats, axis=-1, keepdims=True)
-    for k in range(1, out.shape[0]):
-        flip = np.einsum("ij,ij->i", out[k], out[k - 1]) < 0
-        out[k, flip] *= -1.0
-    return out
+# keyframes.py imports the sign-continuity function under this older name.
+hemisphere_continuous = continuous_quaternions

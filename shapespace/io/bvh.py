@@ -1,7 +1,8 @@
 """Read Biovision BVH motion capture and pose its skeleton at chosen frames.
 
 A BVH clip gives skeleton poses for the skeleton morphing endpoints: ``read_bvh`` parses the
-hierarchy and the motion table, and ``bvh_poses`` runs forward kinematics at chosen frames.
+hierarchy and the motion table, and ``bvh_poses`` checks the chosen frames and poses them with
+``shapespace.kinematics.forward_kinematics``.
 
 Conventions, as in the usual readers of CMU and Biovision data:
 
@@ -24,8 +25,8 @@ from dataclasses import dataclass
 from typing import Sequence
 
 import numpy as np
-from scipy.spatial.transform import Rotation
 
+from ..kinematics import forward_kinematics
 from .errors import FileFormatError, guard
 
 __all__ = ["BVHClip", "read_bvh", "bvh_poses"]
@@ -291,32 +292,4 @@ def bvh_poses(clip: BVHClip, frames: Sequence[int], *, filename: str | None = No
         picked.append(int(frame))
     if not picked:
         raise FileFormatError("no frames requested", filename=name)
-    motion = clip.motion[np.asarray(picked)]
-    k, n = len(picked), len(clip.names)
-    positions = np.empty((k, n, 3))
-    rotations = np.empty((k, n, 4))
-    world: list[Rotation] = []
-    start = 0
-    for j in range(n):
-        names = clip.channels[j]
-        columns = motion[:, start : start + len(names)]
-        start += len(names)
-        translation = np.repeat(clip.offsets[j][None, :], k, axis=0)
-        axes, angles = "", []
-        for c, channel in enumerate(names):
-            axis = "XYZ".index(channel[0])
-            if channel.endswith("position"):
-                translation[:, axis] = columns[:, c]
-            else:
-                axes += channel[0]
-                angles.append(columns[:, c])
-        local = Rotation.from_euler(axes, np.stack(angles, axis=1), degrees=True) if axes else Rotation.identity(k)
-        parent = int(clip.parents[j])
-        if parent < 0:
-            world.append(local)
-            positions[:, j] = translation
-        else:
-            world.append(world[parent] * local)
-            positions[:, j] = positions[:, parent] + world[parent].apply(translation)
-        rotations[:, j] = world[j].as_quat()
-    return positions, rotations
+    return forward_kinematics(clip.parents, clip.offsets, clip.channels, clip.motion[np.asarray(picked)])

@@ -46,8 +46,8 @@ from typing import Any, Sequence
 from urllib.parse import unquote, unquote_to_bytes, urlparse
 
 import numpy as np
-from scipy.spatial.transform import Rotation, Slerp
 
+from .. import kinematics
 from .errors import FileFormatError, guard
 
 __all__ = [
@@ -568,10 +568,9 @@ class _Document:
         t = self._trs(animated, "translation", node.translation, [0.0, 0.0, 0.0], here)
         r = self._trs(animated, "rotation", node.rotation, [0.0, 0.0, 0.0, 1.0], here)
         s = self._trs(animated, "scale", node.scale, [1.0, 1.0, 1.0], here)
-        matrix = np.eye(4)
-        matrix[:3, :3] = _quaternion_matrix(r, self, here) * s[None, :]
-        matrix[:3, 3] = t
-        return matrix
+        if not float(np.linalg.norm(r)) > 1e-12:
+            raise self.error(f"rotation quaternion {r.tolist()} has zero length", here)
+        return kinematics.trs_matrix(t, r, s)
 
     def _trs(
         self, animated: dict[str, np.ndarray], path: str, static: Any, default: list[float], where: str
@@ -583,12 +582,14 @@ class _Document:
         return self.number_list(static, len(default), f"{where} {path}")
 
     def world_matrices(self, animated: dict[int, dict[str, np.ndarray]]) -> np.ndarray:
+        """World matrices ``(nodes, 4, 4)`` with the ``animated`` TRS values (node -> path -> value)
+        replacing the static ones; local matrices are read parents first, so the first bad node
+        in that order is the one reported."""
         parents, order = self.hierarchy()
-        world = np.empty((len(parents), 4, 4))
+        local = np.empty((len(parents), 4, 4))
         for n in order:
-            local = self.local_matrix(n, animated.get(n, {}))
-            world[n] = local if parents[n] < 0 else world[parents[n]] @ local
-        return world
+            local[n] = self.local_matrix(n, animated.get(n, {}))
+        return kinematics.world_matrices(parents, local, order)
 
     # -- skins and animations ---------------------------------------------------------------
 
@@ -776,13 +777,6 @@ def _triangles(corners: np.ndarray, mode: int) -> np.ndarray | None:
     return np.stack([np.full(n - 2, corners[0]), corners[k + 1], corners[k + 2]], axis=1)
 
 
-def _quaternion_matrix(q: np.ndarray, doc: _Document, where: str) -> np.ndarray:
-    norm = float(np.linalg.norm(q))
-    if not norm > 1e-12:
-        raise doc.error(f"rotation quaternion {q.tolist()} has zero length", where)
-    return Rotation.from_quat(q / norm).as_matrix()
-
-
 def _sample(channel: _Channel, time: float, doc: _Document) -> np.ndarray:
     times, values = channel.times, channel.values
     cubic = channel.interpolation == "CUBICSPLINE"
@@ -807,12 +801,11 @@ def _sample(channel: _Channel, time: float, doc: _Document) -> np.ndarray:
                 + (s3 - s2) * span * values[k + 1, 0]
             )
         elif channel.path == "rotation":
-            pair = np.stack([keys[k], keys[k + 1]])
-            norms = np.linalg.norm(pair, axis=1)
+            norms = np.linalg.norm(np.stack([keys[k], keys[k + 1]]), axis=1)
             if not (norms > 1e-12).all():
                 bad_key = k if norms[0] <= 1e-12 else k + 1
                 raise doc.error(f"zero-length rotation quaternion at key {bad_key}", channel.where)
-            value = Slerp([0.0, 1.0], Rotation.from_quat(pair / norms[:, None]))([s]).as_quat()[0]
+            value = kinematics.slerp(keys[k], keys[k + 1], s)
         else:
             value = (1 - s) * keys[k] + s * keys[k + 1]
     if channel.path == "rotation":
@@ -836,15 +829,6 @@ def _check_times(doc: _Document, times: Any, duration: float, label: str, exact:
         if not math.isfinite(t) or t < 0.0 or t > duration + _TIME_TOLERANCE:
             raise doc.error(f"time {t} s is outside the animation (0 to {duration:.6g} s)", label)
     return values
-
-
-def _rotations_of(matrices: np.ndarray) -> np.ndarray:
-    """Unit quaternions (xyzw) of the rotation parts of affine matrices, scale and shear removed
-    (the orthogonal polar factor; a mirroring is turned into the nearest proper rotation)."""
-    u, _, vt = np.linalg.svd(matrices[:, :3, :3])
-    flip = np.linalg.det(u @ vt) < 0
-    u[flip, :, 2] *= -1.0
-    return Rotation.from_matrix(u @ vt).as_quat()
 
 
 def _joint_parents(doc: _Document, skin: int, joints: list[int]) -> np.ndarray:
@@ -887,7 +871,7 @@ def read_scene_mesh(
         mesh_index, mesh_obj = doc.mesh(mesh, f"{doc.node_label(n)} mesh")
         for p in range(len(mesh_obj.primitives)):
             base, triangles = doc.primitive_geometry(mesh_index, p)
-            vertices.append(base @ world[n, :3, :3].T + world[n, :3, 3])
+            vertices.append(kinematics.transform_points(world[n], base))
             faces.append(triangles + offset)
             offset += len(base)
     if not vertices:
@@ -1037,7 +1021,7 @@ def read_skin_poses(
     for k, t in enumerate(checked):
         world = doc.world_matrices(doc.animated_values(channels, t))[joints]
         positions[k] = world[:, :3, 3]
-        rotations[k] = _rotations_of(world)
+        rotations[k] = kinematics.polar_rotations(world[:, :3, :3])
     for array in (parents, positions, rotations):
         array.setflags(write=False)
     return SkinPoses([doc.node_name(n) for n in joints], parents, positions, rotations, checked)
@@ -1084,16 +1068,13 @@ def skin_mesh(
     influences = [np.pad(a, ((0, 0), (0, width - a.shape[1]))) for a in influences]
     weights = [np.pad(a, ((0, 0), (0, width - a.shape[1]))) for a in weights]
     base = np.concatenate(vertices)
-    homogeneous = np.hstack([base, np.ones((len(base), 1))])
     joint_ids = np.concatenate(influences)
     joint_weights = np.concatenate(weights)
 
     poses = np.empty((len(checked), len(base), 3))
     for k, t in enumerate(checked):
         world = doc.world_matrices(doc.animated_values(channels, t))
-        joint_matrices = world[joints] @ inverse_bind
-        blended = np.einsum("ni,nijk->njk", joint_weights, joint_matrices[joint_ids])
-        poses[k] = np.einsum("njk,nk->nj", blended, homogeneous)[:, :3]
+        poses[k] = kinematics.skin_vertices(base, joint_ids, joint_weights, world[joints], inverse_bind)
     all_faces = np.concatenate(faces).astype(np.int64)
     if len(all_faces) == 0:
         raise doc.error("has no triangles", doc.mesh_label(mesh_index))

@@ -39,7 +39,8 @@ from gltflib import (
     Skin,
     Target,
 )
-from scipy.spatial.transform import Rotation
+
+from ..kinematics import bone_octahedra, continuous_quaternions, inverse_bind_matrices, world_to_local
 
 __all__ = ["mesh_animation", "skeleton_animation"]
 
@@ -143,17 +144,9 @@ def skeleton_animation(
     world_rot = _world_rotations(frames_rotations, k, n)
     key_times = _key_times(k, fps, None)
 
-    parent_or_self = np.where(parents < 0, np.arange(n), parents)
-    is_root = parents < 0
-    parent_pos = np.where(is_root[None, :, None], 0.0, positions[:, parent_or_self])
-    flat_rot = Rotation.from_quat(world_rot.reshape(-1, 4))
-    parent_quat = world_rot[:, parent_or_self]
-    parent_quat[:, is_root] = (0.0, 0.0, 0.0, 1.0)
-    parent_inv = Rotation.from_quat(parent_quat.reshape(-1, 4)).inv()
-    local_t = parent_inv.apply((positions - parent_pos).reshape(-1, 3)).reshape(k, n, 3)
-    local_q = (parent_inv * flat_rot).as_quat().reshape(k, n, 4)
+    local_t, local_q = world_to_local(parents, positions, world_rot)
     translations = _float32("local joint translations", local_t)
-    rotations = _continuous_unit_quaternions(local_q)
+    rotations = _float32("local joint rotations", continuous_quaternions(local_q))
 
     nodes = [
         Node(
@@ -166,9 +159,9 @@ def skeleton_animation(
     ]
 
     doc = _Document()
-    bind_rot = flat_rot[:n].as_matrix()
-    inverse_bind = _inverse_bind_matrices(bind_rot, positions[0])
-    ibm_accessor = doc.add_accessor(inverse_bind, "MAT4")
+    inverse_bind = inverse_bind_matrices(world_rot[0], positions[0])
+    column_major = _float32("inverse bind matrices", inverse_bind.transpose(0, 2, 1).reshape(-1, 16))
+    ibm_accessor = doc.add_accessor(column_major, "MAT4")
     skin = Skin(name=name, joints=list(range(n)), skeleton=root, inverseBindMatrices=ibm_accessor)
 
     time_accessor = doc.add_accessor(key_times, "SCALAR")
@@ -189,7 +182,7 @@ def skeleton_animation(
     meshes = None
     scene_nodes = [root]
     if bone_mesh:
-        vertices, joints, triangles = _bone_geometry(parents, root, positions[0])
+        vertices, joints, triangles = bone_octahedra(parents, positions[0])
         mesh_attributes = Attributes(
             POSITION=doc.add_accessor(_float32("bone mesh positions", vertices), "VEC3", BufferTarget.ARRAY_BUFFER),
             JOINTS_0=doc.add_accessor(_joint_indices(joints, n), "VEC4", BufferTarget.ARRAY_BUFFER),
@@ -395,64 +388,6 @@ def _world_rotations(value, k: int, n: int) -> np.ndarray:
     if (np.linalg.norm(quats, axis=-1) == 0.0).any():
         raise ValueError("frames_rotations contains zero-length quaternions")
     return quats
-
-
-def _continuous_unit_quaternions(quats: np.ndarray) -> np.ndarray:
-    """float32 unit quaternions (k, n, 4), each joint's sign chosen to follow its previous key."""
-    q = _float32("local joint rotations", quats)
-    q /= np.linalg.norm(q, axis=-1, keepdims=True)
-    for t in range(1, q.shape[0]):
-        flip = np.einsum("ij,ij->i", q[t], q[t - 1]) < 0.0
-        q[t, flip] = -q[t, flip]
-    return q
-
-
-def _inverse_bind_matrices(rot: np.ndarray, pos: np.ndarray) -> np.ndarray:
-    """Column-major float32 inverses of the rigid world matrices [R | p], computed in closed form."""
-    matrices = np.zeros((rot.shape[0], 4, 4))
-    rot_t = rot.transpose(0, 2, 1)
-    matrices[:, :3, :3] = rot_t
-    matrices[:, :3, 3] = -np.einsum("nij,nj->ni", rot_t, pos)
-    matrices[:, 3, 3] = 1.0
-    return _float32("inverse bind matrices", matrices.transpose(0, 2, 1).reshape(-1, 16))
-
-
-def _bone_geometry(parents: np.ndarray, root: int, pos: np.ndarray):
-    """Octahedron per bone in the bind pose: parent tip and ring follow the parent, child tip the child.
-
-    A zero-length bone, or the lone joint of a one-joint skeleton, gets a small octahedron of
-    the skeleton's typical bone size so that no vertex is computed from a zero direction.
-    """
-    bones = [(int(p), j) for j, p in enumerate(parents) if p >= 0] or [(root, root)]
-    start = np.array([a for a, _ in bones])
-    end = np.array([b for _, b in bones])
-    delta = pos[end] - pos[start]
-    length = np.linalg.norm(delta, axis=1)
-    extent = float(np.linalg.norm(pos.max(axis=0) - pos.min(axis=0)))
-    tiny = 1e-9 * max(extent, 1.0)
-    proper = length > tiny
-    typical = float(np.median(length[proper])) if proper.any() else (extent if extent > tiny else 1.0)
-    size = np.where(proper, length, 0.2 * typical)
-    axis = np.zeros_like(delta)
-    axis[:, 1] = 1.0
-    axis[proper] = delta[proper] / length[proper, None]
-    helper = np.eye(3)[np.argmin(np.abs(axis), axis=1)]
-    side = np.cross(axis, helper)
-    side /= np.linalg.norm(side, axis=1, keepdims=True)
-    up = np.cross(axis, side)
-    radius = (0.1 * size)[:, None]
-    centre = pos[start] + 0.2 * size[:, None] * axis
-    ring = [centre + radius * side, centre + radius * up, centre - radius * side, centre - radius * up]
-    tips = [pos[start], pos[start] + size[:, None] * axis]
-    vertices = np.stack([tips[0], *ring, tips[1]], axis=1).reshape(-1, 3)
-    joints = np.stack([start, start, start, start, start, end], axis=1).reshape(-1)
-    local = []
-    for i in range(4):
-        a, b = 1 + i, 1 + (i + 1) % 4
-        local.append((0, b, a))
-        local.append((5, a, b))
-    triangles = (np.arange(len(bones))[:, None, None] * 6 + np.array(local)[None]).reshape(-1, 3)
-    return vertices, joints, triangles
 
 
 def _joint_indices(joints: np.ndarray, n: int) -> np.ndarray:
