@@ -17,6 +17,7 @@ from scipy.spatial.transform import Rotation
 from . import validation
 from .alignment import RigidAlignment
 from .errors import InputShapeError
+from .kinematics import continuous_quaternions
 from .skeleton import SkeletonMorph, SkeletonTopology, decode_skeleton, encode_skeleton
 from .sphere import normalize, perpendicular
 
@@ -131,9 +132,7 @@ class KeyframeMorph:
         for i in np.unique(seg):
             sel = seg == i
             out[sel] = self.segments[i].orientations(self._local(t[sel], i))
-        from .twist import hemisphere_continuous
-
-        return hemisphere_continuous(out)
+        return continuous_quaternions(out)
 
     def _times(self, times) -> np.ndarray:
         t = np.atleast_1d(np.asarray(times, dtype=np.float64))

@@ -96,7 +96,3 @@ class TwistInterpolator:
         if frame_rotations is not None:
             q = Rotation.from_quat(np.repeat(frame_rotations.as_quat(), n, axis=0)) * q
         return continuous_quaternions(q.as_quat().reshape(n_t, n, 4))
-
-
-# keyframes.py imports the sign-continuity function under this older name.
-hemisphere_continuous = continuous_quaternions
