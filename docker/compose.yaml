@@ -23,6 +23,7 @@ services:
       SHAPESPACE_MAX_JOINTS: ${SHAPESPACE_MAX_JOINTS:-10000}
       SHAPESPACE_MAX_FRAMES: ${SHAPESPACE_MAX_FRAMES:-2000}
       SHAPESPACE_MAX_OUTPUT_BYTES: ${SHAPESPACE_MAX_OUTPUT_BYTES:-2147483648}
+      SHAPESPACE_MAX_WORK: ${SHAPESPACE_MAX_WORK:-200000000}
     # The image's HEALTHCHECK, restated so that `docker compose ps` shows it from this file.
     healthcheck:
       test:
