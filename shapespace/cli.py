@@ -46,6 +46,7 @@ import numpy as np
 from shapespace.errors import ShapeSpaceError
 from shapespace.io.errors import FileFormatError
 from shapespace.io.inputs import GLTF_SUFFIXES, Upload, read_input
+from shapespace.io.obj_stream import frame_text
 from shapespace.io.registry import MESH_FORMATS, OUTPUTS
 from shapespace.jobs import mesh_encoding, mesh_job, skeleton_encoding, skeleton_job
 from shapespace.methods import DEFAULT_METHOD, METHODS, OPTIONS
@@ -55,9 +56,7 @@ PROG = "shapespace"
 DEFAULT_FRAMES = 30
 LIMITS = Limits()
 DOCUMENTS = tuple(name for name, entry in OUTPUTS.items() if entry.document)
-OBJ_FOLDER = "obj"
-"""The command line's own output: one OBJ file per frame in a folder."""
-FORMATS = (*OUTPUTS, OBJ_FOLDER)
+FORMATS = tuple(OUTPUTS)
 OUTPUT_SUFFIXES = {suffix: name for name, entry in OUTPUTS.items() for suffix in entry.suffixes}
 TRANSPORTS = ("auto", *(name for name, entry in OUTPUTS.items() if not entry.document))
 
@@ -210,8 +209,7 @@ def build_parser() -> argparse.ArgumentParser:
         "or one .glb/.gltf with morph targets (--target).\n\n"
         "Outputs (--format, else from -o's suffix; a folder or no suffix: obj):\n"
         + "".join(f"  {o.name:<7} {', '.join(o.suffixes)}: {o.summary}\n" for o in OUTPUTS.values())
-        + f"  {OBJ_FOLDER:<7} one OBJ per frame in the folder -o (skeletons as points and bone lines)\n"
-        "Streams go to -o or to stdout (default ndjson).\n\n"
+        + "Streams go to -o or to stdout (default ndjson); obj with -o a folder writes one OBJ per frame there.\n\n"
         "Runs locally unless --server URL is given; the output is the same either way (over --transport\n"
         "f32, the service's default above 5,000 vertices, positions are float32).",
         epilog="examples:\n"
@@ -451,8 +449,8 @@ def _output_format(args: argparse.Namespace) -> str:
     suffix = out.suffix.lower()
     if suffix in OUTPUT_SUFFIXES:
         return OUTPUT_SUFFIXES[suffix]
-    if out.is_dir() or not suffix or args.output.endswith(("/", os.sep)):
-        return OBJ_FOLDER
+    if _is_folder(args.output):
+        return "obj"
     raise CLIError(f"-o {args.output}: cannot tell the format from the suffix {suffix}; give --format "
                    f"({', '.join(FORMATS)})")
 
@@ -461,8 +459,6 @@ def cmd_morph(args: argparse.Namespace) -> int:
     """``shapespace morph``: see the module docstring."""
     inputs = classify(args)
     fmt = _output_format(args)
-    if fmt == OBJ_FOLDER and not args.output:
-        raise CLIError("--format obj writes one file per frame: give the folder with -o")
     if fmt in DOCUMENTS and not args.output and sys.stdout.isatty():
         raise CLIError(f"{fmt} is a binary/large document: give -o FILE (or redirect stdout)")
     if inputs.kind == "skeleton" and (args.method != DEFAULT_METHOD or _options(args) or args.weld is not None
@@ -534,8 +530,13 @@ def _write_bytes(output: str | None, data: bytes) -> None:
     Path(output).write_bytes(data)
 
 
+def _is_folder(output: str) -> bool:
+    """-o names a folder: an existing one, a name ending in a separator, or a name without a suffix."""
+    return Path(output).is_dir() or not Path(output).suffix or output.endswith(("/", os.sep))
+
+
 def _write_frames(fmt: str, output: str | None, header: dict, frames: Iterator[FrameData]) -> None:
-    if fmt == OBJ_FOLDER:
+    if fmt == "obj" and output is not None and _is_folder(output):
         _write_obj_folder(Path(output), header, frames)
     else:
         _write_stream(OUTPUTS[fmt].encoder(), output, header, frames)
@@ -557,28 +558,15 @@ def _write_stream(encoder: Any, output: str | None, header: dict, frames: Iterat
             stream.close()
 
 
-def _obj_numbers(positions: np.ndarray) -> list[str]:
-    if positions.dtype == np.float32:
-        return [f"v {x:.9g} {y:.9g} {z:.9g}" for x, y, z in positions.tolist()]
-    return [f"v {x!r} {y!r} {z!r}" for x, y, z in positions.tolist()]
-
-
 def _write_obj_folder(folder: Path, header: dict, frames: Iterator[FrameData]) -> None:
-    """One OBJ per frame, ``frame_0000.obj``...: vertices and faces (a mesh), or joints and bone
-    lines (a skeleton), 1-based as OBJ wants."""
+    """One OBJ per frame, ``frame_0000.obj``...: the OBJ output's object of each frame, alone."""
     if folder.exists() and not folder.is_dir():
         raise CLIError(f"-o {folder}: exists and is not a folder (obj output writes one file per frame)")
     folder.mkdir(parents=True, exist_ok=True)
-    if header.get("kind") == "mesh":
-        faces = np.asarray(header["faces"], dtype=np.int64).reshape(-1, 3) + 1
-        tail = [f"f {a} {b} {c}" for a, b, c in faces.tolist()]
-    else:
-        parents = np.asarray(header.get("parents", []), dtype=np.int64).reshape(-1).tolist()
-        tail = [f"l {p + 1} {j + 1}" for j, p in enumerate(parents) if p >= 0]
     width = max(4, len(str(max(int(header.get("frames", 1)) - 1, 0))))
     for frame in frames:
-        lines = [f"# shapespace morph frame {frame.index} t={frame.t!r}", *_obj_numbers(frame.positions), *tail, ""]
-        (folder / f"frame_{frame.index:0{width}d}.obj").write_text("\n".join(lines))
+        text = frame_text(frame.index, frame.t, frame.positions, header)
+        (folder / f"frame_{frame.index:0{width}d}.obj").write_text(text)
 
 
 # -- encode -------------------------------------------------------------------------------------

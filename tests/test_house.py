@@ -116,7 +116,7 @@ def test_the_command_line_lists_come_from_the_registries():
 
     morph = build_parser()._subparsers._group_actions[0].choices["morph"]
     actions = {a.dest: a for a in morph._actions}
-    assert list(actions["format"].choices) == [*OUTPUTS, "obj"]
+    assert list(actions["format"].choices) == list(OUTPUTS)
     assert list(actions["method"].choices) == list(METHODS)
     for name, option in OPTIONS.items():
         assert f"--{name.replace('_', '-')}" in actions[name].option_strings

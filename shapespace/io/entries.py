@@ -1,7 +1,7 @@
 """What an entry of the input and output registries (`shapespace.io.registry`) holds.
 
 Each format module builds its own entries (`streams.STREAM_OUTPUTS`,
-`documents.DOCUMENT_OUTPUTS`, `inputs.FILE_INPUTS`); the registry merges them, and every list
+`documents.DOCUMENT_OUTPUTS`, `obj_stream.OBJ_OUTPUTS`, `inputs.FILE_INPUTS`); the registry merges them, and every list
 of names elsewhere (the service's format enum and OpenAPI responses, `/v1/info`, the command
 line's choices, the docs' tables) is read from the merged tables.
 """

@@ -1,13 +1,13 @@
 """The registry of inputs and outputs: every file input and every output format, in one place.
 
 The format modules build their own tables (`streams.STREAM_OUTPUTS`,
-`documents.DOCUMENT_OUTPUTS`, `inputs.FILE_INPUTS`, `meshes.MESH_FORMATS` for the mesh file
+`documents.DOCUMENT_OUTPUTS`, `obj_stream.OBJ_OUTPUTS`, `inputs.FILE_INPUTS`, `meshes.MESH_FORMATS` for the mesh file
 suffixes); this module merges them. Adding a format is one module (or one function in one)
 plus one entry in its table: the service's format enum, its OpenAPI responses, `/v1/info`, the
 command line's choices and the documentation's tables are all read from here.
 
 >>> list(OUTPUTS)
-['json', 'ndjson', 'sse', 'f32', 'glb', 'gltf']
+['json', 'ndjson', 'sse', 'f32', 'glb', 'gltf', 'obj']
 >>> output("glb").media_type, output("glb").document
 ('model/gltf-binary', True)
 """
@@ -19,9 +19,10 @@ from .documents import DOCUMENT_OUTPUTS
 from .entries import Input, Output, Parameter
 from .inputs import FILE_INPUTS
 from .meshes import MESH_FORMATS
+from .obj_stream import OBJ_OUTPUTS
 from .streams import STREAM_OUTPUTS
 
-OUTPUTS: dict[str, Output] = {**STREAM_OUTPUTS, **DOCUMENT_OUTPUTS}
+OUTPUTS: dict[str, Output] = {**STREAM_OUTPUTS, **DOCUMENT_OUTPUTS, **OBJ_OUTPUTS}
 INPUTS: dict[str, Input] = dict(FILE_INPUTS)
 DEFAULT_OUTPUT = "json"
 PLURAL = {"mesh": "meshes", "skeleton": "skeletons"}
