@@ -31,8 +31,6 @@ from .gltf import read_scene_mesh
 
 __all__ = ["MESH_FORMATS", "read_mesh", "mesh_format"]
 
-MESH_FORMATS = ("obj", "ply", "off", "stl", "glb", "gltf")
-
 _EXTENSION_ALIASES = {"stla": "stl", "stlb": "stl"}
 
 
@@ -82,20 +80,30 @@ def read_mesh(
     data = bytes(data)
     if not data.strip():
         raise FileFormatError("the file is empty", filename=filename)
-    if fmt in ("glb", "gltf"):
-        vertices, faces = read_scene_mesh(data, filename=filename, base_dir=base_dir)
-    elif fmt == "obj":
-        vertices, faces = _read_obj(data, filename)
-    else:
-        declared = _check_ply_header(data, filename) if fmt == "ply" else None
-        if fmt == "stl":
-            _check_stl_size(data, filename)
-        vertices, faces = _read_with_trimesh(data, fmt, filename)
-        if declared is not None and len(vertices) != declared:
-            raise FileFormatError(
-                f"the header declares {declared} vertices but {len(vertices)} were read", filename=filename
-            )
+    vertices, faces = MESH_READERS[fmt](data, filename, base_dir)
     return _validated(vertices, faces, filename)
+
+
+def _read_gltf(data: bytes, filename: str | None, base_dir: str | Path | None) -> tuple[np.ndarray, np.ndarray]:
+    return read_scene_mesh(data, filename=filename, base_dir=base_dir)
+
+
+def _read_ply(data: bytes, filename: str | None, base_dir: str | Path | None) -> tuple[np.ndarray, np.ndarray]:
+    declared = _check_ply_header(data, filename)
+    vertices, faces = _read_with_trimesh(data, "ply", filename)
+    if declared is not None and len(vertices) != declared:
+        raise FileFormatError(f"the header declares {declared} vertices but {len(vertices)} were read",
+                              filename=filename)
+    return vertices, faces
+
+
+def _read_stl(data: bytes, filename: str | None, base_dir: str | Path | None) -> tuple[np.ndarray, np.ndarray]:
+    _check_stl_size(data, filename)
+    return _read_with_trimesh(data, "stl", filename)
+
+
+def _read_off(data: bytes, filename: str | None, base_dir: str | Path | None) -> tuple[np.ndarray, np.ndarray]:
+    return _read_with_trimesh(data, "off", filename)
 
 
 def _read_with_trimesh(data: bytes, fmt: str, filename: str | None) -> tuple[np.ndarray, np.ndarray]:
@@ -238,3 +246,13 @@ def _check_ply_header(data: bytes, filename: str | None) -> int | None:
                 filename=filename,
             )
     return dict(counts).get("vertex")
+
+
+def _read_obj_file(data: bytes, filename: str | None, base_dir: str | Path | None) -> tuple[np.ndarray, np.ndarray]:
+    return _read_obj(data, filename)
+
+
+MESH_READERS = {"obj": _read_obj_file, "ply": _read_ply, "off": _read_off, "stl": _read_stl, "glb": _read_gltf,
+                "gltf": _read_gltf}
+"""Mesh file suffix -> reader of (bytes, file name, base folder) -> (vertices, faces): one entry a format."""
+MESH_FORMATS = tuple(MESH_READERS)
