@@ -184,3 +184,26 @@ def test_options_reach_the_core_from_uploads_and_the_command_line(client, tmp_pa
     records = [json.loads(line) for line in proc.stdout.splitlines()]
     np.testing.assert_allclose([r["positions"] for r in records if r["type"] == "frame"], expected, rtol=0,
                                atol=1e-12)
+
+
+@pytest.mark.slow
+def test_the_base_install_alone_morphs_and_encodes(tmp_path):
+    """`pip install -e .` (no extras) in a fresh virtual environment: the console script morphs
+    mesh files and a BVH to GLB and encodes, and the web packages are not there at all."""
+    venv = tmp_path / "venv"
+    subprocess.run([sys.executable, "-m", "venv", venv], check=True, timeout=120)
+    python = venv / "bin" / "python"
+    install = subprocess.run([python, "-m", "pip", "install", "--quiet", "--disable-pip-version-check", "-e", ROOT],
+                             capture_output=True, text=True, timeout=900)
+    assert install.returncode == 0, install.stderr[-2000:]
+    absent = subprocess.run([python, "-c", "import importlib.util as u; print([m for m in " + repr(WEB[:3])
+                             + " if u.find_spec(m)])"], capture_output=True, text=True, timeout=60)
+    assert absent.stdout.strip() == "[]"
+    command = venv / "bin" / "shapespace"
+    for args in (["morph", HAND0, HAND10, "--frames", "3", "-o", tmp_path / "hand.glb"],
+                 ["morph", BVH, "--frame1", "100", "--frames", "3", "-o", tmp_path / "walk.glb"],
+                 ["encode", HAND0, "-o", tmp_path / "hand.json"]):
+        run = subprocess.run([command, *args], cwd=tmp_path, capture_output=True, text=True, timeout=300)
+        assert run.returncode == 0, run.stderr
+    assert (tmp_path / "hand.glb").read_bytes()[:4] == b"glTF" and (tmp_path / "walk.glb").read_bytes()[:4] == b"glTF"
+    assert json.loads((tmp_path / "hand.json").read_text())["point1"] is None
