@@ -22,6 +22,7 @@ from typing import Annotated, Any, Literal
 from pydantic import AllowInfNan, BaseModel, ConfigDict, Field, Strict, create_model, field_validator
 
 from shapespace.io.registry import OUTPUTS, parameters
+from shapespace.mesh import WELD_DEFAULT
 from shapespace.methods import DEFAULT_METHOD, METHODS, OPTIONS
 
 MAX_COORDINATE = 1e15
@@ -137,7 +138,7 @@ class _Mesh(_Strict):
     pose0: Annotated[list[Point], Field(min_length=1)]
     align: bool = True
     weld: bool | WeldTolerance = Field(
-        False, description="merge vertices coincident in both poses; a number is the tolerance")
+        WELD_DEFAULT, description="merge vertices coincident in both poses (UV seams); a number is the tolerance")
 
 
 class MeshMorphRequest(_Timing, _Mesh, _JSONMeshOptions):
@@ -213,7 +214,7 @@ class MeshUploadForm(_FormMeshOptions):
 
     method: MethodName = DEFAULT_METHOD
     weld: bool | Annotated[float, AllowInfNan(False), Field(gt=0.0, le=MAX_COORDINATE)] = Field(
-        True, description="true, false or a tolerance; uploads weld by default (UV seams)")
+        WELD_DEFAULT, description="true, false or a tolerance: merge vertices coincident in both poses (UV seams)")
     file_type: str | None = _parameter("mesh", "file_type")
     target: str | None = _parameter("mesh", "target")
 

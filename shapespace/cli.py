@@ -49,6 +49,7 @@ from shapespace.io.inputs import GLTF_SUFFIXES, Upload, read_input
 from shapespace.io.obj_stream import frame_text
 from shapespace.io.registry import MESH_FORMATS, OUTPUTS
 from shapespace.jobs import mesh_encoding, mesh_job, skeleton_encoding, skeleton_job
+from shapespace.mesh import WELD_DEFAULT
 from shapespace.methods import DEFAULT_METHOD, METHODS, OPTIONS
 from shapespace.specs import Limits, MeshSpec, SkeletonSpec, Timing
 
@@ -173,7 +174,7 @@ def _add_input_flags(p: argparse.ArgumentParser, *, encode: bool) -> None:
     m.add_argument("--file-type", choices=MESH_FORMATS, help="mesh format of both files when the names do not tell")
     m.add_argument("--weld", action=argparse.BooleanOptionalAction, default=None,
                    help="merge vertices that coincide in both poses, e.g. UV seams (default: "
-                   + ("off, as the encode endpoint)" if encode else "on, as for uploads)"))
+                   + ("on" if WELD_DEFAULT else "off") + ", as everywhere)")
     p.add_argument("--align", action=argparse.BooleanOptionalAction, default=True,
                    help="rigidly align pose 1 onto pose 0 first (default: on)")
     s = p.add_argument_group("service")
@@ -327,12 +328,6 @@ def classify(args: argparse.Namespace, *, encode: bool = False) -> Inputs:
                    "--file-type), a .bvh, or a .glb/.gltf")
 
 
-def weld_default(encode: bool) -> bool:
-    """Morphs of files weld (UV seams), as the service's uploads do; encoding does not, as the
-    service's encode endpoint does not."""
-    return not encode
-
-
 def _options(args: argparse.Namespace) -> dict[str, int]:
     """The mesh method options given as flags (absent: the registry's defaults)."""
     return {name: getattr(args, name) for name in OPTIONS if getattr(args, name, None) is not None}
@@ -343,7 +338,7 @@ def read_spec(inputs: Inputs, args: argparse.Namespace, *, encode: bool = False)
     spec = read_input(inputs.kind, inputs.uploads(), inputs.params, LIMITS, need_pose1=not encode)
     if inputs.kind == "skeleton":
         return replace(spec, align=args.align)
-    weld = weld_default(encode) if args.weld is None else args.weld
+    weld = WELD_DEFAULT if args.weld is None else args.weld
     return replace(spec, method=getattr(args, "method", DEFAULT_METHOD), align=args.align, weld=weld,
                    options=_options(args))
 
@@ -425,7 +420,7 @@ def _client_call(client: Any, inputs: Inputs, args: argparse.Namespace, transpor
     common = {"align": bool(args.align), "fps": float(args.fps), "format": transport, **timing}
     p = inputs.params
     if inputs.kind == "mesh":
-        weld = weld_default(False) if args.weld is None else args.weld
+        weld = WELD_DEFAULT if args.weld is None else args.weld
         mesh = {"method": args.method, "weld": weld, "file_type": p.get("file_type"), **_options(args), **common}
         if "pose1" in inputs.paths:
             return client.morph_mesh_files(inputs.paths["pose0"], inputs.paths["pose1"], **mesh)

@@ -39,6 +39,10 @@ from .methods import BUDGET, CANDIDATES, FIRST_EDGES, ITERATIONS
 from .methods import method as registered_method
 from .sphere import DirectionSlerp, normalize, to_spherical
 
+WELD_DEFAULT = True
+"""Every front end welds by default: exported meshes split vertices at UV and normal seams, and a
+weld at 1e-9 of the bounding-box diagonal merges nothing else."""
+
 
 @dataclass(frozen=True)
 class MeshPoint:
@@ -266,7 +270,7 @@ class MeshMorph:
     """
 
     def __init__(self, faces, pose0, pose1, *, method: str = "auto", align: bool = True,
-                 weld: bool | float = False, candidates: int = CANDIDATES.default, budget: int = BUDGET.default,
+                 weld: bool | float = WELD_DEFAULT, candidates: int = CANDIDATES.default, budget: int = BUDGET.default,
                  iterations: int = ITERATIONS.default, first_edges: int = FIRST_EDGES.default, roots=None):
         registered_method(method)
         candidates, budget = CANDIDATES.check(candidates), BUDGET.check(budget)

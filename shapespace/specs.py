@@ -14,6 +14,7 @@ from typing import Any
 import numpy as np
 
 from .errors import ChoiceError, LimitExceededError
+from .mesh import WELD_DEFAULT
 from .methods import DEFAULT_METHOD
 
 MIB, GIB = 1 << 20, 1 << 30
@@ -71,7 +72,7 @@ class MeshSpec:
     pose1: np.ndarray | None
     method: str = DEFAULT_METHOD
     align: bool = True
-    weld: bool | float = False
+    weld: bool | float = WELD_DEFAULT
     options: dict[str, Any] = field(default_factory=dict)
     name: str = "mesh-morph"
     source: str = "pose0"

@@ -190,7 +190,7 @@ class TestRepairs:
         v, f, w = self.sphere_pair()
         soup_v, soup_w = v[f].reshape(-1, 3), w[f].reshape(-1, 3)
         soup_f = np.arange(soup_v.shape[0]).reshape(-1, 3)
-        split = MeshMorph(soup_f, soup_v, soup_w)
+        split = MeshMorph(soup_f, soup_v, soup_w, weld=False)
         assert split.diagnostics["components"] == f.shape[0]
         welded = MeshMorph(soup_f, soup_v, soup_w, weld=True)
         d = welded.diagnostics

@@ -16,7 +16,7 @@ from .shapes import DATA
 def test_skinned_characters_morph_after_welding(name, times):
     data = (DATA / "gltf" / name).read_bytes()
     faces, poses = gltf.skin_mesh(data, filename=name, times=times)
-    raw = MeshMorph(faces, poses[0], poses[1])
+    raw = MeshMorph(faces, poses[0], poses[1], weld=False)
     welded = MeshMorph(faces, poses[0], poses[1], weld=True)
     d = welded.diagnostics
     assert d["welded_vertices"] > 0
