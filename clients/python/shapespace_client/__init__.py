@@ -18,7 +18,7 @@ Every failure is a `ShapespaceError`: `APIError` (a problem+json answer), `Trans
 """
 
 from ._async import AsyncClient
-from ._base import DOCUMENT_FORMATS, BaseClient, MorphRequest, __version__, count_vertices
+from ._base import DOCUMENT_FORMATS, MESH_OPTIONS, BaseClient, MorphRequest, __version__, count_vertices
 from ._client import Client
 from ._errors import APIError, ShapespaceError, StreamError, TransportError
 from ._streams import AsyncFrameStream, FrameStream
@@ -33,6 +33,7 @@ __all__ = [
     "DOCUMENT_FORMATS",
     "Frame",
     "FrameStream",
+    "MESH_OPTIONS",
     "MorphRequest",
     "STREAM_FORMATS",
     "ShapespaceError",

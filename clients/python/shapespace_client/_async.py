@@ -153,8 +153,9 @@ class AsyncClient(BaseClient):
 
     def morph_mesh(self, faces: Any, pose0: Any, pose1: Any, *, frames: int | None = None,
                    times: Sequence[float] | None = None, method: str = "auto", align: bool = True,
-                   weld: bool | float = False, candidates: int | None = None, fps: float = 30.0,
-                   format: str | None = None) -> AsyncFrameStream:
+                   weld: bool | float = False, candidates: int | None = None,
+                   iterations: int | None = None, first_edges: int | None = None, budget: int | None = None,
+                   fps: float = 30.0, format: str | None = None) -> AsyncFrameStream:
         """Morph a triangle mesh between two poses: a stream of `Frame` (vertex positions).
 
         Parameters
@@ -173,7 +174,22 @@ class AsyncClient(BaseClient):
         weld : bool or float
             Merge vertices that coincide in both poses (UV seams); a number is the tolerance.
         candidates : int, optional
-            Averaging budget K of method ``averaging`` (1 to 64).
+            Averaging budget K of method ``averaging``: candidates kept per vertex and paired
+            per arc.
+        iterations : int, optional
+            Local/global refinement iterations of the least-squares fit (methods ``lsq`` and
+            ``auto`` on a non-polygon); 0 is the plain fit.
+        first_edges : int, optional
+            Root faces per component, chosen by farthest-point sampling, whose decodings are
+            averaged (every method but ``linear``).
+        budget : int, optional
+            Most candidate coordinates method ``exponential`` may compute before it refuses the
+            mesh (a 422 `APIError`).
+
+            Each of these four is sent only when given (None: the service's default); they are
+            the names in ``MESH_OPTIONS``, and ``info()["method_options"]`` lists each method's
+            options with their default, minimum and maximum. A value out of range is a 422
+            `APIError` whose ``field`` is the option's name.
         fps : float
             glTF output only.
         format : {None, "auto", "ndjson", "f32", "sse", "json"}
@@ -186,12 +202,14 @@ class AsyncClient(BaseClient):
         """
         return AsyncFrameStream(self, self._mesh_request(
             faces, pose0, pose1, frames=frames, times=times, method=method, align=align, weld=weld,
-            candidates=candidates, fps=fps, format=format))
+            fps=fps, format=format, options=dict(candidates=candidates, iterations=iterations,
+                                                 first_edges=first_edges, budget=budget)))
 
     def morph_mesh_files(self, path0: FileSource, path1: FileSource | None = None, *, frames: int | None = None,
                          times: Sequence[float] | None = None, method: str = "auto", align: bool = True,
-                         weld: bool | float = True, candidates: int | None = None, fps: float = 30.0,
-                         target: str | int | None = None, file_type: str | None = None,
+                         weld: bool | float = True, candidates: int | None = None,
+                         iterations: int | None = None, first_edges: int | None = None, budget: int | None = None,
+                         fps: float = 30.0, target: str | int | None = None, file_type: str | None = None,
                          format: str | None = None) -> AsyncFrameStream:
         """Morph a mesh given as files: two poses (OBJ, PLY, OFF, STL, GLB, glTF), or one
         glTF/GLB with morph targets.
@@ -201,12 +219,55 @@ class AsyncClient(BaseClient):
         ``path1=None``, ``path0`` is a glTF/GLB whose mesh has morph targets: pose1 is the base
         plus ``target`` (a name or 0-based index, default 0). A source is a path or
         ``(filename, data)``; the format comes from the file name unless ``file_type`` is given.
-        ``weld`` defaults to True here (exported files split vertices at seams). Other
-        parameters as in `morph_mesh`; auto format counts the vertices in the file's header.
+        ``weld`` defaults to True here (exported files split vertices at seams).
+
+        Parameters
+        ----------
+        path0, path1 : path or (filename, bytes)
+            The two poses; ``path1=None`` for one glTF/GLB with morph targets.
+        frames, times
+            Exactly one: ``frames`` k >= 2, or explicit ``times`` in [0, 1].
+        method : str
+            As in `morph_mesh`.
+        align : bool
+            Rigidly align pose1 onto pose0 first.
+        weld : bool or float
+            Merge vertices that coincide in both poses; True by default here.
+        candidates : int, optional
+            Averaging budget K of method ``averaging``: candidates kept per vertex and paired
+            per arc.
+        iterations : int, optional
+            Local/global refinement iterations of the least-squares fit (methods ``lsq`` and
+            ``auto`` on a non-polygon); 0 is the plain fit.
+        first_edges : int, optional
+            Root faces per component, chosen by farthest-point sampling, whose decodings are
+            averaged (every method but ``linear``).
+        budget : int, optional
+            Most candidate coordinates method ``exponential`` may compute before it refuses the
+            mesh (a 422 `APIError`).
+
+            Each of these four is sent only when given (None: the service's default); they are
+            the names in ``MESH_OPTIONS``, and ``info()["method_options"]`` lists each method's
+            options with their default, minimum and maximum. A value out of range is a 422
+            `APIError` whose ``field`` is the option's name.
+        fps : float
+            glTF output only.
+        target : str or int, optional
+            With ``path1=None``: the morph target (name or 0-based index, default 0).
+        file_type : str, optional
+            The mesh format of the uploads when their names do not tell it.
+        format : {None, "auto", "ndjson", "f32", "sse", "json"}
+            Stream format; auto counts the vertices in the file's header (f32 above
+            `F32_THRESHOLD`, else NDJSON).
+
+        Returns
+        -------
+        AsyncFrameStream
         """
         return AsyncFrameStream(self, self._mesh_files_request(
             path0, path1, target=target, file_type=file_type, frames=frames, times=times, method=method,
-            align=align, weld=weld, candidates=candidates, fps=fps, format=format))
+            align=align, weld=weld, fps=fps, format=format,
+            options=dict(candidates=candidates, iterations=iterations, first_edges=first_edges, budget=budget)))
 
     def morph_skeleton_file(self, path: FileSource, *, frame0: int | None = None, frame1: int | None = None,
                             time0: float | None = None, time1: float | None = None,

@@ -15,7 +15,7 @@ import os
 import re
 import struct
 import time
-from collections.abc import Sequence
+from collections.abc import Mapping, Sequence
 from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Any
@@ -31,7 +31,7 @@ try:
 except ImportError:  # pragma: no cover - depends on the environment
     _orjson = None
 
-__all__ = ["BaseClient", "MorphRequest"]
+__all__ = ["MESH_OPTIONS", "BaseClient", "MorphRequest"]
 
 __version__ = "0.1.0"
 
@@ -46,6 +46,11 @@ MEDIA_TYPES = {
 DOCUMENT_FORMATS = ("glb", "gltf")
 MESH_SUFFIXES = ("obj", "ply", "off", "stl", "glb", "gltf")
 GLTF_SUFFIXES = ("glb", "gltf")
+
+MESH_OPTIONS: tuple[str, ...] = ("candidates", "budget", "iterations", "first_edges")
+"""The integer options of the mesh methods, as the service names them (its ``/v1/info``
+``method_options``): every one is a keyword argument of ``morph_mesh`` and ``morph_mesh_files``,
+sent only when given, so the service's default applies otherwise."""
 
 FileSource = str | os.PathLike | tuple[str, bytes]
 """An upload: a path, or ``(filename, data)`` for bytes in memory (the name tells the format)."""
@@ -102,6 +107,27 @@ def _timing(frames: int | None, times: Sequence[float] | None) -> dict[str, Any]
     if not all(math.isfinite(t) for t in values):
         raise ValueError("times must be finite numbers in [0, 1]")
     return {"times": values}
+
+
+def _mesh_options(options: Mapping[str, Any] | None) -> dict[str, int]:
+    """The given mesh options (None values dropped) as ints, in `MESH_OPTIONS` order.
+
+    Names outside `MESH_OPTIONS` and values that are not integers raise TypeError before
+    anything is sent; ranges are the service's to check (422 naming the option).
+    """
+    options = dict(options or {})
+    unknown = sorted(set(options) - set(MESH_OPTIONS))
+    if unknown:
+        raise TypeError(f"unknown mesh option {unknown[0]!r}; expected one of {', '.join(MESH_OPTIONS)}")
+    chosen: dict[str, int] = {}
+    for name in MESH_OPTIONS:
+        value = options.get(name)
+        if value is None:
+            continue
+        if isinstance(value, bool) or not isinstance(value, (int, np.integer)):
+            raise TypeError(f"{name} must be an integer, got {type(value).__name__}")
+        chosen[name] = int(value)
+    return chosen
 
 
 def _stream_format(fmt: str | None, count: int | None, threshold: int) -> str:
@@ -310,23 +336,21 @@ class BaseClient:
         return MorphRequest("skeleton", "/v1/skeletons/morph", _stream_format(format, None, self.F32_THRESHOLD),
                             json=body)
 
-    def _mesh_request(self, faces, pose0, pose1, *, frames, times, method, align, weld, candidates, fps,
-                      format) -> MorphRequest:
+    def _mesh_request(self, faces, pose0, pose1, *, frames, times, method, align, weld, fps, format,
+                      options: Mapping[str, Any] | None = None) -> MorphRequest:
         pose0 = _points("pose0", pose0)
         body: dict[str, Any] = {"faces": _indices("faces", faces, 3), "pose0": pose0, "pose1": _points("pose1", pose1),
                                 **_timing(frames, times), "method": method, "align": bool(align),
-                                "weld": weld if isinstance(weld, bool) else float(weld), "fps": float(fps)}
-        if candidates is not None:
-            body["candidates"] = int(candidates)
+                                "weld": weld if isinstance(weld, bool) else float(weld), "fps": float(fps),
+                                **_mesh_options(options)}
         return MorphRequest("mesh", "/v1/meshes/morph", _stream_format(format, len(pose0), self.F32_THRESHOLD),
                             json=body)
 
-    def _mesh_files_request(self, path0, path1, *, target, file_type, frames, times, method, align, weld,
-                            candidates, fps, format) -> MorphRequest:
+    def _mesh_files_request(self, path0, path1, *, target, file_type, frames, times, method, align, weld, fps,
+                            format, options: Mapping[str, Any] | None = None) -> MorphRequest:
         fields = {k: _form_value(v) for k, v in _timing(frames, times).items()}
         fields.update(method=method, align=_form_value(bool(align)), weld=_form_value(weld), fps=_form_value(fps))
-        if candidates is not None:
-            fields["candidates"] = str(int(candidates))
+        fields.update({name: str(value) for name, value in _mesh_options(options).items()})
         if file_type is not None:
             fields["file_type"] = str(file_type)
         first = read_upload(path0)

@@ -16,6 +16,7 @@ import type {
   MeshEncoding,
   MeshHeader,
   MeshMorphRequest,
+  MeshOptions,
   Points,
   SkeletonDocumentRequest,
   SkeletonEncodeRequest,
@@ -50,6 +51,18 @@ export const MEDIA_TYPES = {
   gltf: "model/gltf+json",
   json: "application/json",
 } as const;
+
+/**
+ * The names of the mesh options ({@link MeshOptions}), as the service names them in its request
+ * bodies and in `info().method_options`. The one list of them in this client: the request
+ * builders send exactly these, and the compiler checks it against {@link MeshOptions}.
+ */
+export const MESH_OPTIONS = ["candidates", "budget", "iterations", "first_edges"] as const;
+
+/** true only when A and B are the same union (so MESH_OPTIONS and MeshOptions cannot drift apart). */
+type SameKeys<A, B> = [A] extends [B] ? ([B] extends [A] ? true : false) : false;
+const meshOptionsComplete: SameKeys<(typeof MESH_OPTIONS)[number], keyof MeshOptions> = true;
+void meshOptionsComplete;
 
 type Kind = "mesh" | "skeleton";
 const MORPH_PATHS: Record<Kind, string> = { mesh: "/v1/meshes/morph", skeleton: "/v1/skeletons/morph" };
@@ -193,7 +206,7 @@ export class Client {
       method: request.method,
       align: request.align,
       weld: request.weld,
-      candidates: request.candidates,
+      ...meshOptions(request),
       fps: request.fps,
       format,
     });
@@ -267,6 +280,20 @@ function transportFailure(message: string, signal: AbortSignal | undefined, caus
 function topology(request: SkeletonEncodeRequest | SkeletonMorphRequest | SkeletonDocumentRequest): object {
   if (request.joints !== undefined) return { joints: request.joints };
   return { parents: request.parents === undefined ? undefined : Array.from(request.parents), names: request.names };
+}
+
+/** The mesh options given in `request` (integers; undefined ones left out, so the service's defaults apply). */
+function meshOptions(request: MeshOptions): MeshOptions {
+  const chosen: MeshOptions = {};
+  for (const name of MESH_OPTIONS) {
+    const value: unknown = request[name];
+    if (value === undefined || value === null) continue;
+    if (typeof value !== "number" || !Number.isInteger(value)) {
+      throw new TypeError(`${name} must be an integer, got ${typeof value === "number" ? value : typeof value}`);
+    }
+    chosen[name] = value;
+  }
+  return chosen;
 }
 
 function isFlat(value: ArrayLike<unknown>): value is ArrayLike<number> {

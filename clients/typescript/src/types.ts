@@ -53,14 +53,29 @@ export type SkeletonMorphRequest = SkeletonTopology & Timing & CommonMorph & {
   format?: StreamFormat | "auto";
 };
 
-export type MeshMorphRequest = Timing & CommonMorph & {
+/**
+ * The integer options of the mesh methods, named as the service names them (`MESH_OPTIONS` lists
+ * them). Each is sent only when given; absent, the service's default applies. `info().method_options`
+ * has, per method, the options it reads with their default, minimum and maximum; a value out of
+ * range is an `APIError` 422 whose `field` is the option's name.
+ */
+export interface MeshOptions {
+  /** Averaging budget K of method "averaging": candidates kept per vertex and paired per arc. */
+  candidates?: number;
+  /** Local/global refinement iterations of the least-squares fit (methods "lsq", and "auto" on a non-polygon); 0 is the plain fit. */
+  iterations?: number;
+  /** Root faces per component, chosen by farthest-point sampling, whose decodings are averaged (every method but "linear"). */
+  first_edges?: number;
+  /** Most candidate coordinates method "exponential" may compute before it refuses the mesh (an `APIError` 422). */
+  budget?: number;
+}
+
+export type MeshMorphRequest = Timing & CommonMorph & MeshOptions & {
   faces: Faces;
   /** "auto" (default), "polygon", "lsq", "averaging", "exponential", "linear" (see `info().methods`). */
   method?: string;
   /** Merge vertices that coincide in both poses (UV seams); a number is the tolerance. */
   weld?: boolean | number;
-  /** Averaging budget K of method "averaging" (1 to 64). */
-  candidates?: number;
   /** "auto" (default): f32 above 5,000 vertices, else ndjson. */
   format?: StreamFormat | "auto";
 };
@@ -125,10 +140,20 @@ export interface Health {
   status: "ok";
 }
 
+/** One option of a mesh method as `info().method_options` describes it. */
+export interface MethodOption {
+  default: number;
+  minimum: number;
+  maximum: number;
+  help: string;
+}
+
 export interface Info {
   name: string;
   version: string;
   methods: string[];
+  /** Per method, the options it reads (the names of `MESH_OPTIONS`). */
+  method_options: Record<string, Record<string, MethodOption>>;
   formats: Record<string, string>;
   upload_formats: Record<string, string[]>;
   limits: Record<string, number>;
