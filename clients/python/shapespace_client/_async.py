@@ -153,7 +153,7 @@ class AsyncClient(BaseClient):
 
     def morph_mesh(self, faces: Any, pose0: Any, pose1: Any, *, frames: int | None = None,
                    times: Sequence[float] | None = None, method: str = "auto", align: bool = True,
-                   weld: bool | float = False, candidates: int | None = None,
+                   weld: bool | float = True, candidates: int | None = None,
                    iterations: int | None = None, first_edges: int | None = None, budget: int | None = None,
                    fps: float = 30.0, format: str | None = None) -> AsyncFrameStream:
         """Morph a triangle mesh between two poses: a stream of `Frame` (vertex positions).
@@ -219,7 +219,7 @@ class AsyncClient(BaseClient):
         ``path1=None``, ``path0`` is a glTF/GLB whose mesh has morph targets: pose1 is the base
         plus ``target`` (a name or 0-based index, default 0). A source is a path or
         ``(filename, data)``; the format comes from the file name unless ``file_type`` is given.
-        ``weld`` defaults to True here (exported files split vertices at seams).
+        ``weld`` defaults to True, as everywhere (exported files split vertices at seams).
 
         Parameters
         ----------
@@ -292,7 +292,7 @@ class AsyncClient(BaseClient):
         return await self._post_json("/v1/skeletons/encode", body)
 
     async def encode_mesh(self, faces: Any, pose0: Any, pose1: Any = None, *, align: bool = True,
-                    weld: bool | float = False) -> dict[str, Any]:
+                    weld: bool | float = True) -> dict[str, Any]:
         """``POST /v1/meshes/encode``: the shape-space point of pose0 (and of pose1 aligned onto
         it), as the service's JSON: ``edges``, ``first_edges``, ``point0``/``point1``
         (edge lengths, normals, first vertices and directions), ``alignment``, ``diagnostics``."""

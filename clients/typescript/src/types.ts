@@ -74,7 +74,7 @@ export type MeshMorphRequest = Timing & CommonMorph & MeshOptions & {
   faces: Faces;
   /** "auto" (default), "polygon", "lsq", "averaging", "exponential", "linear" (see `info().methods`). */
   method?: string;
-  /** Merge vertices that coincide in both poses (UV seams); a number is the tolerance. */
+  /** Merge vertices that coincide in both poses (UV seams); a number is the tolerance; default true (the service's). */
   weld?: boolean | number;
   /** "auto" (default): f32 above 5,000 vertices, else ndjson. */
   format?: StreamFormat | "auto";
