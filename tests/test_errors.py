@@ -80,8 +80,10 @@ def test_times_outside_unit_interval(times, index):
     with pytest.raises(TimeRangeError, match=rf"times\[{index}\]") as info:
         m(times)
     assert info.value.index == index
-    with pytest.raises(TimeRangeError):
+    with pytest.raises(TimeRangeError, match=rf"times\[{index}\] = .* is outside \[0, 1\]") as info:
         MeshMorph(TRI, QUAD, QUAD)(times)
+    assert info.value.field == "times"
+    assert info.value.index == index
 
 
 def test_times_must_be_numbers():

@@ -93,8 +93,9 @@ def test_disconnected_and_unplaced_vertices():
 
 def test_iterations_validated():
     v, f = icosphere(0)
-    with pytest.raises(ShapeSpaceError, match="iterations"):
+    with pytest.raises(ShapeSpaceError, match=r"iterations must be an integer in \[0, 50\], got -1") as info:
         MeshMorph(f, v, v, iterations=-1)
+    assert info.value.field == "iterations" and info.value.index is None
 
 
 def test_farthest_point_first_edges_reduce_order_dependence():
@@ -112,8 +113,9 @@ def test_farthest_point_first_edges_reduce_order_dependence():
             back[perm] = b
             diffs[k].append(rms(a, back))
     assert np.mean(diffs[4]) < 0.5 * np.mean(diffs[1])
-    with pytest.raises(ShapeSpaceError, match="first_edges"):
+    with pytest.raises(ShapeSpaceError, match=r"first_edges must be an integer in \[1, 64\], got 0") as info:
         MeshMorph(faces, v0, v1, first_edges=0)
+    assert info.value.field == "first_edges" and info.value.index is None
 
 
 @pytest.mark.parametrize("method", ["averaging", "lsq", "exponential"])

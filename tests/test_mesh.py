@@ -69,8 +69,9 @@ def test_real_mesh_rigid_motion_and_endpoints():
 
 def test_exponential_budget_is_explicit():
     verts, faces = icosphere(2)
-    with pytest.raises(BudgetExceededError, match="averaging"):
+    with pytest.raises(BudgetExceededError, match=r"more than 10,000 candidate coordinates .*use method 'averaging'") as info:
         MeshMorph(faces, verts, verts, method="exponential", budget=10_000)
+    assert info.value.field == "method" and info.value.index is None
 
 
 def test_exponential_and_averaging_agree_with_full_candidates_on_a_tree():
@@ -80,8 +81,13 @@ def test_exponential_and_averaging_agree_with_full_candidates_on_a_tree():
     e = MeshMorph(faces, verts, other, method="exponential")
     a = MeshMorph(faces, verts, other, method="averaging", candidates=1)
     assert np.isfinite(e(0.5)).all() and np.isfinite(a(0.5)).all()
-    assert frame_report(e, 0.5, e(0.5))["Q"] < frame_report(MeshMorph(faces, verts, other, method="linear"), 0.5,
-                                                             other * 0.5 + verts * 0.5)["Q"] * 10
+    # On a dual tree with every candidate kept the two algorithms decode the same frame.
+    np.testing.assert_allclose(e(0.5), a(0.5), atol=1e-12)
+    # Measured: Q 4.72e-05 for both against 2.53e-04 for the linear frame, 5.4x better;
+    # asking for 2x keeps a margin of 2.7 and fails if the advantage is lost.
+    q_linear = frame_report(MeshMorph(faces, verts, other, method="linear"), 0.5, other * 0.5 + verts * 0.5)["Q"]
+    assert frame_report(e, 0.5, e(0.5))["Q"] < q_linear / 2
+    assert frame_report(a, 0.5, a(0.5))["Q"] < q_linear / 2
 
 
 def test_candidate_budget_changes_averaging_and_is_validated():
@@ -90,8 +96,9 @@ def test_candidate_budget_changes_averaging_and_is_validated():
     other = verts * [1.0, 1.3, 0.8] + rng.normal(scale=0.01, size=verts.shape)
     outs = [MeshMorph(faces, verts, other, method="averaging", candidates=k)(0.5) for k in (1, 4)]
     assert np.abs(outs[0] - outs[1]).max() > 1e-6
-    with pytest.raises(shapespace.ShapeSpaceError, match="candidates"):
+    with pytest.raises(shapespace.InputShapeError, match=r"candidates must be an integer >= 1, got 0") as info:
         MeshMorph(faces, verts, other, candidates=0)
+    assert info.value.field == "candidates" and info.value.index is None
 
 
 def test_disconnected_mesh_morphs_per_component():
@@ -199,8 +206,9 @@ class TestRepairs:
         assert out.shape == (3, soup_v.shape[0], 3)
         np.testing.assert_allclose(out[0], soup_v, atol=1e-12)
         np.testing.assert_allclose(out[2], soup_w, atol=1e-9)
-        with pytest.raises(shapespace.ShapeSpaceError, match="weld"):
+        with pytest.raises(shapespace.InputShapeError, match=r"weld tolerance must be a positive number, got -1\.0") as info:
             MeshMorph(soup_f, soup_v, soup_w, weld=-1.0)
+        assert info.value.field == "weld" and info.value.index is None
 
     def test_many_parts(self):
         v, f = octahedron()
@@ -236,5 +244,6 @@ def test_weld_far_from_the_origin_and_tiny_tolerance():
     soup_f = np.arange(soup_v.shape[0]).reshape(-1, 3)
     m = MeshMorph(soup_f, soup_v, soup_v, weld=True)
     assert m.diagnostics["vertices"] - m.diagnostics["welded_vertices"] == v.shape[0]
-    with pytest.raises(shapespace.ShapeSpaceError, match="too small"):
+    with pytest.raises(shapespace.InputShapeError, match=r"weld tolerance 1e-300 is too small .*below 1e15") as info:
         MeshMorph(soup_f, v[f].reshape(-1, 3), v[f].reshape(-1, 3), weld=1e-300)
+    assert info.value.field == "weld" and info.value.index is None

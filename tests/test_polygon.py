@@ -94,5 +94,6 @@ def test_polygon_method_refused_on_a_closed_mesh():
     from .shapes import icosphere
 
     v, f = icosphere(1)
-    with pytest.raises(TopologyError, match="triangulated polygon"):
+    with pytest.raises(TopologyError, match=r"method 'polygon' needs a triangulated polygon .*use 'averaging' or 'auto'") as info:
         MeshMorph(f, v, v, method="polygon")
+    assert info.value.field == "method" and info.value.index is None

@@ -11,9 +11,12 @@ from shapespace.metrics import frame_report
 from .shapes import DATA
 
 
-@pytest.mark.parametrize("name, times", [("CesiumMan.glb", (0.0, 1.0)), ("Fox.glb", (0.0, 0.5)),
-                                         ("RiggedSimple.glb", (0.0, 1.0)), ("RiggedFigure.glb", (0.0, 0.8))])
-def test_skinned_characters_morph_after_welding(name, times):
+# gain: how many times lower lsq's Q at t = 0.5 must be than linear interpolation's, about a
+# third of the measured ratio (CesiumMan 29.6, Fox 48.3, RiggedSimple 42,000, RiggedFigure 65.7).
+@pytest.mark.parametrize("name, times, gain", [("CesiumMan.glb", (0.0, 1.0), 10), ("Fox.glb", (0.0, 0.5), 16),
+                                               ("RiggedSimple.glb", (0.0, 1.0), 10_000),
+                                               ("RiggedFigure.glb", (0.0, 0.8), 20)])
+def test_skinned_characters_morph_after_welding(name, times, gain):
     data = (DATA / "gltf" / name).read_bytes()
     faces, poses = gltf.skin_mesh(data, filename=name, times=times)
     raw = MeshMorph(faces, poses[0], poses[1])
@@ -27,7 +30,9 @@ def test_skinned_characters_morph_after_welding(name, times):
     np.testing.assert_allclose(frames[0], poses[0], atol=1e-9 * np.ptp(poses))
     np.testing.assert_allclose(frames[-1], poses[1], atol=1e-9 * np.ptp(poses))
     linear = MeshMorph(faces, poses[0], poses[1], weld=True, method="linear")
-    assert frame_report(welded, 0.5, frames[2])["Q"] <= frame_report(linear, 0.5, linear(0.5))["Q"] * 1.01
+    assert welded.method == "lsq"
+    q, q_linear = frame_report(welded, 0.5, frames[2])["Q"], frame_report(linear, 0.5, linear(0.5))["Q"]
+    assert q * gain < q_linear, (q, q_linear, q_linear / q)
 
 
 def test_repairs_are_counted_on_a_real_character():

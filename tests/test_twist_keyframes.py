@@ -6,7 +6,7 @@ from hypothesis import given, settings
 from hypothesis import strategies as st
 from scipy.spatial.transform import Rotation
 
-from shapespace import KeyframeMorph, ShapeSpaceError, SkeletonMorph
+from shapespace import InputShapeError, KeyframeMorph, NonFiniteError, SkeletonMorph, TimeRangeError
 
 from .shapes import random_tree
 
@@ -73,14 +73,17 @@ def test_bone_following_frames_swing_with_the_bone():
 
 
 def test_rotation_errors():
-    with pytest.raises(ShapeSpaceError, match="both poses"):
+    with pytest.raises(InputShapeError, match="give joint rotations for both poses or for neither") as info:
         SkeletonMorph(ARM_PARENTS, ARM, ARM, rotations0=Rotation.identity(4).as_quat())
-    with pytest.raises(ShapeSpaceError, match=r"rotations1\[2\]"):
-        bad = Rotation.identity(4).as_quat()
-        bad[2] = np.nan
+    assert info.value.field == "rotations1" and info.value.index is None
+    bad = Rotation.identity(4).as_quat()
+    bad[2] = np.nan
+    with pytest.raises(NonFiniteError, match=r"rotations1\[2\] is not a finite non-zero quaternion") as info:
         SkeletonMorph(ARM_PARENTS, ARM, ARM, rotations0=Rotation.identity(4).as_quat(), rotations1=bad)
-    with pytest.raises(ShapeSpaceError, match="without joint rotations"):
+    assert info.value.field == "rotations1" and info.value.index == 2
+    with pytest.raises(InputShapeError, match="this morph was built without joint rotations") as info:
         SkeletonMorph(ARM_PARENTS, ARM, ARM).orientations(0.5)
+    assert info.value.field == "rotations0"
 
 
 def keyframe_poses(rng, n=12, keys=4):
@@ -140,11 +143,15 @@ def test_keyframe_orientations_and_errors():
     o = m.orientations(np.array([0.0, 0.5, 1.0]))
     for k in range(3):
         assert (Rotation.from_quat(o[k]) * Rotation.from_quat(rots[k]).inv()).magnitude().max() < 1e-9
-    with pytest.raises(ShapeSpaceError, match="increase strictly"):
+    with pytest.raises(InputShapeError, match=r"key_times must increase strictly: key_times\[2\] = 0\.5 <= 0\.5") as info:
         KeyframeMorph(parents, poses, [0, 0.5, 0.5])
-    with pytest.raises(ShapeSpaceError, match="outside"):
+    assert info.value.field == "key_times" and info.value.index == 2
+    with pytest.raises(TimeRangeError, match=r"times\[0\] is outside the keyframes' range \[0\.0, 1\.0\]") as info:
         m([1.5])
-    with pytest.raises(ShapeSpaceError, match="piecewise"):
+    assert info.value.field == "times" and info.value.index == 0
+    with pytest.raises(InputShapeError, match="joint rotations are interpolated piecewise only; use smooth=False") as info:
         KeyframeMorph(parents, poses, smooth=True, rotations=rots)
-    with pytest.raises(ShapeSpaceError, match="keys >= 2"):
+    assert info.value.field == "rotations"
+    with pytest.raises(InputShapeError, match=r"poses to have shape \(keys >= 2, 12, 3\), got \(1, 12, 3\)") as info:
         KeyframeMorph(parents, poses[:1])
+    assert info.value.field == "poses"

@@ -264,7 +264,11 @@ describe("cancellation", () => {
     assert.equal(stream.completed, false);
     await waitForStats((s) => s.streams_disconnected > before.streams_disconnected);
     const decoded = (await client.stats()).frames_decoded - before.frames_decoded;
-    assert.ok(decoded < 2000, `the service decoded ${decoded} frames after the abort`);
+    // Measured: 4 frames decoded in total (5 at most with the machine's two cores busy), i.e. one
+    // frame ahead of the 3 received; 12 is three times that, far below the 2,000 asked for.
+    assert.ok(decoded >= received && decoded <= 12, `the service decoded ${decoded} frames for ${received} received`);
+    await sleep(500);
+    assert.equal((await client.stats()).frames_decoded - before.frames_decoded, decoded, "decoding went on after the abort");
   });
 
   test("break out of for-await cancels the request", async () => {
@@ -275,6 +279,9 @@ describe("cancellation", () => {
     }
     assert.ok(stream.signal.aborted);
     await waitForStats((s) => s.streams_disconnected > before.streams_disconnected);
+    const decoded = (await client.stats()).frames_decoded - before.frames_decoded;
+    // Measured: 3-4 frames decoded for the 2 read; 12 is three times that.
+    assert.ok(decoded >= 2 && decoded <= 12, `the service decoded ${decoded} frames for 2 read`);
   });
 
   test("an already aborted signal rejects the header without a frame", async () => {
