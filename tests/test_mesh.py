@@ -11,7 +11,7 @@ from shapespace import BudgetExceededError, MeshMorph
 from shapespace.mesh import MeshSpace
 from shapespace.metrics import edge_lengths, energy, frame_report
 
-from .shapes import DATA, fold, grid_sheet, icosphere, load_mesh
+from .shapes import DATA, fold, grid_sheet, icosphere, load_mesh, strip
 
 
 def q_bound(morph):
@@ -219,12 +219,59 @@ class TestRepairs:
         assert m.diagnostics["components"] == 50
         assert max_q(m, [0.5]) < q_bound(m)
 
-    def test_antipodal_normals_stay_finite(self):
+    @pytest.mark.parametrize("method", ["auto", "averaging", "exponential"])
+    def test_mirrored_closed_mesh_is_continuous_with_exact_ends(self, method):
+        """The octahedron mirrored in z: each normal (a, b, c) becomes (-a, -b, c) (109.5 degrees
+        away, dot -1/3). No isometric path exists (a convex polyhedron is rigid), but the morph
+        hits both ends exactly, is deterministic and moves continuously: measured on 401 times,
+        the largest step between consecutive frames is 1.08x the median step (a jump would be
+        hundreds of times it) and 1.3x the linear interpolation's step."""
         v, f = octahedron()
         w = v.copy()
-        w[:, 2] *= -1  # mirror: every normal flips against its face order
-        out = MeshMorph(f, v, w, align=False)(np.linspace(0, 1, 21))
+        w[:, 2] *= -1
+        m = MeshMorph(f, v, w, align=False, method=method)
+        np.testing.assert_allclose(np.einsum("ij,ij->i", m.point0.normals, m.point1.normals), -1 / 3, atol=1e-12)
+        t = np.linspace(0, 1, 401)
+        out = m(t)
         assert np.isfinite(out).all()
+        np.testing.assert_array_equal(m(t), out)
+        np.testing.assert_allclose(out[0], v, atol=1e-12)
+        np.testing.assert_allclose(out[-1], w, atol=1e-12)
+        steps = np.abs(np.diff(out, axis=0)).max(axis=(1, 2))
+        assert steps.max() < 3 * np.median(steps), (steps.max(), np.median(steps))
+        assert steps.max() < 3 * np.abs(w - v).max() / (t.size - 1)
+
+    @pytest.mark.parametrize("method", ["auto", "averaging", "lsq"])
+    def test_exactly_antipodal_normals_keep_every_edge_length(self, method):
+        """A flat strip mirrored in x without alignment: every face normal goes from +z to -z
+        (exactly antipodal; the SLERP then turns about a fixed perpendicular). What holds: the
+        target normals stay unit and move continuously, every frame keeps every edge length
+        (Q ~ 1e-30), both ends are exact, and the result is deterministic.
+
+        What does NOT hold today (not asserted): the frames do not follow the target normals
+        (up to 90 degrees off at t = 0.5) and jump at t = 0.5 by 6.8, more than the strip's
+        length (539x the median step of 401 times); a strip turned slightly out of the xy plane
+        (rotvec (0.3, 0.5, 0.1)) morphs without a jump."""
+        n = 10
+        v = np.stack([np.arange(n) // 2, np.arange(n) % 2, np.zeros(n)], axis=1).astype(float)
+        f = strip(n)
+        w = v * [-1.0, 1.0, 1.0]
+        m = MeshMorph(f, v, w, align=False, method=method)
+        assert m.method == ("polygon" if method == "auto" else method)
+        np.testing.assert_allclose(np.einsum("ij,ij->i", m.point0.normals, m.point1.normals), -1.0, atol=1e-12)
+        t = np.linspace(0, 1, 401)
+        normals = np.stack([m.target_normals(tk) for tk in t])
+        np.testing.assert_allclose(np.linalg.norm(normals, axis=-1), 1.0, atol=1e-12)
+        turn = np.degrees(np.arccos(np.clip(np.einsum("tij,tij->ti", normals[1:], normals[:-1]), -1, 1)))
+        np.testing.assert_allclose(turn, 180.0 / (t.size - 1), atol=1e-6)  # 0.45 degrees per step
+        out = m(t)
+        assert np.isfinite(out).all()
+        np.testing.assert_array_equal(m(t), out)
+        np.testing.assert_allclose(out[0], v, atol=1e-12)
+        np.testing.assert_allclose(out[-1], w, atol=1e-12)
+        lengths = np.linalg.norm(v[m.space.edges[:, 1]] - v[m.space.edges[:, 0]], axis=1)
+        for frame in out:
+            np.testing.assert_allclose(edge_lengths(frame, m.space.edges), lengths, atol=1e-12)
 
 
 def test_horse_morph_is_finite_and_reports_quality():
