@@ -7,6 +7,15 @@ that waits and times out (503, Retry-After), a third refused at once (queue full
 back when the client goes away. In process: frames x points over max_work is 422 before any
 frame, the exponential method's own candidate budget is 422, and a refused request gives its
 slot back.
+
+The real server's queue wait is a window the test must act within: a third request has to
+arrive while the second still waits (else it is queued, not refused), and the test has to read
+a 24 MB stream to its end before the waiter times out. A fixed 1 s window fails on a loaded
+machine, so the wait is derived from a baseline measured first in the same run: one in-process
+request of that 24 MB stream (measured 0.2-0.35 s on an idle 2-core machine; the longest step
+inside a window, reading that stream over HTTP, took 0.2 s, the third request 0.1 s). The wait
+is WINDOW_FACTOR = 10 times the baseline, at least 1 s (2-3.5 s idle, so a margin of 10 or more);
+the other waits of these tests (polling, client timeouts) scale with it.
 """
 
 from __future__ import annotations
@@ -20,9 +29,15 @@ import httpx
 import pytest
 import trimesh
 
+from fastapi.testclient import TestClient
+
 from app.admission import Admission, Overloaded
+from app.main import create_app
+from app.settings import Settings
 from bench.load import Server, skeleton_tree
 from tests.shapes import fold, grid_sheet
+
+WINDOW_FACTOR = 10
 
 SKELETON = {"parents": [-1, 0, 1], "pose0": [[0, 0, 0], [0, 1, 0], [0, 2, 0]],
             "pose1": [[0, 0, 0], [0, 1, 0], [1, 1, 0]], "frames": 5, "format": "ndjson"}
@@ -177,10 +192,44 @@ def test_bad_requests_give_their_slot_back(make_client):
 # -- a real server with one slot --------------------------------------------------------------
 
 
+def big_skeleton_request() -> dict:
+    """10,000 joints, 40 frames: about 600 kB of NDJSON a frame, 24 MB in all."""
+    parents, pose0, pose1 = skeleton_tree(10_000)
+    return {"parents": parents, "pose0": pose0.tolist(), "pose1": pose1.tolist(), "frames": 40, "format": "ndjson"}
+
+
+def baseline_seconds() -> float:
+    """The faster of two in-process requests of the big skeleton stream, after an untimed one."""
+    import logging
+
+    body = big_skeleton_request()
+    logging.disable(logging.INFO)
+    try:
+        with TestClient(create_app(Settings()), raise_server_exceptions=False) as c:
+            timed = []
+            for i in range(3):
+                start = time.perf_counter()
+                r = c.post("/v1/skeletons/morph", json=body)
+                assert r.status_code == 200 and r.text.endswith('{"type":"end","frames":40}\n')
+                timed.append(time.perf_counter() - start)
+    finally:
+        logging.disable(logging.NOTSET)
+    return min(timed[1:])
+
+
 @pytest.fixture(scope="module")
-def one_slot():
+def window():
+    """The server's queue wait (s), from the baseline."""
+    base = baseline_seconds()
+    wait = max(1.0, WINDOW_FACTOR * base)
+    print(f"admission: baseline {base:.3f} s, queue wait {wait:.2f} s")
+    return wait
+
+
+@pytest.fixture(scope="module")
+def one_slot(window):
     env = {"SHAPESPACE_MAX_CONCURRENT_MORPHS": "1", "SHAPESPACE_MORPH_QUEUE_SIZE": "1",
-           "SHAPESPACE_QUEUE_TIMEOUT_SECONDS": "1"}
+           "SHAPESPACE_QUEUE_TIMEOUT_SECONDS": f"{window:g}"}
     with Server(workers=1, env=env) as server:
         yield server
 
@@ -199,13 +248,14 @@ def wait_until(predicate, timeout: float = 20.0) -> None:
         time.sleep(0.05)
 
 
-def test_a_stream_holds_its_slot_waiters_time_out_and_a_full_queue_is_503(one_slot):
+def test_a_stream_holds_its_slot_waiters_time_out_and_a_full_queue_is_503(one_slot, window):
     verts, faces = grid_sheet(99, 99)
     slow = {"faces": faces.tolist(), "pose0": verts.tolist(), "pose1": fold(verts, 0.5, 1.3).tolist(),
             "frames": 2000, "format": "ndjson"}
     url = one_slot.base + "/v1/skeletons/morph"
+    guard = 30 + 10 * window  # client timeouts and polling: against hangs only
     results = {}
-    with httpx.stream("POST", one_slot.base + "/v1/meshes/morph", json=slow, timeout=60) as holder:
+    with httpx.stream("POST", one_slot.base + "/v1/meshes/morph", json=slow, timeout=guard) as holder:
         assert holder.status_code == 200
         lines = holder.iter_lines()  # (kept: a discarded iterator closes the connection)
         next(lines)  # the header: the stream runs and holds the only slot
@@ -213,24 +263,27 @@ def test_a_stream_holds_its_slot_waiters_time_out_and_a_full_queue_is_503(one_sl
 
         def queued():
             start = time.monotonic()
-            r = httpx.post(url, json=SKELETON, timeout=30)
+            r = httpx.post(url, json=SKELETON, timeout=guard)
             results["queued"] = (r, time.monotonic() - start)
 
         waiter = threading.Thread(target=queued)
         waiter.start()
-        wait_until(lambda: gauge(one_slot, "shapespace_morph_queue_waiting") == 1)
-        full = httpx.post(url, json=SKELETON, timeout=30)
-        waiter.join(30)
+        wait_until(lambda: gauge(one_slot, "shapespace_morph_queue_waiting") == 1, guard)
+        full_at = time.monotonic()
+        full = httpx.post(url, json=SKELETON, timeout=guard)
+        print(f"admission: the third request was answered {time.monotonic() - full_at:.3f} s after the "
+              f"waiter was seen (window {window:.2f} s)")
+        waiter.join(guard)
     assert full.status_code == 503 and full.headers["content-type"] == "application/problem+json"
     assert int(full.headers["retry-after"]) >= 1
     assert full.json()["type"] == "urn:shapespace:problem:overloaded" and "morph_queue_size" in full.json()["detail"]
     timed_out, waited = results["queued"]
     assert timed_out.status_code == 503 and "queue_timeout_seconds" in timed_out.json()["detail"]
     assert int(timed_out.headers["retry-after"]) >= 1
-    assert 0.9 < waited < 10
+    assert 0.9 * window < waited < window + guard, (waited, window)
     # the client of the stream went away: the slot comes back
-    wait_until(lambda: gauge(one_slot, "shapespace_morphs_in_flight") == 0)
-    r = httpx.post(url, json=SKELETON, timeout=30)
+    wait_until(lambda: gauge(one_slot, "shapespace_morphs_in_flight") == 0, guard)
+    r = httpx.post(url, json=SKELETON, timeout=guard)
     assert r.status_code == 200 and r.text.endswith('{"type":"end","frames":5}\n')
     text = httpx.get(one_slot.base + "/metrics", timeout=30).text
     assert 'shapespace_morphs_rejected_total{reason="queue_full"} 1.0' in text
@@ -238,24 +291,27 @@ def test_a_stream_holds_its_slot_waiters_time_out_and_a_full_queue_is_503(one_sl
     assert 'shapespace_errors_total{kind="overloaded",route="/v1/skeletons/morph"} 2.0' in text
 
 
-def test_a_waiter_gets_the_slot_when_the_stream_ends(one_slot):
+def test_a_waiter_gets_the_slot_when_the_stream_ends(one_slot, window):
     # 10,000 joints: each frame is about 600 kB of NDJSON, so 40 frames fill the socket buffers
     # and the server waits for this client to read (holding the slot); decoding them is quick.
-    parents, pose0, pose1 = skeleton_tree(10_000)
-    big = {"parents": parents, "pose0": pose0.tolist(), "pose1": pose1.tolist(), "frames": 40, "format": "ndjson"}
+    big = big_skeleton_request()
+    guard = 30 + 10 * window
     results = {}
-    with httpx.stream("POST", one_slot.base + "/v1/skeletons/morph", json=big, timeout=60) as holder:
+    with httpx.stream("POST", one_slot.base + "/v1/skeletons/morph", json=big, timeout=guard) as holder:
         lines = holder.iter_lines()
         next(lines)
 
         def queued():
-            results["r"] = httpx.post(one_slot.base + "/v1/skeletons/morph", json=SKELETON, timeout=30)
+            results["r"] = httpx.post(one_slot.base + "/v1/skeletons/morph", json=SKELETON, timeout=guard)
 
         waiter = threading.Thread(target=queued)
         waiter.start()
-        wait_until(lambda: gauge(one_slot, "shapespace_morph_queue_waiting") == 1)
+        wait_until(lambda: gauge(one_slot, "shapespace_morph_queue_waiting") == 1, guard)
+        read_from = time.monotonic()
         rest = list(lines)  # read the stream to its end: the slot goes to the waiter
-    waiter.join(30)
+        print(f"admission: the rest of the stream read in {time.monotonic() - read_from:.3f} s "
+              f"(window {window:.2f} s)")
+    waiter.join(guard)
     assert json.loads(rest[-1]) == {"type": "end", "frames": 40}
     assert results["r"].status_code == 200
     assert gauge(one_slot, "shapespace_morph_queue_wait_seconds_count") >= 1
