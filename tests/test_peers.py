@@ -1,13 +1,18 @@
 """bench.peers: morphomatics' FundamentalCoords / DifferentialCoords as peer methods.
 
-morphomatics is an optional benchmark dependency (not installed in CI): the module is skipped
-without it.
+morphomatics is an optional benchmark dependency, the `bench` extra, which .ci/run installs:
+under CI (CI set) its absence is an error; elsewhere the module is skipped without it.
 """
+
+import os
 
 import numpy as np
 import pytest
 
-pytest.importorskip("morphomatics")
+if os.environ.get("CI"):
+    import morphomatics  # noqa: F401  (.ci/run installs the bench extra: a missing peer fails CI)
+else:
+    pytest.importorskip("morphomatics")
 
 from scipy.spatial.transform import Rotation  # noqa: E402
 
