@@ -11,11 +11,11 @@ from shapespace.metrics import frame_report
 from .shapes import DATA
 
 
-# gain: how many times lower lsq's Q at t = 0.5 must be than linear interpolation's, about a
-# third of the measured ratio (CesiumMan 29.6, Fox 48.3, RiggedSimple 42,000, RiggedFigure 65.7).
+# gain: how many times lower lsq's Q at t = 0.5 must be than linear interpolation's, a factor
+# 2.6-3 below the measured ratio (CesiumMan 29.6, Fox 48.3, RiggedSimple 42,100, RiggedFigure 65.7).
 @pytest.mark.parametrize("name, times, gain", [("CesiumMan.glb", (0.0, 1.0), 10), ("Fox.glb", (0.0, 0.5), 16),
-                                               ("RiggedSimple.glb", (0.0, 1.0), 10_000),
-                                               ("RiggedFigure.glb", (0.0, 0.8), 20)])
+                                               ("RiggedSimple.glb", (0.0, 1.0), 15_000),
+                                               ("RiggedFigure.glb", (0.0, 0.8), 25)])
 def test_skinned_characters_morph_after_welding(name, times, gain):
     data = (DATA / "gltf" / name).read_bytes()
     faces, poses = gltf.skin_mesh(data, filename=name, times=times)
