@@ -11,7 +11,7 @@ from shapespace import BudgetExceededError, MeshMorph
 from shapespace.mesh import MeshSpace
 from shapespace.metrics import edge_lengths, energy, frame_report
 
-from .shapes import DATA, fold, grid_sheet, icosphere, load_mesh
+from .shapes import DATA, fold, grid_sheet, icosphere, load_mesh, strip
 
 
 def q_bound(morph):
@@ -69,8 +69,9 @@ def test_real_mesh_rigid_motion_and_endpoints():
 
 def test_exponential_budget_is_explicit():
     verts, faces = icosphere(2)
-    with pytest.raises(BudgetExceededError, match="averaging"):
+    with pytest.raises(BudgetExceededError, match=r"more than 10,000 candidate coordinates .*use method 'averaging'") as info:
         MeshMorph(faces, verts, verts, method="exponential", budget=10_000)
+    assert info.value.field == "method" and info.value.index is None
 
 
 def test_exponential_and_averaging_agree_with_full_candidates_on_a_tree():
@@ -80,8 +81,13 @@ def test_exponential_and_averaging_agree_with_full_candidates_on_a_tree():
     e = MeshMorph(faces, verts, other, method="exponential")
     a = MeshMorph(faces, verts, other, method="averaging", candidates=1)
     assert np.isfinite(e(0.5)).all() and np.isfinite(a(0.5)).all()
-    assert frame_report(e, 0.5, e(0.5))["Q"] < frame_report(MeshMorph(faces, verts, other, method="linear"), 0.5,
-                                                             other * 0.5 + verts * 0.5)["Q"] * 10
+    # On a dual tree with every candidate kept the two algorithms decode the same frame.
+    np.testing.assert_allclose(e(0.5), a(0.5), atol=1e-12)
+    # Measured: Q 4.72e-05 for both against 2.53e-04 for the linear frame, 5.4x better;
+    # asking for 2x keeps a margin of 2.7 and fails if the advantage is lost.
+    q_linear = frame_report(MeshMorph(faces, verts, other, method="linear"), 0.5, other * 0.5 + verts * 0.5)["Q"]
+    assert frame_report(e, 0.5, e(0.5))["Q"] < q_linear / 2
+    assert frame_report(a, 0.5, a(0.5))["Q"] < q_linear / 2
 
 
 def test_candidate_budget_changes_averaging_and_is_validated():
@@ -90,8 +96,9 @@ def test_candidate_budget_changes_averaging_and_is_validated():
     other = verts * [1.0, 1.3, 0.8] + rng.normal(scale=0.01, size=verts.shape)
     outs = [MeshMorph(faces, verts, other, method="averaging", candidates=k)(0.5) for k in (1, 4)]
     assert np.abs(outs[0] - outs[1]).max() > 1e-6
-    with pytest.raises(shapespace.ShapeSpaceError, match="candidates"):
+    with pytest.raises(shapespace.InputShapeError, match=r"candidates must be an integer >= 1, got 0") as info:
         MeshMorph(faces, verts, other, candidates=0)
+    assert info.value.field == "candidates" and info.value.index is None
 
 
 def test_disconnected_mesh_morphs_per_component():
@@ -199,8 +206,9 @@ class TestRepairs:
         assert out.shape == (3, soup_v.shape[0], 3)
         np.testing.assert_allclose(out[0], soup_v, atol=1e-12)
         np.testing.assert_allclose(out[2], soup_w, atol=1e-9)
-        with pytest.raises(shapespace.ShapeSpaceError, match="weld"):
+        with pytest.raises(shapespace.InputShapeError, match=r"weld tolerance must be a positive number, got -1\.0") as info:
             MeshMorph(soup_f, soup_v, soup_w, weld=-1.0)
+        assert info.value.field == "weld" and info.value.index is None
 
     def test_many_parts(self):
         v, f = octahedron()
@@ -211,12 +219,59 @@ class TestRepairs:
         assert m.diagnostics["components"] == 50
         assert max_q(m, [0.5]) < q_bound(m)
 
-    def test_antipodal_normals_stay_finite(self):
+    @pytest.mark.parametrize("method", ["auto", "averaging", "exponential"])
+    def test_mirrored_closed_mesh_is_continuous_with_exact_ends(self, method):
+        """The octahedron mirrored in z: each normal (a, b, c) becomes (-a, -b, c) (109.5 degrees
+        away, dot -1/3). No isometric path exists (a convex polyhedron is rigid), but the morph
+        hits both ends exactly, is deterministic and moves continuously: measured on 401 times,
+        the largest step between consecutive frames is 1.08x the median step (a jump would be
+        hundreds of times it) and 1.3x the linear interpolation's step."""
         v, f = octahedron()
         w = v.copy()
-        w[:, 2] *= -1  # mirror: every normal flips against its face order
-        out = MeshMorph(f, v, w, align=False)(np.linspace(0, 1, 21))
+        w[:, 2] *= -1
+        m = MeshMorph(f, v, w, align=False, method=method)
+        np.testing.assert_allclose(np.einsum("ij,ij->i", m.point0.normals, m.point1.normals), -1 / 3, atol=1e-12)
+        t = np.linspace(0, 1, 401)
+        out = m(t)
         assert np.isfinite(out).all()
+        np.testing.assert_array_equal(m(t), out)
+        np.testing.assert_allclose(out[0], v, atol=1e-12)
+        np.testing.assert_allclose(out[-1], w, atol=1e-12)
+        steps = np.abs(np.diff(out, axis=0)).max(axis=(1, 2))
+        assert steps.max() < 3 * np.median(steps), (steps.max(), np.median(steps))
+        assert steps.max() < 3 * np.abs(w - v).max() / (t.size - 1)
+
+    @pytest.mark.parametrize("method", ["auto", "averaging", "lsq"])
+    def test_exactly_antipodal_normals_keep_every_edge_length(self, method):
+        """A flat strip mirrored in x without alignment: every face normal goes from +z to -z
+        (exactly antipodal; the SLERP then turns about a fixed perpendicular). What holds: the
+        target normals stay unit and move continuously, every frame keeps every edge length
+        (Q ~ 1e-30), both ends are exact, and the result is deterministic.
+
+        What does NOT hold today (not asserted): the frames do not follow the target normals
+        (up to 90 degrees off at t = 0.5) and jump at t = 0.5 by 6.8, more than the strip's
+        length (539x the median step of 401 times); a strip turned slightly out of the xy plane
+        (rotvec (0.3, 0.5, 0.1)) morphs without a jump."""
+        n = 10
+        v = np.stack([np.arange(n) // 2, np.arange(n) % 2, np.zeros(n)], axis=1).astype(float)
+        f = strip(n)
+        w = v * [-1.0, 1.0, 1.0]
+        m = MeshMorph(f, v, w, align=False, method=method)
+        assert m.method == ("polygon" if method == "auto" else method)
+        np.testing.assert_allclose(np.einsum("ij,ij->i", m.point0.normals, m.point1.normals), -1.0, atol=1e-12)
+        t = np.linspace(0, 1, 401)
+        normals = np.stack([m.target_normals(tk) for tk in t])
+        np.testing.assert_allclose(np.linalg.norm(normals, axis=-1), 1.0, atol=1e-12)
+        turn = np.degrees(np.arccos(np.clip(np.einsum("tij,tij->ti", normals[1:], normals[:-1]), -1, 1)))
+        np.testing.assert_allclose(turn, 180.0 / (t.size - 1), atol=1e-6)  # 0.45 degrees per step
+        out = m(t)
+        assert np.isfinite(out).all()
+        np.testing.assert_array_equal(m(t), out)
+        np.testing.assert_allclose(out[0], v, atol=1e-12)
+        np.testing.assert_allclose(out[-1], w, atol=1e-12)
+        lengths = np.linalg.norm(v[m.space.edges[:, 1]] - v[m.space.edges[:, 0]], axis=1)
+        for frame in out:
+            np.testing.assert_allclose(edge_lengths(frame, m.space.edges), lengths, atol=1e-12)
 
 
 def test_horse_morph_is_finite_and_reports_quality():
@@ -236,5 +291,6 @@ def test_weld_far_from_the_origin_and_tiny_tolerance():
     soup_f = np.arange(soup_v.shape[0]).reshape(-1, 3)
     m = MeshMorph(soup_f, soup_v, soup_v, weld=True)
     assert m.diagnostics["vertices"] - m.diagnostics["welded_vertices"] == v.shape[0]
-    with pytest.raises(shapespace.ShapeSpaceError, match="too small"):
+    with pytest.raises(shapespace.InputShapeError, match=r"weld tolerance 1e-300 is too small .*below 1e15") as info:
         MeshMorph(soup_f, v[f].reshape(-1, 3), v[f].reshape(-1, 3), weld=1e-300)
+    assert info.value.field == "weld" and info.value.index is None
