@@ -143,7 +143,7 @@ class SkeletonMorph:
     Examples
     --------
     >>> m = SkeletonMorph([-1, 0], [[0, 0, 0], [1, 0, 0]], [[0, 0, 0], [0, 2, 0]])
-    >>> float(np.linalg.norm(m(0.5)[1] - m(0.5)[0]))
+    >>> round(float(np.linalg.norm(m(0.5)[1] - m(0.5)[0])), 12)  # the bone length, lerped
     1.5
     """
 
