@@ -16,6 +16,7 @@ import trimesh
 
 import shapespace
 from shapespace.io.gltf_writer import mesh_animation
+from tests import oracles
 from tests.shapes import DATA, fold, grid_sheet, strip
 
 MEDIA = {"json": "application/json", "ndjson": "application/x-ndjson", "sse": "text/event-stream",
@@ -81,11 +82,20 @@ def test_formats_agree_and_accept_negotiates(client, decode_stream):
         np.testing.assert_allclose(frames, reference, atol=tol, rtol=tol)
 
 
-def test_explicit_format_beats_accept(client):
+def test_explicit_format_beats_accept(client, decode_stream):
     faces, p0, p1 = strip_poses(6)
     r = client.post("/v1/meshes/morph", json=body(faces, p0, p1, frames=2, format="ndjson"),
                     headers={"accept": "application/json"})
+    assert r.status_code == 200, r.text
     assert r.headers["content-type"] == "application/x-ndjson"
+    lines = r.content.split(b"\n")
+    assert lines[-1] == b"" and [json.loads(line)["type"] for line in lines[:-1]] == ["header", "frame", "frame", "end"]
+    header, frames, end = decode_stream(r.content, "ndjson")  # NDJSON records, not one JSON document
+    assert end == {"type": "end", "frames": 2} and header["times"] == [0.0, 1.0]
+    np.testing.assert_allclose(frames[0], p0, atol=1e-12)
+    np.testing.assert_allclose(frames[-1], p1, atol=1e-12)
+    with pytest.raises(json.JSONDecodeError):
+        json.loads(r.content)
 
 
 @pytest.mark.parametrize("fmt", ["glb", "gltf"])
@@ -122,10 +132,17 @@ def test_weld_and_candidates_reach_the_core(client, decode_stream):
 def test_every_core_method_is_accepted(client):
     faces, p0, p1 = strip_poses(8)
     for method in shapespace.mesh.METHODS:
-        r = client.post("/v1/meshes/morph", json=body(faces, p0, p1, frames=2, method=method))
+        r = client.post("/v1/meshes/morph", json=body(faces, p0, p1, frames=3, method=method))
         assert r.status_code == 200, (method, r.text)
-        expected = shapespace.MeshMorph(faces, p0, p1, method=method).method
-        assert r.json()["header"]["method"] == expected
+        assert r.headers["content-type"] == "application/json"
+        local = shapespace.MeshMorph(faces, p0, p1, method=method)
+        doc = r.json()
+        assert doc["header"]["method"] == local.method and "error" not in doc
+        frames = np.array([f["positions"] for f in doc["frames"]])
+        assert frames.shape == (3, len(p0), 3)
+        np.testing.assert_array_equal(frames, local(np.linspace(0, 1, 3)))  # that method's frames, not another's
+        np.testing.assert_allclose(frames[0], p0, atol=1e-9)
+        np.testing.assert_allclose(frames[-1], p1, atol=1e-9)
 
 
 def test_diagnostics_report_repairs(client):
@@ -188,6 +205,11 @@ def test_upload_two_off_files(client, decode_stream):
     local = shapespace.MeshMorph(v0.faces, v0.vertices, v1.vertices, weld=True)
     assert header["diagnostics"] == local.diagnostics
     np.testing.assert_array_equal(frames, local(np.linspace(0, 1, 3)))
+    # and against a reader that shares nothing with the service (trimesh is its OFF reader)
+    (o0, faces0), (o1, _) = oracles.read_off(a.decode()), oracles.read_off(b.decode())
+    np.testing.assert_array_equal(np.asarray(header["faces"]), faces0)
+    np.testing.assert_allclose(frames[0], o0, atol=1e-12)
+    np.testing.assert_allclose(frames[-1], o1, atol=1e-12)
 
 
 @pytest.mark.parametrize("ext", ["obj", "ply", "stl", "glb"])
@@ -201,8 +223,13 @@ def test_upload_other_formats_and_file_type(client, decode_stream, ext):
     assert r.status_code == 200, r.text
     header, frames, _ = decode_stream(r.content, "ndjson")
     assert header["times"] == [0.0, 0.5, 1.0]
-    np.testing.assert_allclose(frames[0], trimesh.load(io.BytesIO(blobs[0]), file_type=ext, process=False,
-                                                       maintain_order=True, force="mesh").vertices, atol=1e-6)
+    for frame, blob in ((frames[0], blobs[0]), (frames[-1], blobs[1])):
+        expected = trimesh.load(io.BytesIO(blob), file_type=ext, process=False, maintain_order=True,
+                                force="mesh").vertices
+        np.testing.assert_allclose(frame, expected, atol=1e-6)
+    if ext != "stl":  # STL has no shared vertices; every other format keeps ours, in order
+        np.testing.assert_allclose(frames[0], verts, atol=1e-6)
+        np.testing.assert_allclose(frames[-1], folded, atol=1e-6)
     no_names = client.post("/v1/meshes/morph", files={"pose0": ("x", blobs[0]), "pose1": ("y", blobs[1])},
                            data={"times": "[0, 0.5, 1]", "format": "ndjson", "weld": "false", "file_type": ext})
     assert no_names.status_code == 200, no_names.text
@@ -221,8 +248,18 @@ def test_upload_glb_morph_target(client, decode_stream):
         np.testing.assert_allclose(frames[-1], targets[2], atol=1e-6)
     missing = client.post("/v1/meshes/morph", files={"model": ("anim.glb", glb)}, data={"frames": "2", "target": "7"})
     assert missing.status_code == 422 and "no morph target 7" in missing.json()["detail"]
-    glb_out = client.post("/v1/meshes/morph", files={"model": ("anim.glb", glb)}, data={"frames": "2", "format": "glb"})
+    glb_out = client.post("/v1/meshes/morph", files={"model": ("anim.glb", glb)},
+                          data={"frames": "3", "target": "2", "format": "glb", "align": "false"})
+    assert glb_out.status_code == 200, glb_out.text
+    assert glb_out.headers["content-type"] == "model/gltf-binary"
     assert glb_out.headers["content-disposition"] == 'attachment; filename="anim-morph.glb"'
+    out = oracles.GLTF(glb_out.content)  # read by hand: base POSITION plus one morph target per frame
+    primitive = out.doc["meshes"][0]["primitives"][0]
+    np.testing.assert_array_equal(out.triangles(primitive, len(verts)), faces)
+    np.testing.assert_allclose(out.accessor(primitive["attributes"]["POSITION"]), verts, atol=1e-6)
+    assert len(primitive["targets"]) == 3
+    np.testing.assert_allclose(out.morph_target(0)[2], verts, atol=1e-6)
+    np.testing.assert_allclose(out.morph_target(2)[2], targets[2], atol=1e-6)
 
 
 def test_upload_mismatched_counts_name_both(client):

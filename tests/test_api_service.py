@@ -2,6 +2,10 @@
 
 from __future__ import annotations
 
+import json
+import struct
+
+import numpy as np
 import pytest
 
 import shapespace
@@ -36,8 +40,19 @@ def test_info_reports_methods_formats_limits_and_masks_secrets(make_client):
 def test_stats_count_frames_and_streams(client):
     before = client.get("/v1/stats").json()
     body = {"parents": [-1, 0], "pose0": [[0, 0, 0], [1, 0, 0]], "pose1": [[0, 0, 0], [0, 1, 0]], "frames": 7}
-    assert client.post("/v1/skeletons/morph", json=body).status_code == 200
-    assert client.post("/v1/skeletons/morph", json={**body, "format": "glb"}).status_code == 200
+    streamed = client.post("/v1/skeletons/morph", json=body)
+    assert streamed.status_code == 200 and streamed.headers["content-type"] == "application/json"
+    doc = streamed.json()  # the counted frames are the ones in the body
+    assert [f["index"] for f in doc["frames"]] == list(range(7)) and "error" not in doc
+    assert doc["frames"][0]["positions"] == body["pose0"]
+    np.testing.assert_allclose(doc["frames"][-1]["positions"], body["pose1"], atol=1e-12)
+    document = client.post("/v1/skeletons/morph", json={**body, "format": "glb"})
+    assert document.status_code == 200 and document.headers["content-type"] == "model/gltf-binary"
+    glb = document.content
+    assert glb[:4] == b"glTF" and struct.unpack_from("<I", glb, 8)[0] == len(glb)
+    gltf = json.loads(glb[20:20 + struct.unpack_from("<I", glb, 12)[0]])
+    times = gltf["accessors"][gltf["animations"][0]["samplers"][0]["input"]]
+    assert times["count"] == 7  # one key per decoded frame
     after = client.get("/v1/stats").json()
     assert after["frames_decoded"] - before["frames_decoded"] == 14
     assert after["streams_started"] - before["streams_started"] == 1

@@ -13,7 +13,10 @@ import numpy as np
 import pytest
 
 import shapespace
-from shapespace.io import bvh_poses, read_bvh, read_skin_poses
+from scipy.spatial.transform import Rotation
+
+from shapespace.io import read_skin_poses
+from tests import oracles
 from tests.shapes import DATA, random_tree
 
 BVH = DATA / "bvh" / "01_01.bvh"
@@ -134,14 +137,17 @@ def test_bvh_upload(client, decode_stream):
                     data={"frame0": "0", "frame1": "600", "frames": "4", "format": "f32"})
     assert r.status_code == 200, r.text
     header, frames, _ = decode_stream(r.content, "f32")  # f32: positions only, even with orientations
-    clip = read_bvh(data, filename="01_01.bvh")
-    positions, rotations = bvh_poses(clip, [0, 600])
-    assert header["names"] == clip.names and header["parents"] == clip.parents.tolist()
+    # the reference poses come from the independent BVH reader of tests/oracles.py, not bvh_poses
+    clip = oracles.read_bvh(BVH)
+    (p0, m0), (p1, m1) = clip.pose(0), clip.pose(600)
+    assert header["names"] == clip.names and header["parents"] == clip.parents
     assert header["orientations"] is True
-    local = shapespace.SkeletonMorph(clip.parents, positions[0], positions[1], rotations0=rotations[0],
-                                     rotations1=rotations[1])(np.linspace(0, 1, 4))
+    local = shapespace.SkeletonMorph(clip.parents, p0, p1, rotations0=Rotation.from_matrix(m0).as_quat(),
+                                     rotations1=Rotation.from_matrix(m1).as_quat())(np.linspace(0, 1, 4))
     np.testing.assert_allclose(frames, local, rtol=1e-6, atol=1e-4)
-    np.testing.assert_allclose(frames[0], positions[0], atol=1e-4)
+    np.testing.assert_allclose(frames[0], p0, atol=1e-4)
+    np.testing.assert_allclose(frames[-1], p1, atol=1e-4)
+    assert np.abs(clip.pose(1)[0] - p0).max() > 1e-2 and np.abs(clip.pose(601)[0] - p1).max() > 1e-2
 
     missing = client.post("/v1/skeletons/morph", files={"bvh": ("01_01.bvh", data)}, data={"frames": "2"})
     assert missing.status_code == 422 and "frame0" in missing.json()["detail"]
@@ -168,6 +174,9 @@ def test_skinned_gltf_upload(client, decode_stream):
                                      rotations0=poses.rotations[0], rotations1=poses.rotations[1])
     times = np.array([0, 0.5, 1])
     np.testing.assert_allclose(frames, local(times), rtol=1e-12, atol=1e-12)
+    model = oracles.read_gltf(CESIUM)  # the ends against the independent glTF reader
+    np.testing.assert_allclose(frames[0], model.skin_pose(0.25)[2], atol=1e-9)
+    np.testing.assert_allclose(frames[-1], model.skin_pose(1.5)[2], atol=1e-9)
     got = np.array([json.loads(line)["orientations"] for line in r.text.splitlines()[1:-1]])
     np.testing.assert_allclose(np.abs(np.einsum("tij,tij->ti", got, local.orientations(times))), 1.0, atol=1e-12)
     late = client.post("/v1/skeletons/morph", files={"model": ("CesiumMan.glb", data)},
@@ -183,6 +192,10 @@ def test_gltf_animation_by_name(client, decode_stream):
     _, frames, _ = decode_stream(r.content, "ndjson")
     poses = read_skin_poses(data, filename="Fox.glb", times=(0.0, 0.5), animation="Walk")
     np.testing.assert_allclose(frames[0], poses.positions[0], atol=1e-9 * np.abs(poses.positions).max())
+    walk = oracles.read_gltf(FOX)  # by name: the Walk clip, not animation 0 (Survey)
+    for frame, t in ((frames[0], 0.0), (frames[-1], 0.5)):
+        np.testing.assert_allclose(frame, walk.skin_pose(t, "Walk")[2], atol=1e-9 * np.abs(poses.positions).max())
+    assert np.abs(walk.skin_pose(0.5, "Survey")[2] - walk.skin_pose(0.5, "Walk")[2]).max() > 1.0
     unknown = client.post("/v1/skeletons/morph", files={"model": ("Fox.glb", data)},
                           data={"time0": "0", "time1": "0.5", "animation": "Dance", "frames": "2"})
     assert unknown.status_code == 422 and "Walk" in unknown.json()["detail"]
