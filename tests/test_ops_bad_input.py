@@ -12,6 +12,7 @@ holds no error and no 5xx.
 
 from __future__ import annotations
 
+import io
 import json
 import random
 import socket
@@ -28,6 +29,7 @@ from schemathesis.specs.openapi.checks import positive_data_acceptance
 
 from shapespace.io.gltf_writer import mesh_animation
 from bench.load import Server
+from tests import oracles
 from tests.shapes import DATA
 
 SQUARE = {"faces": [[0, 1, 2], [0, 2, 3]], "pose0": [[0, 0, 0], [1, 0, 0], [1, 1, 0], [0, 1, 0]],
@@ -221,17 +223,34 @@ MESSY = {
 }
 
 
+# no mesh to morph at all: refused up front, whatever the method
+UNMORPHABLE = {"no-faces", "one-vertex"}
+
+
 @pytest.mark.parametrize("name", list(MESSY))
 @pytest.mark.parametrize("method", ["auto", "lsq", "averaging", "linear", "polygon", "exponential"])
 def test_degenerate_and_non_manifold_meshes(http, name, method):
+    """Either a 4xx problem+json before anything is streamed, or every frame and a clean end:
+    never a 200 whose stream ends in an error record (the checks run before the response)."""
+    statuses = set()
     for fmt in ("ndjson", "glb"):
         body = {**MESSY[name], "frames": 3, "method": method, "format": fmt}
         r = http.post("/v1/meshes/morph", json=body)
-        if check(r, allow_ok=True) == 200 and fmt == "ndjson":
-            last = json.loads(r.text.splitlines()[-1])
-            assert last["type"] in ("end", "error")
+        statuses.add(check(r, allow_ok=name not in UNMORPHABLE))
+        if r.status_code != 200:
+            continue
+        if fmt == "ndjson":
+            records = [json.loads(line) for line in r.text.splitlines()]
+            assert [rec["type"] for rec in records] == ["header", "frame", "frame", "frame", "end"], records[-1]
+            assert records[-1] == {"type": "end", "frames": 3}
+            frames = np.array([rec["positions"] for rec in records[1:-1]], dtype=np.float64)
+            assert frames.shape == (3, len(MESSY[name]["pose0"]), 3) and np.isfinite(frames).all()
+        else:
+            assert r.headers["content-type"] == "model/gltf-binary"
+            assert r.content[:4] == b"glTF" and int.from_bytes(r.content[8:12], "little") == len(r.content)
+    assert len(statuses) == 1, statuses  # the output format does not decide whether the input is good
     body = {k: v for k, v in MESSY[name].items()}
-    check(http.post("/v1/meshes/encode", json=body), allow_ok=True)
+    check(http.post("/v1/meshes/encode", json=body), allow_ok=name not in UNMORPHABLE)
 
 
 # -- Content-Length that lies, chunked bodies, bad HTTP ---------------------------------------
@@ -277,12 +296,38 @@ def status_of(reply: bytes) -> int | None:
     return int(reply[9:12])
 
 
+def body_of(reply: bytes) -> bytes:
+    """The body of a raw reply, chunked transfer coding undone."""
+    head, _, body = reply.partition(b"\r\n\r\n")
+    if b"transfer-encoding: chunked" not in head.lower():
+        return body
+    out = b""
+    while True:
+        size_line, _, rest = body.partition(b"\r\n")
+        size = int(size_line.split(b";")[0], 16)
+        if size == 0:
+            return out
+        out += rest[:size]
+        body = rest[size + 2:]
+
+
+def assert_square_morph(reply: bytes) -> None:
+    """A 200 whose body is the JSON document of SQUARE's 3 frames (pose0 first, pose1 last)."""
+    assert status_of(reply) == 200, reply[:300]
+    doc = json.loads(body_of(reply))
+    assert "error" not in doc and [f["index"] for f in doc["frames"]] == [0, 1, 2]
+    np.testing.assert_allclose(doc["frames"][0]["positions"], SQUARE["pose0"], atol=1e-9)
+    np.testing.assert_allclose(doc["frames"][-1]["positions"], SQUARE["pose1"], atol=1e-9)
+
+
 def test_content_length_larger_than_the_body(server):
     body = json.dumps(SQUARE).encode()
     reply = raw(server, request("/v1/meshes/morph", body, {"Content-Type": "application/json",
                                                             "Content-Length": str(len(body) + 1000)}),
                 close_write=True)
-    assert status_of(reply) in (None, 400, 499), reply[:200]  # the client left: nothing, or a refusal
+    # the client shut its side before the declared body came: nobody is left to answer (today:
+    # no reply), or a 400
+    assert status_of(reply) in (None, 400), reply[:200]
     alive(server)
 
 
@@ -299,14 +344,18 @@ def test_content_length_smaller_than_the_body(server):
 def test_content_length_that_is_not_a_number(server, value):
     reply = raw(server, request("/v1/meshes/morph", b"{}", {"Content-Type": "application/json",
                                                              "Content-Length": value}))
-    assert status_of(reply) in (None, 400, 413), reply[:200]
+    # refused by the HTTP layer before the app sees it (uvicorn's plain-text 400, not problem+json)
+    assert status_of(reply) == 400, reply[:200]
     alive(server)
 
 
 def test_declared_huge_body_is_413_before_reading(server):
     reply = raw(server, request("/v1/meshes/morph", b"{", {"Content-Type": "application/json",
                                                             "Content-Length": str(10**12)}))
-    assert status_of(reply) == 413
+    assert status_of(reply) == 413, reply[:200]
+    head, _, body = reply.partition(b"\r\n\r\n")
+    assert b"content-type: application/problem+json" in head.lower()
+    assert json.loads(body)["status"] == 413
     alive(server)
 
 
@@ -315,26 +364,34 @@ def test_chunked_bodies(server):
     good = f"{len(body):x}\r\n".encode() + body + b"\r\n0\r\n\r\n"
     reply = raw(server, request("/v1/meshes/morph", good, {"Content-Type": "application/json",
                                                             "Transfer-Encoding": "chunked"}))
-    assert status_of(reply) == 200
+    assert_square_morph(reply)
     lying = b"ffffffff\r\n" + body + b"\r\n"
     reply = raw(server, request("/v1/meshes/morph", lying, {"Content-Type": "application/json",
                                                              "Transfer-Encoding": "chunked"}), close_write=True)
-    assert status_of(reply) in (None, 400, 499)
+    assert status_of(reply) in (None, 400)  # the client left mid-chunk (see the Content-Length case)
     garbage = b"zz\r\n" + body
     reply = raw(server, request("/v1/meshes/morph", garbage, {"Content-Type": "application/json",
                                                                "Transfer-Encoding": "chunked"}))
-    assert status_of(reply) in (None, 400)
+    assert status_of(reply) == 400, reply[:200]
     both = request("/v1/meshes/morph", good, {"Content-Type": "application/json", "Transfer-Encoding": "chunked",
                                               "Content-Length": str(len(good))})
-    assert status_of(raw(server, both)) in (None, 200, 400)  # h11 lets Transfer-Encoding win
+    assert_square_morph(raw(server, both))  # Transfer-Encoding wins over Content-Length (RFC 9112 6.3)
     alive(server)
 
 
 def test_garbage_instead_of_http(server):
-    for data in (b"\x00" * 100, b"GET\r\n\r\n", b"POST /v1/meshes/morph HTTP/9.9\r\n\r\n", bytes(range(256)) * 4,
+    for data in (b"\x00" * 100, b"GET\r\n\r\n", bytes(range(256)) * 4,
                  b"POST /v1/meshes/morph HTTP/1.1\r\n" + b"X: " + b"a" * 100_000 + b"\r\n\r\n"):
         reply = raw(server, data, close_write=True)
-        assert status_of(reply) in (None, 400, 431), reply[:200]
+        assert status_of(reply) in (400, 431), reply[:200]
+    # An unknown HTTP version is parsed as HTTP/1.1 by uvicorn (505 would be the answer), so the
+    # app refuses the body-less, Content-Type-less POST. With the write side shut the reply is
+    # dropped (the app sees the client leave), so this one keeps the connection open.
+    reply = raw(server, b"POST /v1/meshes/morph HTTP/9.9\r\nHost: 127.0.0.1\r\n\r\n")
+    status = status_of(reply)
+    assert status is not None and 400 <= status < 600 and status != 500, reply[:200]
+    if status < 500:
+        assert b"content-type: application/problem+json" in reply.split(b"\r\n\r\n")[0].lower()
     alive(server)
 
 
@@ -383,17 +440,55 @@ MAGIC = {"obj": b"v 0 0 0\n", "ply": b"ply\nformat binary_little_endian 1.0\n", 
          "skin.glb": b"glTF\x02\x00\x00\x00", "skin.gltf": b'{"asset": {"version": "2.0"}, '}
 
 
+def sample_vertices(fmt: str) -> np.ndarray:
+    """The vertices of a sample file as an independent reader sees them (tests/oracles.py; for
+    trimesh's binary PLY export, trimesh itself)."""
+    data = FILES[fmt]
+    if fmt == "obj":
+        return oracles.read_obj(data.decode())[0]
+    if fmt == "off":
+        return oracles.read_off(data.decode())[0]
+    if fmt == "stl":
+        return oracles.read_binary_stl(data)[0]
+    if fmt in ("glb", "gltf"):
+        return oracles.GLTF(data).scene_mesh()[0]
+    return trimesh.load(io.BytesIO(data), file_type=fmt, process=False, maintain_order=True, force="mesh").vertices
+
+
+def morph_document(r: httpx.Response, what: str) -> np.ndarray:
+    """The frames (k, n, 3) of a 200 JSON document that ends cleanly."""
+    assert r.status_code == 200, (what, r.text[:300])
+    assert r.headers["content-type"] == "application/json"
+    doc = r.json()
+    assert "error" not in doc, (what, doc.get("error"))
+    return np.array([f["positions"] for f in doc["frames"]], dtype=np.float64)
+
+
 def test_the_sample_files_are_accepted(http):
+    sphere = trimesh.creation.icosphere(subdivisions=1)
     for fmt in ("obj", "ply", "off", "stl", "glb", "gltf"):
         r = http.post("/v1/meshes/morph", files={"pose0": (f"a.{fmt}", FILES[fmt]), "pose1": (f"b.{fmt}", FILES[fmt])},
-                      data={"frames": "2"})
-        assert r.status_code == 200, (fmt, r.text[:300])
+                      data={"frames": "2", "weld": "false"})
+        frames = morph_document(r, fmt)
+        expected = sample_vertices(fmt)
+        assert frames.shape == (2, len(expected), 3), (fmt, frames.shape)
+        np.testing.assert_allclose(frames[0], expected, atol=1e-6, err_msg=fmt)
+        np.testing.assert_allclose(frames[1], expected, atol=1e-6, err_msg=fmt)
     for fmt in ("glb", "gltf"):
-        r = http.post("/v1/meshes/morph", files={"model": (f"m.{fmt}", FILES[fmt])}, data={"frames": "2"})
-        assert r.status_code == 200, (fmt, r.text[:300])
+        r = http.post("/v1/meshes/morph", files={"model": (f"m.{fmt}", FILES[fmt])},
+                      data={"frames": "2", "target": "1"})
+        frames = morph_document(r, f"model {fmt}")
+        _, base, moved = oracles.GLTF(FILES[fmt]).morph_target(1)
+        np.testing.assert_allclose(frames[0], base, atol=1e-6)
+        np.testing.assert_allclose(frames[1], moved, atol=1e-6)  # the sphere scaled by 1.1
+        np.testing.assert_allclose(moved, sphere.vertices * 1.1, atol=1e-6)
     r = http.post("/v1/skeletons/morph", files={"bvh": ("c.bvh", FILES["bvh"])},
                   data={"frame0": "0", "frame1": "2", "frames": "2"})
-    assert r.status_code == 200, r.text[:300]
+    frames = morph_document(r, "bvh")
+    clip = oracles.BVH(FILES["bvh"].decode())
+    assert clip.frame_count == 3
+    np.testing.assert_allclose(frames[0], clip.pose(0)[0], atol=1e-9)
+    np.testing.assert_allclose(frames[1], clip.pose(2)[0], atol=1e-9)
 
 
 @pytest.mark.parametrize("fmt", ["obj", "ply", "off", "stl", "glb", "gltf"])

@@ -425,7 +425,6 @@ def cli_runs(server: str) -> dict[str, tuple]:
         "bvh-default-frame0": ("morph", BVH, "--frame1", "LAST", "--times", "0,1", "--format", "ndjson"),
         "bvh-encode": ("encode", BVH, "--frame0", F0, "--frame1", F1),
         "bvh-encode-one": ("encode", BVH, "--frame0", F1),
-        "bvh-encode-server": ("encode", BVH, "--frame0", F0, "--frame1", F1, "--server", server),
         "skin": skin_morph,
         "skin-server": (*skin_morph, "--server", server),
         "skin-encode": ("encode", FOX, "--animation", "Walk", "--time0", 0.25, "--time1", 0.5),
@@ -469,9 +468,9 @@ def test_cli_bvh_morph_default_frame0_and_the_last_frame(cli, clip):
     assert_pose(frames[-1], bvh_pose(clip, last), bvh_neighbours(clip, last), what=f"--frame1 {last}")
 
 
-@pytest.mark.parametrize("run", ["bvh-encode", "bvh-encode-server"])
-def test_cli_bvh_encode_is_the_oracle_pose(cli, clip, run):
-    out = json.loads(cli[run])
+def test_cli_bvh_encode_is_the_oracle_pose(cli, clip):
+    # (encode reads the file in the CLI process, --server or not: the frames are picked there)
+    out = json.loads(cli["bvh-encode"])
     assert out["names"] == clip.names
     for key, frame in (("point0", F0), ("point1", F1)):
         assert_lengths(bone_lengths_by_name(clip.names, out["bones"], out[key]["lengths"]), clip.bone_lengths(frame))
