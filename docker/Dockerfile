@@ -16,10 +16,11 @@ ENV PYTHONDONTWRITEBYTECODE=1 \
 WORKDIR /srv/shapespace
 
 # Dependencies first, from pyproject.toml alone: the runtime dependencies and the `service` extra,
-# without the project itself, so that this layer is rebuilt only when pyproject.toml changes.
-COPY pyproject.toml ./
+# without the project itself, so that this layer is rebuilt only when pyproject.toml changes;
+# every version pinned by constraints.txt (the versions CI installs; scripts/lock refreshes it).
+COPY pyproject.toml constraints.txt ./
 RUN python -c "import tomllib; project = tomllib.load(open('pyproject.toml', 'rb'))['project']; reqs = project['dependencies'] + project['optional-dependencies']['service']; print('\n'.join(r for r in reqs if not r.startswith('shapespace')))" > /tmp/requirements.txt \
-    && pip install --no-cache-dir -r /tmp/requirements.txt \
+    && pip install --no-cache-dir -c constraints.txt -r /tmp/requirements.txt \
     && rm /tmp/requirements.txt
 
 # A non-root user; the code below stays owned by root, so the service cannot rewrite it.
@@ -30,9 +31,15 @@ RUN groupadd --system --gid 10001 shapespace \
     && mkdir -p /tmp/numba-cache \
     && chown shapespace:shapespace /tmp/numba-cache
 
-# The source last: only the two packages the service imports (no tests, no bench, no data).
+# The source last: only the two packages the service imports (no tests, no bench, no data),
+# installed as the package itself, so the `shapespace` command is there too. Then every numba
+# kernel is compiled once into NUMBA_CACHE_DIR, so no request of a new container pays for it.
+COPY README.md ./
 COPY shapespace/ ./shapespace/
 COPY app/ ./app/
+RUN pip install --no-cache-dir --no-deps . \
+    && NUMBA_CACHE_DIR=/tmp/numba-cache python -m shapespace.warmup \
+    && chown -R shapespace:shapespace /tmp/numba-cache
 
 # One BLAS/OpenMP thread per uvicorn worker: the workers are the parallelism.
 ENV SHAPESPACE_HOST=0.0.0.0 \

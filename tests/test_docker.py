@@ -227,7 +227,9 @@ def test_dependencies_are_installed_before_the_source_is_copied():
     copies = [(i, copy_sources(ins)[0]) for i, ins in enumerate(INSTRUCTIONS) if ins.keyword == "COPY"]
     before = [src for i, sources in copies if i < install for src in sources]
     after = [src.rstrip("/") for i, sources in copies if i > install for src in sources]
-    assert before == ["pyproject.toml"], f"only pyproject.toml may be copied before the install, got {before}"
+    assert before == ["pyproject.toml", "constraints.txt"], \
+        f"only pyproject.toml and constraints.txt may be copied before the install, got {before}"
+    assert "-c constraints.txt" in INSTRUCTIONS[install].rest, "the dependency install must use the constraints"
     for package in SOURCE_DIRS:
         assert package in after, f"{package}/ is not copied after the dependency install"
     assert not any(ins.keyword == "ADD" for ins in INSTRUCTIONS), "use COPY, not ADD"
@@ -543,3 +545,17 @@ def test_docs_describe_build_run_and_environment():
     for key in ENV:
         assert key in text, f"docs/docker.md does not mention {key}, which the image sets"
     assert "hadolint" in text and "/healthz" in text
+
+
+def test_the_image_installs_the_package_and_compiles_the_kernels_at_build():
+    """After the source is copied the project itself is installed (the `shapespace` command is in
+    the image) and `python -m shapespace.warmup` fills NUMBA_CACHE_DIR, owned by the service user."""
+    last_copy = max(i for i, ins in enumerate(INSTRUCTIONS) if ins.keyword == "COPY")
+    steps = [ins.rest for ins in INSTRUCTIONS[last_copy:] if ins.keyword == "RUN"]
+    assert steps, "no RUN after the source is copied"
+    step = steps[0]
+    assert "pip install --no-cache-dir --no-deps ." in step
+    assert f"NUMBA_CACHE_DIR={ENV['NUMBA_CACHE_DIR']} python -m shapespace.warmup" in step
+    assert f"chown -R shapespace:shapespace {ENV['NUMBA_CACHE_DIR']}" in step
+    user = max(i for i, ins in enumerate(INSTRUCTIONS) if ins.keyword == "USER")
+    assert user > last_copy, "the build steps run as root, the service as the user"
