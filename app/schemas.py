@@ -19,7 +19,7 @@ from __future__ import annotations
 import json
 from typing import Annotated, Any, Literal
 
-from pydantic import AllowInfNan, BaseModel, ConfigDict, Field, Strict, create_model, field_validator
+from pydantic import AllowInfNan, BaseModel, ConfigDict, Field, Strict, WithJsonSchema, create_model, field_validator
 
 from shapespace.io.registry import OUTPUTS, parameters
 from shapespace.mesh import WELD_DEFAULT
@@ -187,8 +187,9 @@ class _Form(BaseModel):
     model_config = ConfigDict(extra="forbid")
 
     frames: Annotated[int, Field(ge=2)] | None = None
-    times: Annotated[list[_FormTime], Field(min_length=1)] | None = Field(
-        None, description="comma-separated numbers or a JSON list")
+    times: Annotated[list[_FormTime], Field(min_length=1), WithJsonSchema(
+        {"type": "string", "examples": ["0,0.5,1", "[0, 0.25, 1]"]})] | None = Field(
+        None, description="one form field: comma-separated numbers in [0, 1] or a JSON list (not repeated parts)")
     fps: Annotated[float, AllowInfNan(False), Field(gt=0.0, le=1000.0)] = 30.0
     format: FormatName | None = None
     align: bool = True

@@ -160,14 +160,22 @@ class F32Encoder(Encoder):
         return struct.pack("<II", self.ERROR, len(text)) + text
 
 
-_RECORDS = {"type": "string", "description": "header, frame..., end|error"}
+_RECORDS = {"type": "string", "description": "one JSON record per line: header, frame..., end|error",
+            "example": '{"type":"header","kind":"mesh","count":4,"frames":2,...}\n'
+                       '{"type":"frame","index":0,"t":0.0,"positions":[[0.0,0.0,0.0],...]}\n'
+                       '{"type":"frame","index":1,"t":1.0,"positions":[[0.0,0.0,0.0],...]}\n'
+                       '{"type":"end","frames":2}\n'}
 _SSE_EVENT = {  # one server-sent event as OpenAPI tools read text/event-stream: name, id (frames), JSON data
     "type": "object", "required": ["event", "data"],
     "description": "events header, frame, end, error; data is the record as JSON",
     "properties": {"event": {"type": "string", "enum": ["header", "frame", "end", "error"]},
                    "data": {"type": "string", "contentMediaType": "application/json"},
                    "id": {"type": "string"}}}
-_SSF1 = {"type": "string", "format": "binary", "description": "SSF1 little-endian float32 stream"}
+_SSF1 = {"type": "string", "format": "binary", "description": (
+    "SSF1, all little-endian, every offset a multiple of 4: the bytes 'SSF1', u32 header_len, the header "
+    "record as JSON space-padded to header_len; then records u32 kind, u32 payload_len, payload: kind 1 a frame "
+    "(u32 index, u32 0, f64 t, f32 positions[count * 3]), kind 2 the end (u32 frames), kind 3 an error (JSON, "
+    "space-padded)")}
 
 STREAM_OUTPUTS: dict[str, Output] = {o.name: o for o in (
     Output("json", "application/json", 'one document {"header", "frames": [{"index", "t", "positions"}]}',
