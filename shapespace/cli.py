@@ -272,7 +272,8 @@ class Inputs:
 
     def uploads(self) -> dict[str, Upload]:
         """The files by field, read from disk."""
-        return {name: Upload(name, path.name, path.read_bytes()) for name, path in self.paths.items()}
+        return {name: Upload(name, path.name, path.read_bytes(), path.resolve().parent)
+                for name, path in self.paths.items()}
 
 
 def _suffix(path: Path, file_type: str | None = None) -> str:

@@ -14,7 +14,7 @@ from __future__ import annotations
 import re
 from collections.abc import Callable, Mapping
 from dataclasses import dataclass
-from pathlib import PurePath
+from pathlib import Path, PurePath
 from typing import Any
 
 import numpy as np
@@ -33,11 +33,13 @@ GLTF_SUFFIXES = ("glb", "gltf")
 @dataclass(frozen=True)
 class Upload:
     """One input file in memory: the field it came in, its name (for its format and for
-    messages) and its bytes."""
+    messages), its bytes, and the folder its external resources are read from (a .gltf's .bin
+    and images beside it on disk, for the command line; None for uploads, which must embed them)."""
 
     field: str
     filename: str | None
     data: bytes
+    base_dir: Path | None = None
 
 
 def output_name(filename: str | None, default: str) -> str:
@@ -75,7 +77,8 @@ def _mesh_file(upload: Upload, file_type: str | None) -> tuple[np.ndarray, np.nd
         mesh_format(upload.filename, file_type)
     except FileFormatError as exc:
         raise UnsupportedFormatError(exc.problem, filename=upload.filename, field=upload.field) from None
-    return _read(upload, lambda: read_mesh(upload.data, filename=upload.filename, file_type=file_type))
+    return _read(upload, lambda: read_mesh(upload.data, filename=upload.filename, file_type=file_type,
+                                           base_dir=upload.base_dir))
 
 
 def _same_mesh(a: Upload, v0: np.ndarray, f0: np.ndarray, b: Upload, v1: np.ndarray, f1: np.ndarray) -> None:
@@ -115,11 +118,13 @@ def read_targets_file(files: Mapping[str, Upload], params: Mapping[str, Any], li
     _suffix(model, params.get("file_type"), GLTF_SUFFIXES)
     name = output_name(model.filename, "mesh-morph")
     if params.get("target") is None:
-        v0, f0 = _read(model, lambda: read_mesh(model.data, filename=model.filename, file_type=params.get("file_type")))
+        v0, f0 = _read(model, lambda: read_mesh(model.data, filename=model.filename, file_type=params.get("file_type"),
+                                                base_dir=model.base_dir))
         check_count(model.field, "vertices", len(v0), limits.max_vertices, "max_vertices")
         return MeshSpec(f0, v0, None, name=name, source=model.field)
     faces, pose0, pose1, _ = _read(model, lambda: read_morph_targets(model.data, filename=model.filename,
-                                                                      target=params["target"]))
+                                                                      target=params["target"],
+                                                                      base_dir=model.base_dir))
     check_count(model.field, "vertices", len(pose0), limits.max_vertices, "max_vertices")
     return MeshSpec(faces, pose0, pose1, name=name, source=model.field)
 
@@ -142,7 +147,7 @@ def read_skin_file(files: Mapping[str, Upload], params: Mapping[str, Any], limit
     t0, t1 = params["time0"], params.get("time1")
     poses = _read(model, lambda: read_skin_poses(model.data, filename=model.filename,
                                                  times=(t0, t0 if t1 is None else t1),
-                                                 animation=params["animation"]))
+                                                 animation=params["animation"], base_dir=model.base_dir))
     check_count(model.field, "joints", len(poses.names), limits.max_joints, "max_joints")
     keep = 1 if t1 is None else 2
     return _skeleton(poses.parents, poses.names, poses.positions[:keep], poses.rotations[:keep], model)

@@ -1,0 +1,115 @@
+"""Every command the README and the docs show runs, as written, against a real service.
+
+The ```sh and ```python blocks of README.md, docs/*.md and the Python client's README are
+extracted and run from a scratch copy of the repository's place (so ``../shared/data`` is the
+sample data and files the examples write land in a temporary folder), with the service they
+talk to, ``localhost:8000``, replaced by the session's live uvicorn. curl gets
+``--fail-with-body``, so an example answered with a problem fails here. Commands that a test of
+their own runs are named in SKIPPED with that test; nothing else is skipped.
+"""
+
+from __future__ import annotations
+
+import os
+import re
+import subprocess
+import sys
+from pathlib import Path
+
+import pytest
+
+ROOT = Path(__file__).resolve().parents[1]
+DOCUMENTS = [ROOT / "README.md", *sorted((ROOT / "docs").glob("*.md")), ROOT / "clients" / "python" / "README.md"]
+SKIPPED = {  # first word(s) of a command -> the test that runs it
+    "shapespace serve": "tests/test_cli.py::test_serve_runs_the_service (the examples use the live server)",
+    "docker": "tests/test_docker.py (no Docker engine: hadolint and the image's CMD run outside Docker)",
+    ".ci/run": "CI itself",
+    "python3 -m venv": "tests/test_house.py::test_the_base_install_alone_morphs_and_encodes",
+    "pip install": "tests/test_house.py::test_the_base_install_alone_morphs_and_encodes",
+    "npm": "tests/test_ts_package.py and .ci/run",
+    "(cd clients/typescript": "tests/test_ts_package.py",
+}
+
+
+def blocks(language: str) -> list[tuple[str, str]]:
+    """(where, text) of every fenced block in that language."""
+    found = []
+    for path in DOCUMENTS:
+        text = path.read_text()
+        for match in re.finditer(rf"^```{language}\n(.*?)^```", text, re.S | re.M):
+            line = text[:match.start()].count("\n") + 1
+            found.append((f"{path.relative_to(ROOT)}:{line}", match.group(1)))
+    return found
+
+
+def commands(text: str) -> list[str]:
+    """The shell commands of a block: continuation lines joined, comments and blank lines out."""
+    joined = re.sub(r"\\\n\s*", " ", text)
+    out, pending = [], ""
+    for line in joined.splitlines():
+        if pending:  # inside a quoted multi-line argument (curl -d '{...}')
+            pending += "\n" + line
+            if pending.count("'") % 2 == 0:
+                out.append(pending)
+                pending = ""
+            continue
+        stripped = line.strip()
+        if not stripped or stripped.startswith("#"):
+            continue
+        if stripped.count("'") % 2:
+            pending = stripped
+        else:
+            out.append(stripped)
+    return out
+
+
+def skipped(command: str) -> str | None:
+    return next((why for start, why in SKIPPED.items() if command.startswith(start)), None)
+
+
+SHELL = [(where, command) for where, text in blocks("sh") for command in commands(text)]
+PYTHON = blocks("python")
+
+
+@pytest.fixture(scope="module")
+def place(tmp_path_factory, server) -> dict:
+    """A scratch folder beside a link to ../shared, the environment for the examples."""
+    base = tmp_path_factory.mktemp("docs")
+    (base / "shared").symlink_to((ROOT.parent / "shared").resolve())
+    work = base / "work"
+    work.mkdir()
+    env = {**os.environ, "PATH": f"{Path(sys.executable).parent}{os.pathsep}{os.environ['PATH']}",
+           "PYTHONPATH": os.pathsep.join([str(ROOT), str(ROOT / "clients" / "python")])}
+    return {"cwd": work, "env": env, "url": server}
+
+
+def localised(command: str, url: str) -> str:
+    command = command.replace("http://localhost:8000", url).replace("localhost:8000", url)
+    return re.sub(r"^curl ", "curl --fail-with-body ", command)
+
+
+def test_the_docs_have_examples_of_every_kind():
+    starts = {c.split()[0] for _, c in SHELL}
+    assert {"curl", "shapespace", "D=../shared/data"} <= starts
+    assert len(SHELL) >= 25 and len(PYTHON) >= 3
+
+
+@pytest.mark.parametrize("where, command", SHELL, ids=[f"{w}:{c[:40]}" for w, c in SHELL])
+def test_shell_example(place, where, command):
+    why = skipped(command)
+    if why is not None:
+        assert why, f"{where}: {command}"  # every skip names the test that covers it
+        return
+    script = f"set -euo pipefail\nD=../shared/data\n{localised(command, place['url'])}\n"
+    run = subprocess.run(["bash", "-c", script], cwd=place["cwd"], env=place["env"], capture_output=True,
+                         timeout=300)
+    assert run.returncode == 0, f"{where}: {command}\n{run.stderr.decode(errors='replace')[-2000:]}\n" \
+                                f"{run.stdout.decode(errors='replace')[-2000:]}"
+
+
+@pytest.mark.parametrize("where, code", PYTHON, ids=[w for w, _ in PYTHON])
+def test_python_example(place, where, code):
+    run = subprocess.run([sys.executable, "-c", code.replace("http://localhost:8000", place["url"])
+                          .replace("http://127.0.0.1:8000", place["url"])],
+                         cwd=place["cwd"], env=place["env"], capture_output=True, text=True, timeout=300)
+    assert run.returncode == 0, f"{where}\n{run.stderr[-3000:]}"
