@@ -17,6 +17,7 @@ import pytest
 import shapespace
 from shapespace.io.registry import INPUTS, OUTPUTS, parameters
 from shapespace.methods import METHODS, OPTIONS
+from tests import oracles
 from tests.shapes import DATA, strip
 
 ROOT = Path(__file__).resolve().parents[1]
@@ -207,3 +208,29 @@ def test_the_base_install_alone_morphs_and_encodes(tmp_path):
         assert run.returncode == 0, run.stderr
     assert (tmp_path / "hand.glb").read_bytes()[:4] == b"glTF" and (tmp_path / "walk.glb").read_bytes()[:4] == b"glTF"
     assert json.loads((tmp_path / "hand.json").read_text())["point1"] is None
+
+
+def test_align_reaches_the_core_from_uploads(client):
+    """The form's align flag reaches the core for BVH and mesh-file uploads (poses by the oracles)."""
+    clip = oracles.read_bvh(BVH)
+    (p0, _), (p1, _) = clip.pose(0), clip.pose(600)
+    skeleton = {}
+    for align in (True, False):
+        r = client.post("/v1/skeletons/morph", files={"bvh": (BVH.name, BVH.read_bytes())},
+                        data={"frame0": "0", "frame1": "600", "frames": "3", "align": str(align).lower(),
+                              "format": "json"})
+        assert r.status_code == 200, r.text
+        skeleton[align] = np.array([f["positions"] for f in r.json()["frames"]])
+        expected = shapespace.SkeletonMorph(np.array(clip.parents), p0, p1, align=align)(np.linspace(0, 1, 3))
+        np.testing.assert_allclose(skeleton[align], expected, rtol=0, atol=1e-9)
+    assert np.abs(skeleton[True][1] - skeleton[False][1]).max() > 1e-2
+    mesh = {}
+    for align in (True, False):
+        r = client.post("/v1/meshes/morph", files={"pose0": (HAND0.name, HAND0.read_bytes()),
+                                                   "pose1": (HAND10.name, HAND10.read_bytes())},
+                        data={"frames": "3", "align": str(align).lower(), "format": "json"})
+        assert r.status_code == 200, r.text
+        mesh[align] = np.array([f["positions"] for f in r.json()["frames"]])
+        expected = shapespace.MeshMorph(HAND_FACES, HAND_POSE0, HAND_POSE1, align=align)(np.linspace(0, 1, 3))
+        np.testing.assert_allclose(mesh[align], expected, rtol=0, atol=1e-9)
+    assert np.abs(mesh[True][1] - mesh[False][1]).max() > 1e-3

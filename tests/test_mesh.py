@@ -96,7 +96,7 @@ def test_candidate_budget_changes_averaging_and_is_validated():
     other = verts * [1.0, 1.3, 0.8] + rng.normal(scale=0.01, size=verts.shape)
     outs = [MeshMorph(faces, verts, other, method="averaging", candidates=k)(0.5) for k in (1, 4)]
     assert np.abs(outs[0] - outs[1]).max() > 1e-6
-    with pytest.raises(shapespace.InputShapeError, match=r"candidates must be an integer >= 1, got 0") as info:
+    with pytest.raises(shapespace.InputShapeError, match=r"candidates must be an integer in \[1, 64\], got 0") as info:
         MeshMorph(faces, verts, other, candidates=0)
     assert info.value.field == "candidates" and info.value.index is None
 

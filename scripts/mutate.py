@@ -1,0 +1,93 @@
+"""Named deliberate bugs that the tests must catch: each is applied, its tests run, the bug undone.
+
+    python scripts/mutate.py            # every mutation; exit 1 if one survives
+    python scripts/mutate.py NAME ...   # only these
+
+A mutation is one exact text replacement in one file (the text must occur exactly once, so a
+mutation that no longer applies fails loudly instead of passing) and the tests that should fail
+with it. .ci/run runs this after the suite; the list grows with every bug a test was written for.
+"""
+
+from __future__ import annotations
+
+import subprocess
+import sys
+import time
+from dataclasses import dataclass
+from pathlib import Path
+
+ROOT = Path(__file__).resolve().parents[1]
+
+
+@dataclass(frozen=True)
+class Mutation:
+    name: str
+    path: str
+    old: str
+    new: str
+    tests: tuple[str, ...]
+
+
+MUTATIONS = (
+    Mutation("bvh-frame0-plus-one", "shapespace/io/inputs.py", 'frames = [params["frame0"]]',
+             'frames = [params["frame0"] + 1]', ("tests/test_oracles.py", "-k", "bvh_upload_morph or cli_bvh_morph")),
+    Mutation("metrics-radians", "shapespace/metrics.py",
+             "angles = np.degrees(normal_angle_error(", "angles = (normal_angle_error(", ("tests/test_metrics.py",)),
+    Mutation("metrics-rms-is-max", "shapespace/metrics.py", "return float(np.sqrt(np.mean(rel**2))), float(rel.max())",
+             "return float(rel.max()), float(np.sqrt(np.mean(rel**2)))", ("tests/test_metrics.py",)),
+    Mutation("quaternions-not-continuous", "shapespace/kinematics.py",
+             'flip = np.einsum("ij,ij->i", out[k], before) < 0.0', 'flip = np.einsum("ij,ij->i", out[k], before) < -2.0',
+             ("tests/test_kinematics.py",)),
+    Mutation("mesh-options-dropped", "shapespace/jobs.py",
+             "options = resolve_options({k: v for k, v in spec.options.items() if v is not None})",
+             "options = resolve_options({})", ("tests/test_house.py", "-k", "option")),
+    Mutation("work-limit-off", "shapespace/jobs.py", "if work > limits.max_work:", "if work > 10 * limits.max_work:",
+             ("tests/test_ops_admission.py", "-k", "work_over_the_budget")),
+    Mutation("last-frame-dropped", "shapespace/jobs.py", "for start in range(0, self.times.size, self.batch):",
+             "for start in range(0, self.times.size - 1, self.batch):", ("tests/test_api_meshes.py",)),
+    Mutation("obj-indices-off-by-one", "shapespace/io/obj_stream.py", "index * self.count", "index * self.count + 1",
+             ("tests/test_obj_stream.py",)),
+    Mutation("upload-align-ignored", "app/translate.py", "replace(read_input(\"skeleton\", files, form.model_dump(), "
+             "settings.job_limits), align=form.align)", "replace(read_input(\"skeleton\", files, form.model_dump(), "
+             "settings.job_limits), align=True)", ("tests/test_house.py", "-k", "align")),
+    Mutation("mesh-upload-align-ignored", "app/translate.py", "align=form.align, weld=form.weld",
+             "align=True, weld=form.weld", ("tests/test_house.py", "-k", "align")),
+    Mutation("output-limit-off", "shapespace/jobs.py", "if size > limits.max_output_bytes:",
+             "if size > 10 * limits.max_output_bytes:", ("tests/test_api_errors.py", "-k", "output_limit")),
+)
+
+
+def run(mutation: Mutation) -> tuple[bool, float]:
+    """(caught, seconds): apply, run its tests, restore."""
+    path = ROOT / mutation.path
+    original = path.read_text()
+    if original.count(mutation.old) != 1:
+        raise SystemExit(f"{mutation.name}: the text to mutate occurs {original.count(mutation.old)} times in "
+                         f"{mutation.path}; update the mutation")
+    start = time.monotonic()
+    try:
+        path.write_text(original.replace(mutation.old, mutation.new))
+        result = subprocess.run([sys.executable, "-m", "pytest", "-q", "-x", "-p", "no:cacheprovider",
+                                 *mutation.tests], cwd=ROOT, capture_output=True, text=True)
+    finally:
+        path.write_text(original)
+    return result.returncode != 0, time.monotonic() - start
+
+
+def main(names: list[str]) -> int:
+    chosen = [m for m in MUTATIONS if not names or m.name in names]
+    unknown = set(names) - {m.name for m in MUTATIONS}
+    if unknown:
+        raise SystemExit(f"unknown mutations: {', '.join(sorted(unknown))}")
+    survivors = []
+    for mutation in chosen:
+        caught, seconds = run(mutation)
+        print(f"{'caught  ' if caught else 'SURVIVED'} {mutation.name} ({seconds:.0f} s)", flush=True)
+        if not caught:
+            survivors.append(mutation.name)
+    print(f"mutations: {len(chosen) - len(survivors)} of {len(chosen)} caught")
+    return 1 if survivors else 0
+
+
+if __name__ == "__main__":
+    sys.exit(main(sys.argv[1:]))
