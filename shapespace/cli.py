@@ -110,7 +110,8 @@ def _times(text: str) -> list[float]:
     return values
 
 
-def _positive_int(minimum: int) -> Callable[[str], int]:
+def _integer(minimum: int, maximum: int | None = None) -> Callable[[str], int]:
+    """argparse type: an integer >= `minimum` (and <= `maximum` when given)."""
     def parse(text: str) -> int:
         try:
             value = int(text)
@@ -118,19 +119,8 @@ def _positive_int(minimum: int) -> Callable[[str], int]:
             raise argparse.ArgumentTypeError(f"{text!r} is not an integer") from None
         if value < minimum:
             raise argparse.ArgumentTypeError(f"{value} is less than {minimum}")
-        return value
-    return parse
-
-
-def _ranged(option) -> Callable[[str], int]:
-    """argparse type of a method option: an integer in the option's range."""
-    def parse(text: str) -> int:
-        try:
-            value = int(text)
-        except ValueError:
-            raise argparse.ArgumentTypeError(f"{text!r} is not an integer") from None
-        if not option.minimum <= value <= option.maximum:
-            raise argparse.ArgumentTypeError(f"{value} is outside {option.minimum}..{option.maximum}")
+        if maximum is not None and value > maximum:
+            raise argparse.ArgumentTypeError(f"{value} is more than {maximum}")
         return value
     return parse
 
@@ -161,8 +151,8 @@ def _add_input_flags(p: argparse.ArgumentParser, *, encode: bool) -> None:
                    help="the same mesh in pose 1 (omit for a .bvh, a skinned glTF or a glTF with morph targets"
                    + ("; or to encode one pose" if encode else "") + ")")
     g = p.add_argument_group("skeleton files")
-    g.add_argument("--frame0", type=_positive_int(0), help="BVH: 0-based frame of pose 0 (default 0)")
-    g.add_argument("--frame1", type=_positive_int(0), help="BVH: 0-based frame of pose 1"
+    g.add_argument("--frame0", type=_integer(0), help="BVH: 0-based frame of pose 0 (default 0)")
+    g.add_argument("--frame1", type=_integer(0), help="BVH: 0-based frame of pose 1"
                    + (" (omit to encode one pose)" if encode else " (required)"))
     g.add_argument("--time0", type=_seconds, help="skinned glTF/GLB: animation time of pose 0, seconds (default 0)")
     g.add_argument("--time1", type=_seconds, help="skinned glTF/GLB: animation time of pose 1, seconds; "
@@ -196,8 +186,8 @@ def build_parser() -> argparse.ArgumentParser:
                                 description="Run the HTTP service with uvicorn. Flags override the SHAPESPACE_HOST, "
                                 "SHAPESPACE_PORT, SHAPESPACE_WORKERS and SHAPESPACE_LOG_LEVEL settings.")
     serve.add_argument("--host", help="address to bind (default 127.0.0.1)")
-    serve.add_argument("--port", type=_positive_int(1), help="port (default 8000)")
-    serve.add_argument("--workers", type=_positive_int(1), help="worker processes (default 1)")
+    serve.add_argument("--port", type=_integer(1), help="port (default 8000)")
+    serve.add_argument("--workers", type=_integer(1), help="worker processes (default 1)")
     serve.add_argument("--log-level", choices=("critical", "error", "warning", "info", "debug", "trace"))
     serve.set_defaults(run=cmd_serve)
 
@@ -220,7 +210,7 @@ def build_parser() -> argparse.ArgumentParser:
         "  shapespace morph Fox.glb --animation Walk --time0 0 --time1 0.5 -o fox.glb --server http://127.0.0.1:8000")
     _add_input_flags(morph, encode=False)
     timing = morph.add_mutually_exclusive_group()
-    timing.add_argument("--frames", type=_positive_int(2),
+    timing.add_argument("--frames", type=_integer(2),
                         help=f"k frames at t = i / (k - 1) (default {DEFAULT_FRAMES})")
     timing.add_argument("--times", type=_times, help="explicit morph times in [0, 1], comma-separated: 0,0.25,1")
     morph.add_argument("--method", default=DEFAULT_METHOD, choices=tuple(METHODS),
@@ -229,7 +219,7 @@ def build_parser() -> argparse.ArgumentParser:
     options = morph.add_argument_group("mesh method options (default: the method's own)")
     for option in OPTIONS.values():
         users = ", ".join(m.name for m in METHODS.values() if option in m.options)
-        options.add_argument(f"--{option.name.replace('_', '-')}", dest=option.name, type=_ranged(option),
+        options.add_argument(f"--{option.name.replace('_', '-')}", dest=option.name, type=_integer(option.minimum, option.maximum),
                              help=f"{option.help}; {option.minimum}..{option.maximum}, default {option.default} "
                              f"(methods {users})")
     morph.add_argument("--fps", type=_fps, default=30.0, help="glTF playback rate: frame i at i / fps s (default 30)")
