@@ -30,7 +30,7 @@ from app.problems import PROBLEM_MEDIA_TYPE, Problem, field_error, invalid
 from app.settings import SettingsDep
 from app.streaming import Stats
 from shapespace.io.inputs import Upload
-from shapespace.io.registry import OUTPUTS
+from shapespace.io.registry import INPUTS, OUTPUTS
 from shapespace.jobs import MorphJob
 
 MAX_FORM_FIELDS = 32
@@ -162,16 +162,22 @@ OPENAPI_MODELS: list[type[BaseModel]] = [
     schemas.SkeletonMorphRequest, schemas.SkeletonEncodeRequest, schemas.MeshMorphRequest,
     schemas.MeshEncodeRequest, schemas.MorphDocument, schemas.MorphHeader, schemas.StreamError, schemas.Problem,
 ]
+
+
+def file_fields(kind: str) -> dict[str, str]:
+    """The multipart file fields of the file inputs of `kind`, described from the registry."""
+    fields: dict[str, str] = {}
+    for entry in INPUTS.values():
+        if entry.kind == kind:
+            for name in entry.files:
+                also = f"{fields[name]}; or " if name in fields else ""
+                fields[name] = f"{also}{entry.summary} ({', '.join(entry.suffixes)}; with {' and '.join(entry.files)})"
+    return fields
+
+
 UPLOAD_SCHEMAS: dict[str, tuple[type[BaseModel], dict[str, str]]] = {
-    "MeshMorphUpload": (schemas.MeshUploadForm, {
-        "pose0": "pose 0 as OBJ, PLY, OFF, STL, GLB or glTF (format from the extension or file_type)",
-        "pose1": "pose 1, the same mesh (same vertex count and faces)",
-        "model": "instead of pose0/pose1: a GLB/glTF whose mesh has morph targets (pose1 = `target`)",
-    }),
-    "SkeletonMorphUpload": (schemas.SkeletonUploadForm, {
-        "bvh": "a BVH clip; poses at frame0 and frame1",
-        "model": "instead of bvh: a GLB/glTF with a skin and an animation; poses at time0 and time1 (s)",
-    }),
+    "MeshMorphUpload": (schemas.MeshUploadForm, file_fields("mesh")),
+    "SkeletonMorphUpload": (schemas.SkeletonUploadForm, file_fields("skeleton")),
 }
 
 
