@@ -164,7 +164,7 @@ OPENAPI_MODELS: list[type[BaseModel]] = [
 ]
 
 
-def file_fields(kind: str) -> dict[str, str]:
+def upload_fields(kind: str) -> dict[str, str]:
     """The multipart file fields of the file inputs of `kind`, described from the registry."""
     fields: dict[str, str] = {}
     for entry in INPUTS.values():
@@ -176,8 +176,8 @@ def file_fields(kind: str) -> dict[str, str]:
 
 
 UPLOAD_SCHEMAS: dict[str, tuple[type[BaseModel], dict[str, str]]] = {
-    "MeshMorphUpload": (schemas.MeshUploadForm, file_fields("mesh")),
-    "SkeletonMorphUpload": (schemas.SkeletonUploadForm, file_fields("skeleton")),
+    "MeshMorphUpload": (schemas.MeshUploadForm, upload_fields("mesh")),
+    "SkeletonMorphUpload": (schemas.SkeletonUploadForm, upload_fields("skeleton")),
 }
 
 

@@ -18,7 +18,7 @@ from app.routes import (
     MORPH_RESPONSES,
     StatsDep,
     encoding_response,
-    file_fields,
+    upload_fields,
     morph_job_dependency,
     request_body,
     require_api_key,
@@ -29,7 +29,7 @@ from shapespace.jobs import MorphJob
 router = APIRouter(prefix="/meshes", tags=["meshes"], dependencies=[Depends(require_api_key)])
 
 MeshJobDep = Annotated[MorphJob, Depends(morph_job_dependency(
-    translate.mesh_job_from_json, translate.mesh_job_from_upload, tuple(file_fields("mesh"))))]
+    translate.mesh_job_from_json, translate.mesh_job_from_upload, tuple(upload_fields("mesh"))))]
 
 
 @router.post("/morph", summary="Morph a triangle mesh between two poses",

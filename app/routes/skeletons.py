@@ -19,7 +19,7 @@ from app.routes import (
     MORPH_RESPONSES,
     StatsDep,
     encoding_response,
-    file_fields,
+    upload_fields,
     morph_job_dependency,
     request_body,
     require_api_key,
@@ -30,7 +30,7 @@ from shapespace.jobs import MorphJob
 router = APIRouter(prefix="/skeletons", tags=["skeletons"], dependencies=[Depends(require_api_key)])
 
 SkeletonJobDep = Annotated[MorphJob, Depends(morph_job_dependency(
-    translate.skeleton_job_from_json, translate.skeleton_job_from_upload, tuple(file_fields("skeleton"))))]
+    translate.skeleton_job_from_json, translate.skeleton_job_from_upload, tuple(upload_fields("skeleton"))))]
 
 
 @router.post("/morph", summary="Morph a skeleton between two poses",
