@@ -2,8 +2,19 @@
 
 The paper aligns pose1 onto pose0 before encoding (Section 3): the shape-space interpolation
 depends on the relative placement. Users expect the frames at t = 0 and t = 1 to be the poses
-as they gave them, so each decoded frame is mapped back by the rigid motion interpolated to t:
-rotation by quaternion SLERP, translation linearly.
+as they gave them, so each decoded frame is mapped back by the rigid motion interpolated to t.
+Two interpolations of that motion are offered, both with the rotation part the quaternion
+SLERP S_t from the identity to the inverse alignment rotation:
+
+- ``pivot`` (skeletons): a rotation about a pivot carried along the straight line between its
+  two positions, x -> S_t (x - c0) + c0 + t (c1 - c0). With the root joints as the pivots the
+  root follows the straight line between its two positions, as the paper's skeleton space
+  lerps the root.
+- ``screw`` (meshes): the screw motion g^t of the motion g that maps the aligned pose1 back
+  onto pose1 (what dual-quaternion ScLERP computes): a rotation by t theta about g's screw
+  axis plus t times g's slide along it. A rigid motion g is reproduced along exactly its own
+  rotation: points on the axis of a pure rotation never move. The result does not depend on
+  the centres, only on g.
 """
 
 from __future__ import annotations
@@ -14,6 +25,8 @@ from dataclasses import dataclass
 import numpy as np
 from scipy.spatial.transform import Rotation, Slerp
 
+MOTIONS = ("pivot", "screw")
+
 
 @dataclass(frozen=True)
 class RigidAlignment:
@@ -22,47 +35,82 @@ class RigidAlignment:
     Attributes
     ----------
     rotation : scipy Rotation, proper (no reflection)
-    center0, center1 : (3,) float64 centroids of the two poses
+    center0, center1 : (3,) float64, the centres (centroids, or the pivots the fit was given)
+    motion : 'pivot' or 'screw', how `unalign` interpolates the motion (module docstring)
     """
 
     rotation: Rotation
     center0: np.ndarray
     center1: np.ndarray
+    motion: str = "pivot"
+
+    def __post_init__(self):
+        if self.motion not in MOTIONS:
+            raise ValueError(f"motion must be one of {MOTIONS}, got {self.motion!r}")
 
     @classmethod
-    def identity(cls) -> "RigidAlignment":
+    def identity(cls, motion: str = "pivot") -> "RigidAlignment":
         zero = np.zeros(3)
-        return cls(Rotation.identity(), zero, zero)
+        return cls(Rotation.identity(), zero, zero, motion)
 
     @classmethod
-    def fit(cls, pose0: np.ndarray, pose1: np.ndarray, weights: np.ndarray | None = None) -> "RigidAlignment":
-        """Least-squares rotation and translation taking (n, 3) pose1 onto pose0 (Kabsch)."""
+    def fit(cls, pose0: np.ndarray, pose1: np.ndarray, weights: np.ndarray | None = None, *,
+            pivots: tuple[np.ndarray, np.ndarray] | None = None, motion: str = "pivot") -> "RigidAlignment":
+        """Least-squares rotation taking (n, 3) pose1 onto pose0 (Kabsch).
+
+        Without `pivots` the translation is free (the centres are the weighted centroids);
+        with pivots = ((3,), (3,)) the rotation is the best one about them, pivot1 landing on
+        pivot0.
+        """
         if weights is None:
             weights = np.ones(pose0.shape[0])
         w = weights / weights.sum()
-        c0 = w @ pose0
-        c1 = w @ pose1
+        if pivots is None:
+            c0, c1 = w @ pose0, w @ pose1
+        else:
+            c0, c1 = (np.asarray(p, dtype=np.float64).copy() for p in pivots)
         if pose0.shape[0] < 2:
-            return cls(Rotation.identity(), c0, c1)
+            return cls(Rotation.identity(), c0, c1, motion)
         with warnings.catch_warnings():
             # collinear or coincident points: any of the optimal rotations will do
             warnings.simplefilter("ignore", UserWarning)
             rot, _ = Rotation.align_vectors(pose0 - c0, pose1 - c1, weights=w)
-        return cls(rot, c0, c1)
+        return cls(rot, c0, c1, motion)
 
     def apply(self, pose1: np.ndarray) -> np.ndarray:
         """pose1 (n, 3) in the frame of pose0."""
         return self.rotation.apply(pose1 - self.center1) + self.center0
 
     def unalign(self, frames: np.ndarray, times: np.ndarray) -> np.ndarray:
-        """Map frames (T, n, 3) decoded in pose0's frame back along the interpolated motion.
-
-        At t the motion is x -> S_t (x - c0) + c0 + t (c1 - c0), S_t the SLERP from the
-        identity to the inverse rotation: the identity at t = 0, the inverse of `apply` at 1.
-        """
-        mats = self.rotations(times).as_matrix()
-        shift = self.center0[None, :] + times[:, None] * (self.center1 - self.center0)[None, :]
+        """Map frames (T, n, 3) decoded in pose0's frame back along the interpolated motion:
+        the identity at t = 0, the inverse of `apply` at t = 1."""
+        mats, shift = self.motions(times)
         return np.einsum("tij,tnj->tni", mats, frames - self.center0) + shift[:, None, :]
+
+    def motions(self, times: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+        """The motion at each of the (T,) times as (mats (T, 3, 3), shift (T, 3)):
+        x -> mats[k] (x - center0) + shift[k]."""
+        times = np.asarray(times, dtype=np.float64)
+        mats = self.rotations(times).as_matrix()
+        if self.motion == "pivot":
+            return mats, self.center0[None, :] + times[:, None] * (self.center1 - self.center0)[None, :]
+        # g(x) = Q x + d with Q the inverse rotation and d = c1 - Q c0; g^t(x) = Q_t x + b_t
+        inv = self.rotation.inv()
+        rotvec = inv.as_rotvec()
+        theta = float(np.linalg.norm(rotvec))
+        d = self.center1 - inv.apply(self.center0)
+        axis = rotvec / theta if theta > 0.0 else np.zeros(3)
+        along = (d @ axis) * axis
+        across = d - along
+        half = np.sin(0.5 * theta)
+        # (I - Q_t) p for the axis point p (p perpendicular to the axis, (I - Q) p = across):
+        # a_t across + b_t axis x across, in a form that stays finite as theta -> 0
+        ratio = np.sin(0.5 * times * theta) / half if half > 1e-12 else times
+        a_t = ratio * np.cos(0.5 * (1.0 - times) * theta)
+        b_t = -ratio * np.sin(0.5 * (1.0 - times) * theta)
+        b = (a_t[:, None] * across[None] + b_t[:, None] * np.cross(axis, across)[None]
+             + times[:, None] * along[None])
+        return mats, np.einsum("tij,j->ti", mats, self.center0) + b
 
     def rotations(self, times: np.ndarray) -> Rotation:
         """The rotation part S_t of the motion at each time, as one stacked Rotation."""

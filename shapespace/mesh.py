@@ -241,7 +241,8 @@ class MeshMorph:
     pose0, pose1 : (n, 3) float, vertex positions with one correspondence
     method : 'auto' | 'polygon' | 'lsq' | 'averaging' | 'exponential' | 'linear'
         'auto' is 'polygon' for a triangulated polygon, else 'lsq'.
-    align : bool, rigidly align pose1 onto pose0 first and map frames back along the motion
+    align : bool, rigidly align pose1 onto pose0 first and map frames back along the screw
+        motion of the alignment (a mesh moved rigidly morphs along exactly that motion)
     weld : bool or float
         Merge vertices coincident in both poses (UV seams) before building the dual graph;
         a float is the tolerance, True means 1e-9 of the bounding-box diagonal. Frames are
@@ -284,9 +285,10 @@ class MeshMorph:
             self.space.with_roots(r) for r in self.space.farthest_roots(p0, int(first_edges))]
         placed = self.space.placed
         if align:
-            self.alignment = RigidAlignment.fit(p0[placed], p1[placed]) if placed.any() else RigidAlignment.fit(p0, p1)
+            self.alignment = (RigidAlignment.fit(p0[placed], p1[placed], motion="screw") if placed.any()
+                              else RigidAlignment.fit(p0, p1, motion="screw"))
         else:
-            self.alignment = RigidAlignment.identity()
+            self.alignment = RigidAlignment.identity("screw")
         self._p0, self._p1 = p0, self.alignment.apply(p1)
         self.point0 = self.space.encode(self._p0)
         self.point1 = self.space.encode(self._p1)

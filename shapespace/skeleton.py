@@ -134,8 +134,10 @@ class SkeletonMorph:
     parents : (n,) int, parent joint of each joint, -1 for the one root
     pose0, pose1 : (n, 3) float, joint positions
     align : bool
-        Rigidly align pose1 onto pose0 before encoding (paper Section 3) and map frames back
-        along the interpolated rigid motion, so frame 0 is pose0 and frame 1 is pose1 as given.
+        Rigidly align pose1 onto pose0 before encoding (paper Section 3) by the best rotation
+        about the root, and map frames back along the interpolated rigid motion, so frame 0 is
+        pose0 and frame 1 is pose1 as given. The root follows the straight line between its
+        two positions either way (the rotation turns about it).
     rotations0, rotations1 : (n, 4) float, optional
         World joint orientations (unit quaternions, xyzw) in both poses. When given,
         `orientations` interpolates them with swing and twist (see `shapespace.twist`).
@@ -156,7 +158,9 @@ class SkeletonMorph:
                 f"expected pose0 to have {n} joints (one per parent entry), got {self.pose0.shape[0]}", field="pose0"
             )
         self.pose1 = validation.points("pose1", pose1, n)
-        self.alignment = RigidAlignment.fit(self.pose0, self.pose1) if align else RigidAlignment.identity()
+        root = self.topology.root
+        self.alignment = (RigidAlignment.fit(self.pose0, self.pose1, pivots=(self.pose0[root], self.pose1[root]))
+                          if align else RigidAlignment.identity())
         self.point0 = encode_skeleton(self.topology, self.pose0)
         self.point1 = encode_skeleton(self.topology, self.alignment.apply(self.pose1))
         d0, d1 = self.point0.directions.copy(), self.point1.directions.copy()
@@ -204,11 +208,11 @@ class SkeletonMorph:
         """Joint positions at `times`: (T, n, 3) for 1-D times, (n, 3) for a scalar."""
         t, scalar = validation.times(times)
         topo, slerp, a = self.topology, self._slerp, self.alignment
-        shift = a.center0[None, :] + t[:, None] * (a.center1 - a.center0)[None, :]
+        mats, shift = a.motions(t)
         frames = kernels.skeleton_frames(
             t, self.point0.root, self.point1.root, self.point0.lengths, self.point1.lengths,
             slerp.a, slerp.tangent, slerp.theta, topo.bones, topo.parents[topo.bones], topo.root,
-            a.rotations(t).as_matrix(), a.center0, shift,
+            mats, a.center0, shift,
         )
         return frames[0] if scalar else frames
 
