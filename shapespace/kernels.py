@@ -207,42 +207,6 @@ def walk_exponential(n, root_u, root_w, root_pos, root_dir, root_len, comp_start
 
 
 @njit(cache=True)
-def walk_faces(root_face, root_pos, root_dir, root_len, comp_start, arc_face, arc_parent,
-               arc_cu, arc_cw, arc_cx, parent_cu, parent_cw, arc_euw, arc_eux, arc_ewx, lengths, normals, n_faces):
-    """Place every tree face on its own (the corners of each face, (F, 3, 3)): each child face
-    copies the shared edge from its parent face's placement and adds its third corner. Used
-    by the least-squares reconstruction, which then reconciles the per-face copies.
-
-    arc_cu/cw/cx: corner slots (0..2) in the child face of u, w and x; parent_cu/cw: slots of
-    u and w in the parent face. The first arc of each component is the root face itself
-    (arc_parent = -1), with u, w placed from the root position and direction.
-    """
-    corners = np.zeros((n_faces, 3, 3))
-    n_comp = root_face.shape[0]
-    for c in range(n_comp):
-        for a in range(comp_start[c], comp_start[c + 1]):
-            f = arc_face[a]
-            p = arc_parent[a]
-            cu, cw, cx = arc_cu[a], arc_cw[a], arc_cx[a]
-            if p < 0:
-                for k in range(3):
-                    corners[f, cu, k] = root_pos[c, k]
-                    corners[f, cw, k] = root_pos[c, k] + root_len[c] * root_dir[c, k]
-            else:
-                for k in range(3):
-                    corners[f, cu, k] = corners[p, parent_cu[a], k]
-                    corners[f, cw, k] = corners[p, parent_cw[a], k]
-            xx, xy, xz = _apex(corners[f, cu, 0], corners[f, cu, 1], corners[f, cu, 2],
-                               corners[f, cw, 0], corners[f, cw, 1], corners[f, cw, 2],
-                               lengths[arc_euw[a]], lengths[arc_eux[a]], lengths[arc_ewx[a]],
-                               normals[f, 0], normals[f, 1], normals[f, 2])
-            corners[f, cx, 0] = xx
-            corners[f, cx, 1] = xy
-            corners[f, cx, 2] = xz
-    return corners
-
-
-@njit(cache=True)
 def fit_rest_edges(current, rest, normals):
     """Local step of the refinement: for each face, the edge vectors (m, 3, 3) of its rest
     triangle (m, 3, 2) rotated in-plane to best fit the current triangle (m, 3, 3) (2-D
@@ -309,3 +273,66 @@ def fit_rest_edges(current, rest, normals):
             out[f, k, 1] = gx * ey + gy * fy
             out[f, k, 2] = gx * ez + gy * fz
     return out
+
+
+@njit(cache=True)
+def walk_hinged(root_face, root_pos, root_dir, root_normal, root_len, comp_start, arc_face, arc_parent,
+                arc_cu, arc_cw, arc_cx, parent_cu, parent_cw, arc_euw, arc_eux, arc_ewx, lengths, angles, n_faces):
+    """Place every tree face on its own, each child turned from its parent about their shared
+    edge by its interpolated dihedral angle (the face's normal turns with the face).
+
+    Each child face copies the shared edge u, w from its parent face's placement and adds its
+    third corner x (corner slots arc_cu/cw/cx in the child, parent_cu/cw in the parent; the
+    first arc of each component is the root face, arc_parent = -1). The child's normal is the parent's normal (made
+    perpendicular to the placed shared edge e = w - u) rotated about e by angles[a], the
+    signed angle (A,) from the parent's normal to the child's about e. The root face of each
+    component takes root_normal (C, 3), its first edge root_dir (C, 3), both unit and
+    perpendicular. Returns (corners (F, 3, 3), normals (F, 3)); faces outside the tree stay 0.
+    """
+    corners = np.zeros((n_faces, 3, 3))
+    normals = np.zeros((n_faces, 3))
+    n_comp = root_face.shape[0]
+    for c in range(n_comp):
+        for a in range(comp_start[c], comp_start[c + 1]):
+            f = arc_face[a]
+            p = arc_parent[a]
+            cu, cw, cx = arc_cu[a], arc_cw[a], arc_cx[a]
+            if p < 0:
+                for k in range(3):
+                    corners[f, cu, k] = root_pos[c, k]
+                    corners[f, cw, k] = root_pos[c, k] + root_len[c] * root_dir[c, k]
+                    normals[f, k] = root_normal[c, k]
+            else:
+                for k in range(3):
+                    corners[f, cu, k] = corners[p, parent_cu[a], k]
+                    corners[f, cw, k] = corners[p, parent_cw[a], k]
+                ex = corners[f, cw, 0] - corners[f, cu, 0]
+                ey = corners[f, cw, 1] - corners[f, cu, 1]
+                ez = corners[f, cw, 2] - corners[f, cu, 2]
+                d = np.sqrt(ex * ex + ey * ey + ez * ez)
+                px, py, pz = normals[p, 0], normals[p, 1], normals[p, 2]
+                # a collapsed shared edge has no axis: the child keeps the parent's normal
+                ca, sa = 1.0, 0.0
+                if d > _EPS:
+                    ex /= d
+                    ey /= d
+                    ez /= d
+                    dot = px * ex + py * ey + pz * ez
+                    mx, my, mz = px - dot * ex, py - dot * ey, pz - dot * ez
+                    mn = np.sqrt(mx * mx + my * my + mz * mz)
+                    if mn > 1e-12:
+                        px, py, pz = mx / mn, my / mn, mz / mn
+                    ca = np.cos(angles[a])
+                    sa = np.sin(angles[a])
+                # rotate the parent's normal about e: cos(phi) n + sin(phi) e x n (n perpendicular to e)
+                normals[f, 0] = ca * px + sa * (ey * pz - ez * py)
+                normals[f, 1] = ca * py + sa * (ez * px - ex * pz)
+                normals[f, 2] = ca * pz + sa * (ex * py - ey * px)
+            xx, xy, xz = _apex(corners[f, cu, 0], corners[f, cu, 1], corners[f, cu, 2],
+                               corners[f, cw, 0], corners[f, cw, 1], corners[f, cw, 2],
+                               lengths[arc_euw[a]], lengths[arc_eux[a]], lengths[arc_ewx[a]],
+                               normals[f, 0], normals[f, 1], normals[f, 2])
+            corners[f, cx, 0] = xx
+            corners[f, cx, 1] = xy
+            corners[f, cx, 2] = xz
+    return corners, normals

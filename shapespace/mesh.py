@@ -2,9 +2,13 @@
 
 A point of the space holds, per connected piece of the dual graph, the first vertex and the
 direction of the first edge; and, for the whole mesh, every edge length and every face's unit
-normal. Morphing lerps lengths and first vertices and SLERPs directions. Decoding walks a
-spanning tree of the dual graph, placing each face's third vertex from its shared edge, its
-two target lengths and its target normal:
+normal. Morphing lerps lengths and first vertices; the normals turn with their faces: the
+root face's frame (first edge, normal) by quaternion SLERP, and every other face from its
+parent in the spanning tree about their shared edge, by the lerped dihedral angle (a normal
+turning by about pi has no great circle of its own, and half way it could lie along its
+face's shared edge, where placement is singular; a hinge angle has neither problem). Decoding
+walks a spanning tree of the dual graph, placing each face's third vertex from its shared
+edge, its two target lengths and its target normal:
 
 - ``polygon``: the mesh is a triangulated polygon, the dual graph is a tree, every vertex is
   placed once and the morph is exactly isometric (Theorem 1).
@@ -37,7 +41,11 @@ from .errors import BudgetExceededError, TopologyError
 from .lsq import LeastSquaresSolver, rest_triangles
 from .methods import BUDGET, CANDIDATES, FIRST_EDGES, ITERATIONS
 from .methods import method as registered_method
-from .sphere import DirectionSlerp, normalize, to_spherical
+from .sphere import normalize, to_spherical
+
+
+_HALF_TURN_TOL = 1e-9
+_REFERENCE = np.array([0.5773502691896258, 0.6172133998483676, 0.5345224838248488])
 
 
 @dataclass(frozen=True)
@@ -199,15 +207,29 @@ class MeshSpace:
         out[has] = sums[has] / counts[has, None]
         return out
 
-    def place_faces(self, point: MeshPoint) -> np.ndarray:
-        """Corners (m, 3, 3) of every valid face placed on its own by the tree walk: each face
-        takes its shared edge from its parent face's placement (exact target lengths and
-        normal per face; faces outside the dual graph stay zero)."""
-        return kernels.walk_faces(
-            self.forest.roots, point.first_vertices, point.first_directions, point.edge_lengths[self.root_edge],
+    def dihedrals(self, pose: np.ndarray) -> np.ndarray:
+        """Signed angles (A,) per tree arc in schedule order: the rotation about the shared
+        edge u -> w of an (n, 3) pose that takes the parent face's unit normal to the child's,
+        in (-pi, pi]; 0 at the root arcs."""
+        normals, _ = topology.face_normals(self.faces, pose)
+        child = normals[self.arc_face]
+        parent = normals[np.maximum(self.arc_parent, 0)]
+        axis, _ = normalize(pose[self.arc_w] - pose[self.arc_u])
+        out = np.arctan2(np.einsum("ij,ij->i", np.cross(parent, child), axis), np.einsum("ij,ij->i", parent, child))
+        out[self.arc_parent < 0] = 0.0
+        return out
+
+    def place_hinged(self, first_vertices: np.ndarray, first_directions: np.ndarray, root_normals: np.ndarray,
+                     lengths: np.ndarray, angles: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+        """(corners (m, 3, 3), normals (m, 3)) of every valid face placed by the tree walk
+        that turns each child face from its parent about their shared edge by angles (A,)
+        (see `dihedrals`); the root faces from first vertices, first-edge directions and unit
+        normals (C, 3) each, lengths (E,) exact per face. Faces outside the dual graph stay 0."""
+        return kernels.walk_hinged(
+            self.forest.roots, first_vertices, first_directions, root_normals, lengths[self.root_edge],
             self.forest.comp_start, self.arc_face, self.arc_parent, self.arc_cu, self.arc_cw, self.arc_cx,
-            self.parent_cu, self.parent_cw, self.arc_euw, self.arc_eux, self.arc_ewx, point.edge_lengths,
-            point.normals, self.faces.shape[0])
+            self.parent_cu, self.parent_cw, self.arc_euw, self.arc_eux, self.arc_ewx, lengths, angles,
+            self.faces.shape[0])
 
     def candidate_counts(self, budget: int) -> np.ndarray:
         """Final candidate count per vertex under the exponential algorithm, from the topology
@@ -297,8 +319,8 @@ class MeshMorph:
         if self.method == "exponential":
             self._offsets = [np.concatenate([[0], np.cumsum(space.candidate_counts(budget))]).astype(np.int64)
                              for space in self.spaces]
-        self._normals = DirectionSlerp(self.point0.normals, self.point1.normals)
         self._roots = [self._root_motion(space) for space in self.spaces]
+        self._hinges = [self._hinge_motion(space) for space in self.spaces]
         if self.method == "lsq":
             self.solver
 
@@ -351,8 +373,11 @@ class MeshMorph:
         return (1.0 - t) * self.point0.edge_lengths + t * self.point1.edge_lengths
 
     def target_normals(self, t: float) -> np.ndarray:
-        """Interpolated unit face normals (m, 3) at scalar t (zero for faces outside the graph)."""
-        return self._normals(np.array([float(t)]))[0]
+        """Interpolated unit face normals (m, 3) at scalar t in pose0's frame (zero for faces
+        outside the graph): each normal turned with its face, the root face's by its frame's
+        rotation and every other face's from its parent's about their shared edge (the walk of
+        `spaces[0]`)."""
+        return self.point_at(t).normals
 
     def __call__(self, times) -> np.ndarray:
         """Vertex positions at `times`, in the caller's vertex order: (T, n, 3), or (n, 3) for a scalar."""
@@ -385,13 +410,43 @@ class MeshMorph:
         r0, r1 = frame(self._p0), frame(self._p1)
         return self._p0[space.root_u], self._p1[space.root_u], r0, (r1 * r0.inv()).as_rotvec()
 
+    def _hinge_motion(self, space: MeshSpace) -> tuple[np.ndarray, np.ndarray]:
+        """Per tree arc of `space` (A,): the dihedral angle at t = 0 and its change to t = 1,
+        the shorter way round (in [-pi, pi))."""
+        a0, a1 = space.dihedrals(self._p0), space.dihedrals(self._p1)
+        change = np.mod(a1 - a0 + np.pi, 2.0 * np.pi) - np.pi
+        # a half turn is as short one way as the other: turn every such hinge the same way
+        # about its edge oriented along a fixed direction, so parallel hinges (a fold by pi
+        # crossed by the tree at several arcs) agree
+        half = np.abs(change) > np.pi - _HALF_TURN_TOL
+        if half.any():
+            axis = self._p0[space.arc_w[half]] - self._p0[space.arc_u[half]]
+            change[half] = np.where(axis @ _REFERENCE >= 0.0, np.pi, -np.pi)
+        return a0, change
+
+    def placed_at(self, t: float, space: int = 0) -> tuple[MeshPoint, np.ndarray]:
+        """The interpolated shape-space point at scalar t (in pose0's frame) with the first
+        vertices and edges of `spaces[space]`, and the corners (m, 3, 3) of every face placed
+        by that space's walk.
+
+        Lengths and first vertices are lerped, the root face's frame (first edge, normal) is
+        turned by quaternion SLERP, and every other face turns with its parent about their
+        shared edge by its lerped dihedral angle: a normal turning by about pi has no defined
+        great circle of its own, but its face's hinge angle does, so the walk is continuous
+        in t and exact (every face a rigid copy) for folds and rigid motions."""
+        first0, first1, rot0, delta = self._roots[space]
+        angle0, change = self._hinges[space]
+        first = (1.0 - t) * first0 + t * first1
+        frame = (Rotation.from_rotvec(t * delta) * rot0).as_matrix()
+        lengths = self.target_lengths(t)
+        corners, normals = self.spaces[space].place_hinged(first, frame[:, :, 0], frame[:, :, 2], lengths,
+                                                           angle0 + t * change)
+        return MeshPoint(first, frame[:, :, 0], lengths, normals), corners
+
     def point_at(self, t: float, space: int = 0) -> MeshPoint:
         """The interpolated shape-space point at scalar t (in pose0's frame), with the first
-        vertices and edges of `spaces[space]`."""
-        first0, first1, rot0, delta = self._roots[space]
-        first = (1.0 - t) * first0 + t * first1
-        direction = (Rotation.from_rotvec(t * delta) * rot0).as_matrix()[:, :, 0]
-        return MeshPoint(first, direction, self.target_lengths(t), self.target_normals(t))
+        vertices and edges of `spaces[space]` (see `placed_at`)."""
+        return self.placed_at(t, space)[0]
 
     def _decode(self, t: float) -> np.ndarray:
         """Vertex positions (k, 3) at t in the aligned frame, for the welded vertices."""
@@ -404,10 +459,11 @@ class MeshMorph:
 
     def _decode_lsq(self, t: float) -> np.ndarray:
         """Vertex positions (k, 3) at t by the least-squares reconstruction, one frame at a
-        time (SuperLU's solve is fastest with the three coordinate columns alone)."""
+        time (a back-substitution is fastest with the three coordinate columns alone)."""
         solver, valid = self.solver, self.space.valid
-        points = [self.point_at(t, i) for i in range(len(self.spaces))]
-        corners = np.mean([space.place_faces(p)[valid] for space, p in zip(self.spaces, points)], axis=0)[None]
+        placed = [self.placed_at(t, i) for i in range(len(self.spaces))]
+        points = [p for p, _ in placed]
+        corners = np.mean([c[valid] for _, c in placed], axis=0)[None]
         x = solver.fit(corners)
         if self.iterations:
             rest = rest_triangles(self.space.face_edges[valid], points[0].edge_lengths[None])
