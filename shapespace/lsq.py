@@ -9,10 +9,17 @@ edge vectors of all placed faces:
     minimise  sum_f sum_{(i, j) in f} |(x_j - x_i) - (c_fj - c_fi)|^2
 
 The normal matrix D^T D (D the directed face-edge incidence) depends only on the
-connectivity, so it is factorised once per morph (sparse LU, symmetric mode) and each frame
-is a back-substitution. Its null space is one translation per connected piece: one vertex
-per piece is pinned while solving, then each piece is translated so that its mean matches
-the mean of its vertices' placed copies.
+connectivity, so it is factorised once per morph and each frame is a back-substitution. Its
+null space is one translation per connected piece: one vertex per piece is pinned while
+solving, which leaves a symmetric positive definite system, then each piece is translated so
+that its mean matches the mean of its vertices' placed copies.
+
+The factor (`factorize`) is CHOLMOD's supernodal Cholesky with its fill-reducing ordering
+(PyPI `cholespy`, which ships its own SuiteSparse), or, where that is not installed, scipy's
+SuperLU with the COLAMD ordering. SuperLU's minimum-degree orderings are not an option:
+MMD_AT_PLUS_A takes minutes at 150k vertices where CHOLMOD and COLAMD take about 2 s. A
+factor is built and freed by the thread that owns its morph (scipy's SuperLU frees memory
+only on the thread that allocated it; see app/admission.py).
 
 Optional refinement (local/global, as-rigid-as-possible): fit each face's in-plane rotation
 of its target triangle to the current positions, rebuild the target edge vectors, re-solve.
@@ -28,7 +35,56 @@ from scipy.sparse.linalg import splu
 
 from . import kernels
 
+try:
+    import cholespy
+except ImportError:  # the tested fallback: SuperLU with COLAMD
+    cholespy = None
+
 _NEXT = np.array([1, 2, 0])
+BACKENDS = ("cholmod", "colamd")
+
+
+def default_backend() -> str:
+    """'cholmod' when cholespy is installed, else 'colamd'."""
+    return "cholmod" if cholespy is not None else "colamd"
+
+
+class Factor:
+    """A factorised sparse symmetric positive definite matrix, solved for many right-hand sides.
+
+    Parameters
+    ----------
+    matrix : (k, k) scipy sparse, symmetric positive definite
+    backend : 'cholmod' (cholespy's supernodal Cholesky, its own fill-reducing ordering) or
+        'colamd' (scipy SuperLU with COLAMD); the default is `default_backend()`.
+    """
+
+    def __init__(self, matrix, backend: str | None = None):
+        backend = default_backend() if backend is None else backend
+        if backend not in BACKENDS:
+            raise ValueError(f"backend must be one of {BACKENDS}, got {backend!r}")
+        if backend == "cholmod" and cholespy is None:
+            raise ImportError("backend 'cholmod' needs the cholespy package")
+        self.backend = backend
+        self.shape = matrix.shape
+        csc = sp.csc_matrix(matrix)
+        csc.sum_duplicates()
+        csc.sort_indices()
+        if backend == "cholmod":
+            self._impl = cholespy.CholeskySolverD(csc.shape[0], csc.indptr.astype(np.int32),
+                                                  csc.indices.astype(np.int32), csc.data.astype(np.float64),
+                                                  cholespy.MatrixType.CSC)
+        else:
+            self._impl = splu(csc, permc_spec="COLAMD")
+
+    def solve(self, rhs: np.ndarray) -> np.ndarray:
+        """The solution (k, r) of matrix x = rhs for (k, r) float64 right-hand sides."""
+        rhs = np.ascontiguousarray(rhs, dtype=np.float64)
+        if self.backend == "colamd":
+            return self._impl.solve(rhs)
+        out = np.zeros_like(rhs)
+        self._impl.solve(rhs, out)
+        return out
 
 
 class LeastSquaresSolver:
@@ -39,9 +95,10 @@ class LeastSquaresSolver:
     faces : (m, 3) int64, the mesh's faces
     valid : (m,) bool, faces that take part (those of the dual graph)
     n_vertices : int
+    backend : the factor's backend (see `Factor`); None for `default_backend()`
     """
 
-    def __init__(self, faces: np.ndarray, valid: np.ndarray, n_vertices: int):
+    def __init__(self, faces: np.ndarray, valid: np.ndarray, n_vertices: int, backend: str | None = None):
         self.faces = faces[valid]
         self.valid = valid
         used = np.zeros(n_vertices, dtype=bool)
@@ -66,7 +123,7 @@ class LeastSquaresSolver:
         self._piece_size = np.bincount(self._piece, minlength=n_pieces).astype(np.float64)
         self._dt = self.incidence.T.tocsr()[self._free]
         reduced = lap[self._free][:, self._free].tocsc()
-        self._lu = splu(reduced, permc_spec="MMD_AT_PLUS_A", options=dict(SymmetricMode=True)) if reduced.shape[0] else None
+        self._factor = Factor(reduced, backend) if reduced.shape[0] else None
         count = np.bincount(local.ravel(), minlength=nu).astype(np.float64)
         flat = local.ravel()
         self._mean = sp.csr_matrix((1.0 / count[flat], (flat, np.arange(flat.size))), shape=(nu, flat.size))
@@ -79,8 +136,8 @@ class LeastSquaresSolver:
         n_t = edge_vectors.shape[0]
         g = edge_vectors.reshape(n_t, -1, 3).transpose(1, 0, 2).reshape(-1, 3 * n_t)
         x = np.zeros((self.used.size, 3 * n_t))
-        if self._lu is not None:
-            x[self._free] = self._lu.solve(np.asarray(self._dt @ g))
+        if self._factor is not None:
+            x[self._free] = self._factor.solve(np.asarray(self._dt @ g))
         x = x.reshape(-1, n_t, 3).transpose(1, 0, 2)
         shift = np.empty((n_t, self._piece_size.size, 3))
         for k in range(n_t):

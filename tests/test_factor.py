@@ -1,0 +1,87 @@
+"""The least-squares factor: CHOLMOD (cholespy) by default, SuperLU with COLAMD as the tested
+fallback; both solve the pinned system, and the morph is the same with either."""
+
+import threading
+
+import numpy as np
+import pytest
+import scipy.sparse as sp
+from scipy.sparse.linalg import spsolve
+
+from shapespace import MeshMorph, lsq
+from shapespace.lsq import BACKENDS, Factor, LeastSquaresSolver
+
+from .shapes import DATA, icosphere, load_mesh
+
+
+def spd_matrix(n: int, seed: int) -> sp.csc_matrix:
+    """A random sparse graph Laplacian plus a positive diagonal: symmetric positive definite."""
+    rng = np.random.default_rng(seed)
+    i, j = rng.integers(0, n, size=(2, 4 * n))
+    w = rng.uniform(0.1, 1.0, size=i.size)
+    adj = sp.coo_matrix((w, (i, j)), shape=(n, n))
+    adj = adj + adj.T
+    lap = sp.diags(np.asarray(adj.sum(axis=1)).ravel()) - adj
+    return (lap + sp.diags(rng.uniform(0.01, 1.0, size=n))).tocsc()
+
+
+@pytest.mark.parametrize("backend", BACKENDS)
+def test_each_backend_solves_spd_systems(backend):
+    a = spd_matrix(300, 1)
+    rhs = np.random.default_rng(2).normal(size=(300, 6))
+    x = Factor(a, backend).solve(rhs)
+    np.testing.assert_allclose(x, spsolve(a, rhs), atol=1e-9)
+    np.testing.assert_allclose(a @ x, rhs, atol=1e-9)
+
+
+def test_default_is_cholmod_when_installed_and_colamd_without(monkeypatch):
+    assert lsq.default_backend() == "cholmod"
+    monkeypatch.setattr(lsq, "cholespy", None)
+    assert lsq.default_backend() == "colamd"
+    with pytest.raises(ImportError, match="cholespy"):
+        Factor(spd_matrix(10, 0), "cholmod")
+    with pytest.raises(ValueError, match="backend"):
+        Factor(spd_matrix(10, 0), "mmd")
+
+
+def test_fallback_morph_matches_the_default(monkeypatch):
+    verts, faces = load_mesh(DATA / "meshes/hand/0.off")
+    other, _ = load_mesh(DATA / "meshes/hand/10.off")
+    times = np.linspace(0, 1, 5)
+    default = MeshMorph(faces, verts, other, method="lsq", iterations=1)
+    assert default.solver._factor.backend == "cholmod"
+    expected = default(times)
+    monkeypatch.setattr(lsq, "cholespy", None)
+    fallback = MeshMorph(faces, verts, other, method="lsq", iterations=1)
+    assert fallback.solver._factor.backend == "colamd"
+    np.testing.assert_allclose(fallback(times), expected, atol=1e-9)
+
+
+def test_solver_pieces_and_pins_with_either_backend():
+    v, f = icosphere(1)
+    verts = np.concatenate([v, v + [3.0, 0.0, 0.0]])
+    faces = np.concatenate([f, f + v.shape[0]])
+    valid = np.ones(faces.shape[0], dtype=bool)
+    corners = verts[faces][None]
+    for backend in BACKENDS:
+        solver = LeastSquaresSolver(faces, valid, verts.shape[0], backend)
+        np.testing.assert_allclose(solver.fit(corners)[0], verts, atol=1e-12)
+
+
+def test_factor_is_built_used_and_freed_on_one_thread():
+    """A factor built, used and dropped on a worker thread (the build-thread rule of app/admission.py)."""
+    a = spd_matrix(200, 3)
+    rhs = np.ones((200, 3))
+    out = {}
+
+    def work():
+        factor = Factor(a)
+        out["x"] = factor.solve(rhs)
+        out["thread"] = threading.get_ident()
+        del factor
+
+    t = threading.Thread(target=work)
+    t.start()
+    t.join()
+    assert out["thread"] != threading.get_ident()
+    np.testing.assert_allclose(a @ out["x"], rhs, atol=1e-9)
