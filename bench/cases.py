@@ -67,7 +67,8 @@ def subdivided(faces, pose0, pose1, times: int = 2):
 
 
 def mesh_cases(large: bool = True) -> dict[str, tuple[np.ndarray, np.ndarray, np.ndarray]]:
-    """Name -> (faces, pose0, pose1); the paper's Table 1 sizes (~500, 10k, 166k) and real pairs."""
+    """Name -> (faces, pose0, pose1); the paper's Table 1 sizes (~500, 10k, 166k), real pairs,
+    and (large) real pairs midpoint-subdivided past 130k vertices."""
     cases = {
         "tube-500": tube(25, 20),
         "tube-10k": tube(100, 100),
@@ -78,4 +79,5 @@ def mesh_cases(large: bool = True) -> dict[str, tuple[np.ndarray, np.ndarray, np
     if large:
         cases["tube-166k"] = tube(400, 415)
         cases["horse x16 (135k)"] = subdivided(*cases["horse-gallop 1->6"])
+        cases["cactus x64 (337k)"] = subdivided(*cases["cactus 0->10"], times=3)
     return cases

@@ -2,7 +2,7 @@
 Table 1 sizes and the real pairs in ../shared/data. Prints markdown tables.
 
     python -m bench.core            # everything (about a minute on 2 cores)
-    python -m bench.core --quick    # without the 135k/166k meshes
+    python -m bench.core --quick    # without the 135k/166k/337k meshes
 """
 
 from __future__ import annotations
@@ -38,6 +38,25 @@ def mesh_rows(cases, methods=("linear", "averaging", "lsq", "exponential")):
             t_dec, frame = best_of(lambda: morph(0.5))
             r = frame_report(morph, 0.5, frame)
             rows.append((name, p0.shape[0], morph.method, t_enc, t_dec, r["Q"], r["edge_rms"]))
+    return rows
+
+
+def first_frame_rows(cases, methods=("averaging", "lsq")):
+    """Per mesh and method: encode (building the morph, the lsq factor included) plus the
+    first frame at t = 0.5, in seconds, and each method's total over averaging's."""
+    rows = []
+    for name, (faces, p0, p1) in cases.items():
+        totals = {}
+        for method in methods:
+            t0 = time.perf_counter()
+            morph = MeshMorph(faces, p0, p1, method=method)
+            t1 = time.perf_counter()
+            morph(0.5)
+            t2 = time.perf_counter()
+            totals[method] = (t1 - t0, t2 - t1)
+        base = sum(totals["averaging"])
+        for method, (te, tf) in totals.items():
+            rows.append((name, p0.shape[0], method, te, tf, (te + tf) / base))
     return rows
 
 
@@ -80,7 +99,7 @@ def skeleton_rows(sizes=((100, 1000), (1000, 1000))):
 
 def main() -> None:
     ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
-    ap.add_argument("--quick", action="store_true", help="skip the 135k and 166k vertex meshes")
+    ap.add_argument("--quick", action="store_true", help="skip the 135k, 166k and 337k vertex meshes")
     args = ap.parse_args()
     cases = mesh_cases(large=not args.quick)
     small = {"tube-12": _tiny()}
@@ -89,6 +108,11 @@ def main() -> None:
     print("|---|---:|---|---:|---:|---:|---:|")
     for name, n, method, te, td, q, rms in polygon_rows() + mesh_rows({**small, **cases}):
         print(f"| {name} | {n:,} | {method} | {te:.3f} | {td * 1e3:.1f} | {q:.4g} | {rms:.3g} |")
+    print("\n### Encode plus first frame, against averaging's (goal: lsq within 3x)\n")
+    print("| mesh | vertices | method | encode (s) | first frame (s) | total / averaging's |")
+    print("|---|---:|---|---:|---:|---:|")
+    for name, n, method, te, tf, ratio in first_frame_rows(cases):
+        print(f"| {name} | {n:,} | {method} | {te:.3f} | {tf:.3f} | {ratio:.2f} |")
     print("\n### Averaging: Q at t = 0.5 against the candidate budget K\n")
     ks = (1, 2, 4, 8, 16)
     print("| mesh | " + " | ".join(f"K={k}" for k in ks) + " |")
