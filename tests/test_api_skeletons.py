@@ -126,7 +126,7 @@ def test_encode(client):
         np.testing.assert_allclose(out[key]["spherical"], point.spherical)
     bones = np.asarray(out["bones"])
     np.testing.assert_allclose(out["point0"]["lengths"], np.linalg.norm(p0[bones] - p0[parents[bones]], axis=1))
-    np.testing.assert_allclose(out["alignment"]["center1"], p1.mean(axis=0))
+    np.testing.assert_allclose(out["alignment"]["center1"], p1[morph.topology.root])  # alignment turns about the root
     only0 = client.post("/v1/skeletons/encode", json={"parents": parents.tolist(), "pose0": p0.tolist()}).json()
     assert only0["point1"] is None and only0["point0"] == out["point0"]
 

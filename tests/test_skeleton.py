@@ -134,10 +134,12 @@ def test_alignment_switch():
     aligned = SkeletonMorph(parents, pose0, pose1, align=True)
     raw = SkeletonMorph(parents, pose0, pose1, align=False)
     mid_a, mid_r = aligned(0.5), raw(0.5)
-    # with alignment the rigid motion is interpolated, so the middle frame is pose0 moved rigidly
+    # with alignment the rigid motion is interpolated about the root, which moves on a straight
+    # line, so the middle frame is pose0 turned half way about its root, the root half way along
     rot = Rotation.from_euler("z", 85, degrees=True)
-    c0, c1 = pose0.mean(0), pose1.mean(0)
-    np.testing.assert_allclose(mid_a, rot.apply(pose0 - c0) + c0 + 0.5 * (c1 - c0), atol=1e-9)
+    root = int(np.flatnonzero(parents == -1)[0])
+    r0, r1 = pose0[root], pose1[root]
+    np.testing.assert_allclose(mid_a, rot.apply(pose0 - r0) + r0 + 0.5 * (r1 - r0), atol=1e-9)
     # without it every direction is SLERPed in place: still isometric, but a different frame
     assert np.abs(mid_r - mid_a).max() > 1e-3
     for m in (aligned, raw):
