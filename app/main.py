@@ -32,7 +32,7 @@ from starlette.types import ASGIApp, Message, Receive, Scope, Send
 
 from app import observability, problems
 from app.admission import Admission, AdmissionMiddleware
-from app.routes import OPENAPI_MODELS, UPLOAD_SCHEMAS, health, meshes, skeletons
+from app.routes import OPENAPI_MODELS, UPLOAD_SCHEMAS, health, meshes, pages, skeletons
 from app.settings import Settings
 from shapespace import __version__
 
@@ -150,7 +150,8 @@ def create_app(settings: Settings | None = None) -> FastAPI:
     settings = settings if settings is not None else Settings()
     observability.setup_logging(settings)
     metrics = observability.Metrics() if settings.metrics_enabled else None
-    app = FastAPI(title="shapespace", version=__version__, description=DESCRIPTION)
+    # /docs and /redoc are app.routes.pages, from the package's own files (no CDN)
+    app = FastAPI(title="shapespace", version=__version__, description=DESCRIPTION, docs_url=None, redoc_url=None)
     app.state.settings = settings
     app.state.metrics = metrics
     app.state.stats = observability.MeteredStats(metrics)
@@ -160,7 +161,7 @@ def create_app(settings: Settings | None = None) -> FastAPI:
     problems.install(app)
     app.add_exception_handler(ClientDisconnect, _client_gone)
     mounted = [(health.router, ""), (health.service_router, "/v1"), (skeletons.router, "/v1"),
-               (meshes.router, "/v1")]
+               (meshes.router, "/v1"), (pages.router, "")]
     for router, prefix in mounted:
         app.include_router(router, prefix=prefix)
     if metrics is not None:

@@ -1,0 +1,82 @@
+"""Pages for people: the viewer at GET /, Swagger UI at /docs and ReDoc at /redoc, all from
+files shipped in the package (app/static, built by `npm run build --prefix viewer`), so that
+they work with no network beyond this service and no Node.js on the machine.
+
+Only the files the build's manifest lists are served (no path from the URL reaches the disk).
+The viewer page carries a Content-Security-Policy that keeps every request on this origin.
+"""
+
+from __future__ import annotations
+
+import json
+import mimetypes
+from functools import cache
+from pathlib import Path
+
+from fastapi import APIRouter, Request
+from fastapi.openapi.docs import get_redoc_html, get_swagger_ui_html, get_swagger_ui_oauth2_redirect_html
+from fastapi.responses import FileResponse, HTMLResponse, Response
+
+from app.problems import Problem
+
+STATIC = Path(__file__).resolve().parents[1] / "static"
+VIEWER_CSP = ("default-src 'self'; script-src 'self'; style-src 'self'; img-src 'self' data: blob:; "
+              "connect-src 'self'; object-src 'none'; base-uri 'none'; form-action 'none'; frame-ancestors 'self'")
+MEDIA_TYPES = {".js": "text/javascript; charset=utf-8", ".css": "text/css; charset=utf-8",
+               ".html": "text/html; charset=utf-8", ".json": "application/json", ".txt": "text/plain; charset=utf-8"}
+
+router = APIRouter(include_in_schema=False)
+
+
+@cache
+def shipped() -> frozenset[str]:
+    """The files under app/static that the build wrote (its manifest's outputs)."""
+    try:
+        manifest = json.loads((STATIC / "manifest.json").read_text())
+    except (OSError, ValueError):
+        return frozenset()
+    return frozenset(manifest.get("outputs", {}))
+
+
+def _not_found(path: str) -> Problem:
+    return Problem(404, "Not Found", f"{path} is not a file of this service", slug="not-found")
+
+
+@router.get("/")
+async def viewer() -> Response:
+    if "viewer/index.html" not in shipped():
+        raise _not_found("/")
+    return FileResponse(STATIC / "viewer" / "index.html", media_type=MEDIA_TYPES[".html"],
+                        headers={"Content-Security-Policy": VIEWER_CSP, "Cache-Control": "no-cache"})
+
+
+@router.get("/static/{path:path}")
+async def static(path: str) -> Response:
+    if path not in shipped():
+        raise _not_found(f"/static/{path}")
+    suffix = Path(path).suffix
+    media = MEDIA_TYPES.get(suffix) or mimetypes.guess_type(path)[0] or "application/octet-stream"
+    return FileResponse(STATIC / path, media_type=media, headers={"Cache-Control": "no-cache"})
+
+
+@router.get("/docs")
+async def swagger_ui(request: Request) -> HTMLResponse:
+    app = request.app
+    return get_swagger_ui_html(openapi_url=app.openapi_url, title=f"{app.title} - Swagger UI",
+                               swagger_js_url="/static/docs/swagger-ui-bundle.js",
+                               swagger_css_url="/static/docs/swagger-ui.css",
+                               swagger_favicon_url="/static/docs/favicon-32x32.png",
+                               oauth2_redirect_url="/docs/oauth2-redirect")
+
+
+@router.get("/docs/oauth2-redirect")
+async def swagger_ui_redirect() -> HTMLResponse:
+    return get_swagger_ui_oauth2_redirect_html()
+
+
+@router.get("/redoc")
+async def redoc(request: Request) -> HTMLResponse:
+    app = request.app
+    return get_redoc_html(openapi_url=app.openapi_url, title=f"{app.title} - ReDoc",
+                          redoc_js_url="/static/docs/redoc.standalone.js",
+                          redoc_favicon_url="/static/docs/favicon-32x32.png", with_google_fonts=False)

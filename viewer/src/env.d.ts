@@ -1,0 +1,2 @@
+// esbuild bundles the stylesheet imported by main.ts into viewer.css.
+declare module "*.css";
