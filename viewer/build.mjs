@@ -64,7 +64,7 @@ for (const [pkg, files] of docs) {
 const sources = new Set(Object.keys(result.metafile.inputs)
   .map((p) => resolve(here, p))
   .filter((p) => !p.startsWith(modules + "/")));
-for (const file of ["src/index.html", "build.mjs", "package.json", "package-lock.json"]) sources.add(join(here, file));
+for (const file of ["src/index.html", "src/env.d.ts", "tsconfig.json", "build.mjs", "package.json", "package-lock.json"]) sources.add(join(here, file));
 const manifest = {
   note: "written by `npm run build --prefix viewer`; checked by tests/test_viewer.py",
   packages: Object.fromEntries(["three", "esbuild", "swagger-ui-dist", "redoc"].map((p) => [p, version(p)])),
