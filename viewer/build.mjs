@@ -51,11 +51,24 @@ const docs = [
   ["swagger-ui-dist", ["swagger-ui-bundle.js", "swagger-ui.css", "favicon-32x32.png", "LICENSE"]],
   ["redoc", ["bundles/redoc.standalone.js", "LICENSE"]],
 ];
+// ReDoc's sidebar draws Redocly's logo from their CDN, unconditionally: point it at an empty
+// inline SVG instead, so that /redoc sends no request off this origin (its link stays).
+const offline = {
+  "redoc.standalone.js": [["https://cdn.redoc.ly/redoc/logo-mini.svg",
+    "data:image/svg+xml,%3Csvg xmlns='http://www.w3.org/2000/svg' width='1' height='1'/%3E"]],
+};
 for (const [pkg, files] of docs) {
   for (const file of files) {
     const name = file.split("/").pop();
     const target = name === "LICENSE" ? `${pkg}.LICENSE.txt` : name;
-    outputs.set(`docs/${target}`, readFileSync(join(modules, pkg, file)));
+    let bytes = readFileSync(join(modules, pkg, file));
+    for (const [from, to] of offline[name] ?? []) {
+      const text = bytes.toString("utf8");
+      const count = text.split(from).length - 1;
+      if (count !== 1) throw new Error(`${pkg}/${file}: expected ${from} once, found it ${count} times`);
+      bytes = Buffer.from(text.replace(from, to), "utf8");
+    }
+    outputs.set(`docs/${target}`, bytes);
   }
 }
 

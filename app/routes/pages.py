@@ -22,6 +22,11 @@ from app.problems import Problem
 STATIC = Path(__file__).resolve().parents[1] / "static"
 VIEWER_CSP = ("default-src 'self'; script-src 'self'; style-src 'self'; img-src 'self' data: blob:; "
               "connect-src 'self'; object-src 'none'; base-uri 'none'; form-action 'none'; frame-ancestors 'self'")
+# Swagger UI and ReDoc start from an inline script and style with inline styles; ReDoc's sidebar
+# would also fetch its logo from cdn.redoc.ly: the policy keeps that request from being sent.
+DOCS_CSP = ("default-src 'self'; script-src 'self' 'unsafe-inline' blob:; worker-src 'self' blob:; "
+            "style-src 'self' 'unsafe-inline'; img-src 'self' data: blob:; connect-src 'self'; font-src 'self' data:; "
+            "object-src 'none'; base-uri 'none'; frame-ancestors 'self'")
 MEDIA_TYPES = {".js": "text/javascript; charset=utf-8", ".css": "text/css; charset=utf-8",
                ".html": "text/html; charset=utf-8", ".json": "application/json", ".txt": "text/plain; charset=utf-8"}
 
@@ -62,21 +67,26 @@ async def static(path: str) -> Response:
 @router.get("/docs")
 async def swagger_ui(request: Request) -> HTMLResponse:
     app = request.app
-    return get_swagger_ui_html(openapi_url=app.openapi_url, title=f"{app.title} - Swagger UI",
+    return _docs(get_swagger_ui_html(openapi_url=app.openapi_url, title=f"{app.title} - Swagger UI",
                                swagger_js_url="/static/docs/swagger-ui-bundle.js",
                                swagger_css_url="/static/docs/swagger-ui.css",
                                swagger_favicon_url="/static/docs/favicon-32x32.png",
-                               oauth2_redirect_url="/docs/oauth2-redirect")
+                               oauth2_redirect_url="/docs/oauth2-redirect"))
 
 
 @router.get("/docs/oauth2-redirect")
 async def swagger_ui_redirect() -> HTMLResponse:
-    return get_swagger_ui_oauth2_redirect_html()
+    return _docs(get_swagger_ui_oauth2_redirect_html())
 
 
 @router.get("/redoc")
 async def redoc(request: Request) -> HTMLResponse:
     app = request.app
-    return get_redoc_html(openapi_url=app.openapi_url, title=f"{app.title} - ReDoc",
-                          redoc_js_url="/static/docs/redoc.standalone.js",
-                          redoc_favicon_url="/static/docs/favicon-32x32.png", with_google_fonts=False)
+    return _docs(get_redoc_html(openapi_url=app.openapi_url, title=f"{app.title} - ReDoc",
+                                redoc_js_url="/static/docs/redoc.standalone.js",
+                                redoc_favicon_url="/static/docs/favicon-32x32.png", with_google_fonts=False))
+
+
+def _docs(page: HTMLResponse) -> HTMLResponse:
+    page.headers["Content-Security-Policy"] = DOCS_CSP
+    return page

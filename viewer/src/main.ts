@@ -57,6 +57,8 @@ interface Run {
   linearComplete: boolean;
   edges: Uint32Array;
   controller: AbortController;
+  /** The open streams, referenced until the run is replaced (a collected body stream would abort its fetch). */
+  streams: Array<MorphStream<MorphHeader>>;
   shown: number | undefined;
   q: { shape: number | undefined; linear: number | undefined };
 }
@@ -286,9 +288,6 @@ async function morph(): Promise<void> {
   status("morphing…");
   morphButton.disabled = true;
   const stream = morphStream(kind, data, format, apiKey.value.trim(), controller.signal);
-  const linearBody = wantLinear ? body("linear") : null;
-  const linearStream = linearBody === null ? undefined
-    : morphStream(kind, linearBody, format, apiKey.value.trim(), controller.signal);
   let header: MorphHeader;
   try {
     header = await stream.header;
@@ -304,7 +303,7 @@ async function morph(): Promise<void> {
   const current: Run = {
     kind, header, method: header.method ?? "skeleton", shape: new Array(header.frames), received: 0, complete: false,
     linear: new Array(header.frames), linearSource: kind === "skeleton" ? "ends" : wantLinear ? "stream" : "none",
-    linearComplete: false, edges: uniqueEdges(header), controller, shown: undefined, q: { shape: undefined, linear: undefined },
+    linearComplete: false, edges: uniqueEdges(header), controller, streams: [stream], shown: undefined, q: { shape: undefined, linear: undefined },
   };
   run = current;
   const topology: Topology = header.kind === "mesh" ? { kind: "mesh", faces: header.faces.flat() }
@@ -318,7 +317,13 @@ async function morph(): Promise<void> {
   slider.value = "0";
   playButton.disabled = false;
   diagnostics(current);
-  if (linearStream !== undefined) void readLinear(current, linearStream);
+  // The baseline is asked for once the service has accepted the morph (a refusal is not sent twice).
+  const linearBody = wantLinear ? body("linear") : null;
+  if (linearBody !== null) {
+    const linear = morphStream(kind, linearBody, format, apiKey.value.trim(), controller.signal);
+    current.streams.push(linear);
+    void readLinear(current, linear);
+  }
   try {
     for await (const frame of stream) {
       if (run !== current) return;
