@@ -150,8 +150,11 @@ class Page:
         return self.page.evaluate("() => window.shapespace.frame()")
 
     def morph(self, *, done: str = "complete") -> dict:
+        """Press Morph and wait for this new run's frames (`done` names what must be true)."""
+        before = self.state()["runs"]
         self.page.click("button[name=morph]")
-        self.page.wait_for_function(f"() => window.shapespace.state().{done}", timeout=60_000)
+        self.page.wait_for_function(f"() => window.shapespace.state().runs > {before} "
+                                    f"&& window.shapespace.state().{done}", timeout=60_000)
         return self.state()
 
     def upload_hand(self) -> None:
@@ -368,7 +371,8 @@ def test_keyboard_only_morph_and_glb_download_on_a_phone_sized_screen(tab):
     page.page.focus("input[name=frames]")
     page.page.fill("input[name=frames]", "12")
     page.page.keyboard.press("Enter")  # submits the form
-    page.page.wait_for_function("() => window.shapespace.state().complete", timeout=60_000)
+    page.page.wait_for_function("() => window.shapespace.state().runs === 1 && window.shapespace.state().complete",
+                                timeout=60_000)
     assert page.state()["frames"] == 12
     page.page.focus("button[name=play]")
     page.page.keyboard.press("Enter")
@@ -382,4 +386,31 @@ def test_keyboard_only_morph_and_glb_download_on_a_phone_sized_screen(tab):
         page.page.keyboard.press("Enter")
     data = Path(download.value.path()).read_bytes()
     assert data[:4] == b"glTF" and download.value.suggested_filename == "0-morph.glb"
+    assert page.foreign_requests() == [] and page.errors == [] and page.shown_errors() == []
+
+
+@pytest.mark.slow
+def test_dropping_two_mesh_files_on_the_view_fills_the_poses_and_a_skinned_gltf_morphs(tab):
+    page = tab().open()
+    page.page.check("input[name=mode][value=bvh]")
+    files = [{"name": p.name, "text": p.read_text()} for p in (HAND10, HAND0)]  # dropped out of order
+    page.page.evaluate("""(files) => {
+        const transfer = new DataTransfer();
+        for (const f of files) transfer.items.add(new File([f.text], f.name));
+        const view = document.getElementById("viewport");
+        view.dispatchEvent(new DragEvent("dragover", { dataTransfer: transfer, bubbles: true, cancelable: true }));
+        view.dispatchEvent(new DragEvent("drop", { dataTransfer: transfer, bubbles: true, cancelable: true }));
+    }""", files)
+    assert page.page.is_checked("input[name=mode][value=mesh-files]")
+    names = page.page.evaluate("() => ['pose0', 'pose1'].map((id) => document.getElementById(id).files[0].name)")
+    assert names == ["0.off", "10.off"]
+    assert page.morph()["kind"] == "mesh"
+
+    page.page.check("input[name=mode][value=skeleton-model]")
+    page.page.set_input_files("#skeleton-model", str(DATA / "gltf" / "CesiumMan.glb"))
+    page.page.fill("input[name=time1]", "1")
+    state = page.morph()
+    assert state["kind"] == "skeleton" and state["bones"] > 10
+    assert covered(page.picture()) > 0.005
+    page.shot("skinned-gltf")
     assert page.foreign_requests() == [] and page.errors == [] and page.shown_errors() == []

@@ -64,6 +64,8 @@ interface Run {
 }
 
 let run: Run | undefined;
+/** Morphs the service accepted so far (the test hook tells one run from the next). */
+let runs = 0;
 let playing = false;
 let lastTick = 0;
 
@@ -306,6 +308,7 @@ async function morph(): Promise<void> {
     linearComplete: false, edges: uniqueEdges(header), controller, streams: [stream], shown: undefined, q: { shape: undefined, linear: undefined },
   };
   run = current;
+  runs++;
   const topology: Topology = header.kind === "mesh" ? { kind: "mesh", faces: header.faces.flat() }
     : { kind: "skeleton", parents: header.parents };
   view.begin(topology, header.count, current.linearSource !== "none");
@@ -682,7 +685,7 @@ window.shapespace = {
   state() {
     const current = run;
     return {
-      ready: service !== undefined, kind: current?.kind ?? null, method: current?.method ?? null,
+      ready: service !== undefined, runs, kind: current?.kind ?? null, method: current?.method ?? null,
       frames: current?.header.frames ?? 0, received: current?.received ?? 0, complete: current?.complete ?? false,
       linearComplete: current === undefined ? false : current.linearSource === "ends" ? current.complete : current.linearComplete,
       bones: current?.kind === "skeleton" ? view.shape.visibleBones : 0, q: current?.q ?? null, playing,
