@@ -15,7 +15,10 @@ import json
 import os
 import re
 import shutil
+import socket
 import subprocess
+import sys
+import time
 from pathlib import Path
 from urllib.parse import urlsplit
 
@@ -414,3 +417,56 @@ def test_dropping_two_mesh_files_on_the_view_fills_the_poses_and_a_skinned_gltf_
     assert covered(page.picture()) > 0.005
     page.shot("skinned-gltf")
     assert page.foreign_requests() == [] and page.errors == [] and page.shown_errors() == []
+
+
+@pytest.fixture(scope="module")
+def keyed_server():
+    """A second uvicorn with an API key configured (the session server has none)."""
+    with socket.socket() as sock:
+        sock.bind(("127.0.0.1", 0))
+        port = sock.getsockname()[1]
+    env = {k: v for k, v in os.environ.items() if not k.startswith("SHAPESPACE_")}
+    env["SHAPESPACE_API_KEYS"] = "viewer-key"
+    proc = subprocess.Popen([sys.executable, "-m", "uvicorn", "app.main:app", "--host", "127.0.0.1", "--port",
+                             str(port), "--log-level", "warning"], cwd=ROOT, env=env,
+                            stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL)
+    base = f"http://127.0.0.1:{port}"
+    try:
+        deadline = time.monotonic() + 60
+        while True:
+            assert proc.poll() is None, "the keyed uvicorn exited"
+            try:
+                if httpx.get(base + "/healthz", timeout=1).status_code == 200:
+                    break
+            except httpx.HTTPError:
+                pass
+            assert time.monotonic() < deadline, "the keyed uvicorn did not start"
+            time.sleep(0.1)
+        yield base
+    finally:
+        proc.terminate()
+        proc.wait(timeout=10)
+
+
+@pytest.mark.slow
+def test_with_api_keys_the_page_asks_for_the_key_next_to_its_field_then_works(browser, keyed_server):
+    page = Page(browser, keyed_server)
+    try:
+        page.page.goto(keyed_server + "/")
+        slot = page.page.locator("#error-api_key")
+        slot.wait_for(state="visible")
+        assert "API key is required" in slot.inner_text()
+        assert page.page.is_disabled("button[name=morph]")
+        page.page.fill("input[name=api_key]", "wrong")
+        page.page.press("input[name=api_key]", "Tab")
+        page.page.wait_for_function("() => document.getElementById('error-api_key').textContent.includes('not valid')")
+        page.page.fill("input[name=api_key]", "viewer-key")
+        page.page.press("input[name=api_key]", "Tab")
+        page.page.wait_for_function("() => window.shapespace.state().ready")
+        assert slot.inner_text() == ""
+        assert page.page.locator("select[name=method] option").count() >= 2  # read from /v1/info
+        page.upload_hand()
+        assert page.morph()["received"] == FRAMES
+        assert page.foreign_requests() == [] and page.errors == [] and page.shown_errors() == []
+    finally:
+        page.close()
