@@ -119,10 +119,8 @@ async function loadInfo(): Promise<void> {
 function renderOptions(): void {
   for (const input of optionsBox.querySelectorAll<HTMLInputElement>("input")) optionValues.set(input.name, input.value);
   const options = service?.method_options[methodSelect.value] ?? {};
-  const help: Record<string, string> = {
-    auto: "polygon for a triangulated polygon, else lsq", linear: "plain vertex interpolation, the baseline",
-  };
-  $("method-help").textContent = help[methodSelect.value] ?? "";
+  const names = Object.keys(options);
+  $("method-help").textContent = names.length === 0 ? "no options" : `options: ${names.join(", ")}`;
   const parts: HTMLElement[] = [];
   for (const [name, option] of Object.entries(options)) {
     const wrap = document.createElement("div");
@@ -295,7 +293,6 @@ async function morph(): Promise<void> {
     header = await stream.header;
   } catch (error) {
     controller.abort();
-    morphButton.disabled = false;
     status("");
     showError(error);
     return;
