@@ -1,17 +1,21 @@
 """Back-pressure: a bounded number of morphs at once per worker, and a bounded queue.
 
-A morph request (``POST /v1/meshes/morph``, ``POST /v1/skeletons/morph``) takes a slot of its
-worker's `Admission` before its body is read, right after the API key and Content-Type checks,
-and holds it for the whole response: parsing and building the core morph, every decoded frame
-of a stream or of a glTF document, until the last byte is sent, the stream fails or the client
-goes away.
+A morph request (``POST /v1/meshes/morph``, ``POST /v1/skeletons/morph``) or an encode
+request (``POST /v1/meshes/encode``, ``POST /v1/skeletons/encode``) takes a slot of its
+worker's `Admission` after its whole body has been read (within `body_timeout_seconds` and the
+body budget, see `app.routes.read_body`: a slow client never holds a slot), and holds it for
+the whole response: parsing and building the core morph, every decoded frame of a stream or of
+a glTF document, until the last byte is sent, the stream fails or the client goes away.
 `AdmissionMiddleware` releases the slot when the request's ASGI call returns, whatever ended it.
 
 When every slot is taken the request waits in a FIFO queue of at most `morph_queue_size`
 requests for at most `queue_timeout_seconds`; a slot freed by a finished request is handed to
 the oldest waiter directly. Only when the queue is full, or the wait runs out, the answer is
 503 problem+json with ``Retry-After`` (seconds, estimated from the recent hold times). Waiting
-requests hold no body in memory: it stays in the socket until they are admitted.
+requests hold their body in memory, so the bodies queued at once are bounded too
+(`max_queued_bytes`, 4 x `max_body_bytes`: beyond it a request is refused as if the queue were
+full). A waiter whose client disconnects leaves the queue at once (and the
+``shapespace_morph_queue_waiting`` gauge goes down); the request ends as a 499.
 
 The per-request compute budget (frames x points over `max_work`) is the job layer's
 (`shapespace.jobs.check_work`): refused with 422 before the morph is built.
@@ -30,6 +34,7 @@ suffice; the admission state is per app, and so per worker process.
 from __future__ import annotations
 
 import asyncio
+import contextvars
 import gc
 import math
 import sys
@@ -41,7 +46,7 @@ from concurrent.futures import ThreadPoolExecutor
 from typing import Any, Protocol, TypeVar
 
 import anyio
-from starlette.requests import Request
+from starlette.requests import ClientDisconnect, Request
 from starlette.types import ASGIApp, Receive, Scope, Send
 
 from app.problems import Problem, field_error
@@ -72,11 +77,12 @@ class Overloaded(Problem):
 
 
 class _Waiter:
-    __slots__ = ("event", "slot")
+    __slots__ = ("event", "slot", "size")
 
-    def __init__(self) -> None:
+    def __init__(self, size: int = 0) -> None:
         self.event = anyio.Event()
         self.slot: int | None = None  # set when a slot is handed over
+        self.size = size  # body bytes it holds
 
 
 class Ticket:
@@ -155,11 +161,14 @@ def _call(fn: Callable[..., T], args: tuple) -> T:
 class Admission:
     """`slots` morphs at once, at most `queue_size` waiting, each for at most `timeout` s."""
 
-    def __init__(self, slots: int, queue_size: int, timeout: float, observer: Observer | None = None):
+    def __init__(self, slots: int, queue_size: int, timeout: float, observer: Observer | None = None,
+                 max_queued_bytes: int | None = None):
         self.slots = slots
         self.queue_size = queue_size
         self.timeout = timeout
         self.observer = observer
+        self.max_queued_bytes = max_queued_bytes
+        self.queued_bytes = 0
         self.running = 0
         self._waiters: deque[_Waiter] = deque()
         self._free = list(range(slots))[::-1]
@@ -169,7 +178,7 @@ class Admission:
     @classmethod
     def from_settings(cls, settings: Settings, observer: Observer | None = None) -> Admission:
         return cls(settings.max_concurrent_morphs, settings.morph_queue_size, settings.queue_timeout_seconds,
-                   observer)
+                   observer, 4 * settings.max_body_bytes)
 
     @property
     def waiting(self) -> int:
@@ -190,8 +199,12 @@ class Admission:
             self.observer.admission_rejected(reason)
         return Overloaded(reason, detail, self.retry_after())
 
-    async def acquire(self) -> Ticket:
-        """A slot at once, or after waiting in the queue; `Overloaded` (503) otherwise."""
+    async def acquire(self, size: int = 0, receive: Receive | None = None) -> Ticket:
+        """A slot at once, or after waiting in the queue; `Overloaded` (503) otherwise.
+
+        `size` is the body bytes the request holds while it waits; `receive` (the request's ASGI
+        receive, its body already read) is watched while waiting: a client that disconnects
+        leaves the queue (`ClientDisconnect`)."""
         if self.running < self.slots and not self._waiters:
             self.running += 1
             self._changed()
@@ -200,29 +213,58 @@ class Admission:
             raise self._reject("queue_full", f"the service is busy: {self.running} morphs are running and "
                                f"{self.waiting} waiting, the most this worker queues (morph_queue_size); "
                                "retry after the time in Retry-After")
-        waiter = _Waiter()
+        if self.max_queued_bytes is not None and self.queued_bytes + size > self.max_queued_bytes:
+            raise self._reject("queue_full", f"the service is busy: {self.waiting} waiting requests hold "
+                               f"{self.queued_bytes:,} body bytes, and this one would pass the {self.max_queued_bytes:,} "
+                               "a worker queues (4 x max_body_bytes); retry after the time in Retry-After")
+        waiter = _Waiter(size)
         self._waiters.append(waiter)
+        self.queued_bytes += size
         self._changed()
         start = time.monotonic()
+        gone = False
         try:
             with anyio.move_on_after(self.timeout):
-                await waiter.event.wait()
+                async with anyio.create_task_group() as group:
+                    if receive is not None:
+                        async def watch() -> None:
+                            nonlocal gone
+                            while (await receive())["type"] != "http.disconnect":
+                                pass
+                            gone = True
+                            group.cancel_scope.cancel()
+
+                        group.start_soon(watch)
+                    await waiter.event.wait()
+                    group.cancel_scope.cancel()
         except BaseException:
             # Cancelled while waiting (the server is stopping): give back a slot handed over meanwhile.
-            if waiter.slot is not None:
-                self._release(waiter.slot, self._hold)
-            else:
-                self._waiters.remove(waiter)
-                self._changed()
+            self._leave(waiter)
             raise
         if self.observer is not None:
             self.observer.admission_waited(time.monotonic() - start)
+        if gone:
+            self._leave(waiter)
+            raise ClientDisconnect()
+        self.queued_bytes -= waiter.size if waiter.slot is not None else 0
         if waiter.slot is None:
-            self._waiters.remove(waiter)
-            self._changed()
+            self._leave(waiter)
             raise self._reject("timeout", f"the service is busy: no morph slot became free within "
                                f"{self.timeout:g} s (queue_timeout_seconds); retry after the time in Retry-After")
         return Ticket(self, waiter.slot)
+
+    def _leave(self, waiter: _Waiter) -> None:
+        """A waiter gives up: back goes a slot handed to it meanwhile, or its place in the queue."""
+        if waiter.slot is not None:
+            self.queued_bytes -= waiter.size
+            waiter.size = 0
+            slot, waiter.slot = waiter.slot, None
+            self._release(slot, self._hold)
+        elif waiter in self._waiters:
+            self._waiters.remove(waiter)
+            self.queued_bytes -= waiter.size
+            waiter.size = 0
+            self._changed()
 
     def _release(self, slot: int, held: float) -> None:
         self._hold = 0.8 * self._hold + 0.2 * held
@@ -247,7 +289,8 @@ class Admission:
         """`fn(*args)` on the ticket's build thread; the result is kept until the request ends
         and then dropped on that thread (see the module doc)."""
         executor = self.thread(ticket.slot)
-        result = await asyncio.get_running_loop().run_in_executor(executor, _call, fn, args)
+        context = contextvars.copy_context()  # the request id reaches the thread's log lines
+        result = await asyncio.get_running_loop().run_in_executor(executor, context.run, _call, fn, args)
         state = request.scope.get(SCOPE_KEY)
         if state is not None:
             state.kept.append((executor, [result]))
@@ -275,9 +318,11 @@ class AdmissionMiddleware:
             state.close()
 
 
-async def admit(request: Request) -> Ticket:
-    """Take a slot of this app's `Admission` for the request (released when the request ends)."""
-    ticket = await request.app.state.admission.acquire()
+async def admit(request: Request, size: int = 0) -> Ticket:
+    """Take a slot of this app's `Admission` for the request (released when the request ends),
+    whose body (`size` bytes) has been read; a client that leaves while waiting is a
+    `ClientDisconnect`."""
+    ticket = await request.app.state.admission.acquire(size, request.receive)
     state = request.scope.get(SCOPE_KEY)
     if state is not None:
         state.tickets.append(ticket)

@@ -11,24 +11,34 @@ being read; inside, the problem-details error handlers (`app.problems`).
 The OpenAPI document is FastAPI's plus the request schemas of the endpoints that read their
 own bodies (JSON or multipart at one path) and, when API keys are configured, the key schemes.
 
-Run with ``python -m app.main`` (host, port, workers, log level, JSON logs and the graceful
-shutdown timeout from `Settings`; see docs/operations.md) or ``python -m uvicorn app.main:app``.
+Paths are matched exactly: ``/healthz/`` is a 404, never a redirect (whose Location would be
+built from the client's Host header). ``HEAD /healthz`` answers like GET. A refused CORS
+preflight is a 400 problem+json like every other error.
+
+Run with ``python -m app.main`` (host, port, workers, log level, JSON logs, the graceful
+shutdown timeout and the header timeout from `Settings`; see docs/operations.md) or
+``python -m uvicorn app.main:app`` (then the headers have no timeout of ours: uvicorn's own
+protocol knows none; the body timeout, an app matter, holds under any launcher).
 """
 
 from __future__ import annotations
 
+import asyncio
 import os
 import shutil
 import tempfile
 from typing import Any
 
 from fastapi import FastAPI, Request
+import h11
 from fastapi.middleware.cors import CORSMiddleware
 from fastapi.openapi.utils import get_openapi
 from pydantic.json_schema import models_json_schema
 from starlette.requests import ClientDisconnect
 from starlette.responses import Response
+from starlette.datastructures import Headers
 from starlette.types import ASGIApp, Message, Receive, Scope, Send
+from uvicorn.protocols.http.h11_impl import H11Protocol
 
 from app import observability, problems
 from app.admission import Admission, AdmissionMiddleware
@@ -108,6 +118,64 @@ async def _client_gone(request: Request, exc: ClientDisconnect) -> Response:
     return Response(status_code=499)
 
 
+class ProblemCORS(CORSMiddleware):
+    """Starlette's CORS middleware whose refused preflights are problem+json (not text/plain)."""
+
+    def preflight_response(self, request_headers: Headers) -> Response:
+        response = super().preflight_response(request_headers)
+        if response.status_code < 400:
+            return response
+        reason = bytes(response.body).decode("utf-8", errors="replace")
+        problem = problems.Problem(response.status_code, "CORS preflight refused",
+                                   f"{reason[:200]}: the origin, method or headers of this preflight are not "
+                                   "allowed (cors_origins)", slug="cors-preflight-refused")
+        out = problem.response(None)
+        for key, value in response.headers.items():
+            if key.lower().startswith("access-control-") or key.lower() == "vary":
+                out.headers[key] = value
+        return out
+
+
+class HeaderTimeoutProtocol(H11Protocol):
+    """uvicorn's h11 protocol with a header timeout: a connection that does not complete a
+    request's headers within `header_timeout_seconds` of connecting (or of the first byte of a
+    later request on a keep-alive connection) is closed. uvicorn itself times only the idle
+    time between requests (keep-alive), so a client trickling header bytes held a connection
+    forever. The body has its own timeout (`app.routes.read_body`)."""
+
+    _header_timer: asyncio.TimerHandle | None = None
+
+    def connection_made(self, transport) -> None:  # type: ignore[override]
+        super().connection_made(transport)
+        self._arm_header_timer()
+
+    def _arm_header_timer(self) -> None:
+        if self._header_timer is None:
+            timeout = app.state.settings.header_timeout_seconds
+            self._header_timer = self.loop.call_later(timeout, self._headers_too_slow)
+
+    def _disarm_header_timer(self) -> None:
+        if self._header_timer is not None:
+            self._header_timer.cancel()
+            self._header_timer = None
+
+    def _headers_too_slow(self) -> None:
+        self._header_timer = None
+        if self.conn.their_state is h11.IDLE and not self.transport.is_closing():
+            self.transport.close()
+
+    def data_received(self, data: bytes) -> None:
+        if self.conn.their_state is h11.IDLE:
+            self._arm_header_timer()
+        super().data_received(data)
+        if self.conn.their_state is not h11.IDLE:
+            self._disarm_header_timer()
+
+    def connection_lost(self, exc: Exception | None) -> None:
+        self._disarm_header_timer()
+        super().connection_lost(exc)
+
+
 def build_openapi(app: FastAPI) -> dict[str, Any]:
     if app.openapi_schema is None:
         schema = get_openapi(title=app.title, version=app.version, description=app.description, routes=app.routes)
@@ -150,7 +218,7 @@ def create_app(settings: Settings | None = None) -> FastAPI:
     settings = settings if settings is not None else Settings()
     observability.setup_logging(settings)
     metrics = observability.Metrics() if settings.metrics_enabled else None
-    app = FastAPI(title="shapespace", version=__version__, description=DESCRIPTION)
+    app = FastAPI(title="shapespace", version=__version__, description=DESCRIPTION, redirect_slashes=False)
     app.state.settings = settings
     app.state.metrics = metrics
     app.state.stats = observability.MeteredStats(metrics)
@@ -170,7 +238,7 @@ def create_app(settings: Settings | None = None) -> FastAPI:
     app.add_middleware(BodySizeLimit, max_bytes=settings.max_body_bytes)
     app.add_middleware(AdmissionMiddleware)
     if settings.cors_origins:
-        app.add_middleware(CORSMiddleware, allow_origins=list(settings.cors_origins), allow_methods=["GET", "POST"],
+        app.add_middleware(ProblemCORS, allow_origins=list(settings.cors_origins), allow_methods=["GET", "POST"],
                            allow_headers=["*"], expose_headers=["Content-Disposition", "X-Request-ID", "Retry-After"])
     app.add_middleware(observability.Observability, metrics=metrics, routes=observability.RouteTable(templates),
                        access_log=settings.access_log)
@@ -200,7 +268,7 @@ def run() -> None:
     try:
         uvicorn.run("app.main:app", host=settings.host, port=settings.port, workers=settings.workers,
                     log_level=settings.log_level, log_config=observability.log_config(settings),
-                    access_log=not settings.access_log,
+                    access_log=not settings.access_log, http="app.main:HeaderTimeoutProtocol",
                     timeout_graceful_shutdown=settings.shutdown_timeout_seconds)
     finally:
         if metrics_dir is not None:

@@ -12,7 +12,12 @@
   on one line to stderr through the logger ``app.access`` and updates the metrics.
 
 An exception that escapes the app before the response started is answered here with the
-500 problem (so that it carries the request id too) and re-raised for the server to log.
+500 problem (so that it carries the request id too) and re-raised for the server to log; the
+request's context stays set for that log line, so the server's traceback record carries the
+request id as well. A request cancelled by the server (a shutdown cutting it) is logged as
+503 with ``"error": "cancelled"``, not as a 500. Python warnings (numpy's RuntimeWarnings)
+are logged through ``py.warnings`` as JSON lines too, with the request id when a request's
+work raised them.
 
 `Metrics` holds the Prometheus metrics of one app (its own registry, so that tests can build
 several apps). With ``PROMETHEUS_MULTIPROC_DIR`` set (``python -m app.main`` sets it when it
@@ -164,6 +169,13 @@ def setup_logging(settings: Settings) -> None:
         app_logger.addHandler(handler)
         app_logger.propagate = False
     app_logger.setLevel(log_level(settings))
+    logging.captureWarnings(True)
+    warnings_logger = logging.getLogger("py.warnings")
+    if not warnings_logger.handlers:
+        handler = StderrHandler()
+        handler.setFormatter(JsonFormatter())
+        warnings_logger.addHandler(handler)
+        warnings_logger.propagate = False
 
 
 def log_config(settings: Settings) -> dict[str, Any]:
@@ -180,6 +192,7 @@ def log_config(settings: Settings) -> dict[str, Any]:
             "uvicorn.error": {"level": level},
             "uvicorn.access": dict(handler),
             APP_LOGGER: dict(handler),
+            "py.warnings": dict(handler),
         },
         "root": {"handlers": ["stderr"], "level": logging.WARNING},
     }
@@ -340,8 +353,12 @@ class Observability:
             if state["status"] is None:
                 await problem_of(exc).response(scope.get("path"))(scope, counting_receive, counting_send)
             raise
+        except BaseException as exc:  # cancelled: the server is stopping and cut this request
+            failed = exc
+            raise
         finally:
-            CURRENT.reset(token)
+            if failed is None:
+                CURRENT.reset(token)  # else kept: the server's traceback line carries the id
             if state["status"] is not None and not state["complete"]:
                 state["disconnected"] = state["disconnected"] or failed is None
             self._record(info, scope, state, start, failed)
@@ -349,7 +366,8 @@ class Observability:
     def _record(self, info: RequestInfo, scope: Scope, state: dict, start: float,
                 failed: BaseException | None) -> None:
         duration = time.perf_counter() - start
-        status = state["status"] if state["status"] is not None else 500
+        cancelled = failed is not None and not isinstance(failed, Exception)
+        status = state["status"] if state["status"] is not None else 503 if cancelled else 500
         route = info.route
         method = scope.get("method", "")
         ttfb = None if state["first_byte"] is None else state["first_byte"] - start
@@ -367,7 +385,7 @@ class Observability:
             if state["disconnected"]:
                 metrics.disconnects.labels(route=route).inc()
             if status >= 500:
-                kind = "overloaded" if status == 503 else "server"
+                kind = "shutdown" if cancelled else "overloaded" if status == 503 else "server"
                 metrics.errors.labels(route=route, kind=kind).inc()
         if self.access_log and self.log.isEnabledFor(logging.INFO):
             client = scope.get("client")
@@ -385,6 +403,8 @@ class Observability:
                 "client": client[0] if client else None,
                 "pid": os.getpid(),
             }
-            if failed is not None:
+            if cancelled:
+                record["error"] = "cancelled"
+            elif failed is not None:
                 record["error"] = type(failed).__name__
             self.log.info("%s %s %s", method, route, status, extra={"access": record})

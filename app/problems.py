@@ -43,6 +43,20 @@ from shapespace.io.errors import FileFormatError, UnsupportedFormatError
 PROBLEM_MEDIA_TYPE = "application/problem+json"
 TYPE_PREFIX = "urn:shapespace:problem:"
 MAX_ERRORS = 20
+MAX_DETAIL = 1000
+"""Longest detail or error message (characters): whatever of the input a message echoes is cut."""
+MAX_NAME = 80
+"""Longest field name or loc part echoed back (an unknown field may have any name)."""
+
+
+def clip(text: Any, limit: int = MAX_DETAIL) -> str:
+    """`text` as a string of at most `limit` characters (cut with an ellipsis)."""
+    text = str(text)
+    return text if len(text) <= limit else text[:limit - 3] + "..."
+
+
+def _clip_loc(part: Any) -> Any:
+    return part if isinstance(part, int) else clip(part, MAX_NAME)
 
 _CORE_TITLES: dict[type, tuple[str, str]] = {  # subclasses before their bases: the first match wins
     ChoiceError: ("invalid-request", "Invalid request"),
@@ -83,12 +97,13 @@ class Problem(Exception):
 
     def __init__(self, status: int, title: str, detail: str, *, slug: str,
                  errors: Sequence[dict] = (), headers: dict[str, str] | None = None):
+        detail = clip(detail)
         super().__init__(detail)
         self.status = int(status)
         self.title = title
         self.detail = detail
         self.slug = slug
-        self.errors = list(errors)
+        self.errors = [_clip_error(e) for e in list(errors)[:MAX_ERRORS]]
         self.headers = headers or {}
 
     def body(self, instance: str | None) -> dict[str, Any]:
@@ -108,6 +123,19 @@ class Problem(Exception):
             media_type=PROBLEM_MEDIA_TYPE,
             headers=self.headers,
         )
+
+
+def _clip_error(error: dict) -> dict:
+    if not isinstance(error, dict):
+        return error
+    out = dict(error)
+    if isinstance(out.get("message"), str):
+        out["message"] = clip(out["message"])
+    if isinstance(out.get("field"), str):
+        out["field"] = clip(out["field"], MAX_NAME)
+    if isinstance(out.get("loc"), list):
+        out["loc"] = [_clip_loc(p) for p in out["loc"][:16]]
+    return out
 
 
 def field_error(field: str | None, message: str, index: int | None = None,
@@ -153,13 +181,13 @@ def validation_errors(errors: Iterable[dict], *, strip: tuple[str, ...] = ()) ->
         total += 1
         if len(out) >= MAX_ERRORS:
             continue
-        loc = list(err.get("loc", ()))
+        loc = [_clip_loc(p) for p in list(err.get("loc", ()))[:16]]
         while loc and loc[0] in strip:
             loc.pop(0)
         kind = err.get("type", "")
         message = _MESSAGES.get(kind)
         if message is None:
-            raw = str(err.get("msg", "is invalid"))
+            raw = clip(err.get("msg", "is invalid"))
             message = raw[:1].lower() + raw[1:]
         if kind in _SHOW_INPUT and "input" in err:
             message += f", got {_describe(err['input'])}"
@@ -173,7 +201,7 @@ def from_validation(errors: Iterable[dict], *, strip: tuple[str, ...] = (), what
     """A 422 for pydantic errors; a body that is not JSON at all is a 400."""
     errors = list(errors)
     if errors and errors[0].get("type") == "json_invalid":
-        reason = errors[0].get("ctx", {}).get("error", errors[0].get("msg", ""))
+        reason = clip(errors[0].get("ctx", {}).get("error", errors[0].get("msg", "")), 200)
         detail = f"the {what} is not valid JSON: {reason}"
         return Problem(400, "Malformed JSON", detail, slug="malformed-json", errors=[field_error(None, detail)])
     entries, total = validation_errors(errors, strip=strip)

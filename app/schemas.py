@@ -172,7 +172,12 @@ def _time_list(value: Any) -> Any:
     if isinstance(value, str):
         text = value.strip()
         if text.startswith("["):
-            return json.loads(text, parse_constant=lambda token: token)
+            if text.count("[") > 1:  # nested lists are never times (and deep nesting is a RecursionError)
+                raise ValueError("times must be a flat list of numbers")
+            try:
+                return json.loads(text, parse_constant=lambda token: token)
+            except json.JSONDecodeError:
+                raise ValueError("times is not a JSON list of numbers") from None
         return [item.strip() for item in text.split(",")]
     return value
 
@@ -216,6 +221,7 @@ class MeshUploadForm(_FormMeshOptions):
         True, description="true, false or a tolerance; uploads weld by default (UV seams)")
     file_type: str | None = _parameter("mesh", "file_type")
     target: str | None = _parameter("mesh", "target")
+    mesh: str | None = _parameter("mesh", "mesh")
 
     @field_validator("weld", mode="before")
     @classmethod

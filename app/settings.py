@@ -54,6 +54,11 @@ class Settings(BaseSettings):
     max_output_bytes: Annotated[int, Field(gt=0)] = _JOB.max_output_bytes
     # compute budget: frames x points (vertices or joints) of one morph request
     max_work: Annotated[int, Field(gt=0)] = _JOB.max_work
+    # glb/gltf documents are built whole in memory: their estimated size has its own, smaller limit
+    max_document_bytes: Annotated[int, Field(gt=0)] = _JOB.max_document_bytes
+    # slow clients: a request's headers, and a morph's or encode's whole body, must arrive within these
+    header_timeout_seconds: Annotated[float, Field(gt=0)] = 10.0
+    body_timeout_seconds: Annotated[float, Field(gt=0)] = 30.0
     # back-pressure (app.admission), per worker process
     max_concurrent_morphs: Annotated[int, Field(ge=1)] = 2
     morph_queue_size: Annotated[int, Field(ge=0)] = 32
@@ -79,6 +84,7 @@ class Settings(BaseSettings):
             "max_frames": self.max_frames,
             "max_output_bytes": self.max_output_bytes,
             "max_work": self.max_work,
+            "max_document_bytes": self.max_document_bytes,
         }
 
     @property

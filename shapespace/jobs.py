@@ -23,13 +23,13 @@ from typing import Any
 
 import numpy as np
 
-from .errors import MissingInputError, OutputTooLargeError, ShapeSpaceError, WorkLimitError
+from .errors import MissingInputError, NonFiniteError, OutputTooLargeError, ShapeSpaceError, WorkLimitError
 from .io.registry import output
 from .kinematics import continuous_quaternions
 from .mesh import MeshMorph
 from .methods import resolve_options
 from .skeleton import SkeletonMorph
-from .specs import Limits, MeshSpec, SkeletonSpec, Timing, check_count
+from .specs import MAX_COORDINATE, Limits, MeshSpec, SkeletonSpec, Timing, check_count
 
 SKELETON_BATCH_POINTS = 20_000
 
@@ -61,6 +61,8 @@ class MorphJob:
     name: str
     names: list[str] | None = None
     on_decode: Callable[[int], None] | None = None
+    input_diagnostics: dict[str, Any] | None = None
+    """what the input reader found (a BVH whose header frame count disagrees with its rows)"""
 
     @property
     def count(self) -> int:
@@ -97,7 +99,7 @@ class MorphJob:
             head["names"] = self.names
             head["parents"] = self.morph.topology.parents
             head["orientations"] = self.orientations
-        head["diagnostics"] = self.morph.diagnostics
+        head["diagnostics"] = {**self.morph.diagnostics, **(self.input_diagnostics or {})}
         return head
 
     def decode(self, times: np.ndarray, previous: np.ndarray | None = None) -> tuple[np.ndarray, np.ndarray | None]:
@@ -145,8 +147,15 @@ class MorphJob:
 
 
 def check_output(fmt: str, kind: str, n: int, k: int, faces: int, limits: Limits, *, orientations: bool) -> None:
-    """OutputTooLargeError when the format's estimate of k frames of n points is over the limit."""
-    size = output(fmt).estimate(kind, n, k, faces, orientations)
+    """OutputTooLargeError when the format's estimate of k frames of n points is over the limit:
+    `max_document_bytes` for a document (glb, gltf: built whole in memory), else `max_output_bytes`."""
+    entry = output(fmt)
+    size = entry.estimate(kind, n, k, faces, orientations)
+    if entry.document and size > limits.max_document_bytes:
+        raise OutputTooLargeError(f"the {fmt} document would be about {size:,} bytes ({k} frames of {n:,} points), "
+                                  f"more than the limit of {limits.max_document_bytes:,} for documents, which are "
+                                  "built whole in memory (max_document_bytes); ask for fewer frames or a stream "
+                                  "format (f32, ndjson)", field="frames")
     if size > limits.max_output_bytes:
         raise OutputTooLargeError(f"the {fmt} output would be about {size:,} bytes ({k} frames of {n:,} points), "
                                   f"more than the limit of {limits.max_output_bytes:,} (max_output_bytes); "
@@ -160,6 +169,33 @@ def check_work(frames: int, points: int, limits: Limits, *, what: str) -> None:
         raise WorkLimitError(f"{frames:,} frames of {points:,} {what} is {work:,} {what[:-1]}-frames of work, more "
                              f"than the budget of {limits.max_work:,} (max_work); ask for fewer frames",
                              field="frames")
+
+
+def check_coordinates(field: str, *arrays: np.ndarray | None) -> None:
+    """NonFiniteError unless every coordinate is finite and within +-MAX_COORDINATE: the same
+    rule for JSON bodies, uploaded files and scripts (squared lengths and float32 stay finite)."""
+    for array in arrays:
+        if array is None or array.size == 0:
+            continue
+        bad = ~(np.abs(array) <= MAX_COORDINATE)
+        if bad.any():
+            row = int(np.flatnonzero(bad.reshape(len(array), -1).any(axis=1))[0])
+            value = array[row].tolist()
+            raise NonFiniteError(f"{field}: point {row} has a coordinate outside +-{MAX_COORDINATE:g} or non-finite "
+                                 f"({value}); coordinates must be finite numbers of at most {MAX_COORDINATE:g}",
+                                 field=field, index=row)
+
+
+def check_key_times(fmt: str, k: int, fps: float) -> None:
+    """A document's key times i / fps must be finite and strictly increasing in float32."""
+    if not output(fmt).document:
+        return
+    seconds = np.arange(k, dtype=np.float64) / float(fps)
+    with np.errstate(over="ignore"):
+        single = seconds.astype(np.float32)
+    if not np.isfinite(single).all() or (k > 1 and not (np.diff(single) > 0).all()):
+        raise ShapeSpaceError(f"fps {fps:g} gives {fmt} key times i/fps (up to {seconds[-1]:g} s) that do not fit "
+                              "float32 as increasing finite numbers; use a larger fps", field="fps")
 
 
 def _pose1(spec: MeshSpec | SkeletonSpec) -> np.ndarray:
@@ -205,10 +241,16 @@ def mesh_job(spec: MeshSpec, timing: Timing, fmt: str, limits: Limits = Limits()
     n = int(spec.pose0.shape[0])
     check_count(spec.source, "vertices", n, limits.max_vertices, "max_vertices")
     _pose1(spec)
+    check_coordinates(spec.source if spec.source != "pose0" else "pose0", spec.pose0)
+    check_coordinates("pose1" if spec.source == "pose0" else spec.source, spec.pose1)
     times = timing.resolve(limits)
     check_output(fmt, "mesh", n, times.size, int(spec.faces.shape[0]), limits, orientations=False)
+    check_key_times(fmt, times.size, timing.fps)
     check_work(times.size, n, limits, what="vertices")
-    return MorphJob("mesh", build_mesh(spec), times, timing.fps, fmt, spec.name, None, on_decode)
+    job = MorphJob("mesh", build_mesh(spec), times, timing.fps, fmt, spec.name, None, on_decode,
+                   spec.diagnostics or None)
+    _check_not_collapsed(job, spec.pose0, spec.pose1)
+    return job
 
 
 def skeleton_job(spec: SkeletonSpec, timing: Timing, fmt: str, limits: Limits = Limits(),
@@ -217,10 +259,39 @@ def skeleton_job(spec: SkeletonSpec, timing: Timing, fmt: str, limits: Limits = 
     n = int(spec.parents.shape[0])
     check_count(spec.source, "joints", n, limits.max_joints, "max_joints")
     _pose1(spec)
+    check_coordinates(spec.source if spec.source not in ("parents", "joints") else "pose0", spec.pose0)
+    check_coordinates(spec.source if spec.source not in ("parents", "joints") else "pose1", spec.pose1)
     times = timing.resolve(limits)
     check_output(fmt, "skeleton", n, times.size, 0, limits, orientations=spec.rotations0 is not None)
+    check_key_times(fmt, times.size, timing.fps)
     check_work(times.size, n, limits, what="joints")
-    return MorphJob("skeleton", build_skeleton(spec), times, timing.fps, fmt, spec.name, spec.names, on_decode)
+    job = MorphJob("skeleton", build_skeleton(spec), times, timing.fps, fmt, spec.name, spec.names, on_decode,
+                   spec.diagnostics or None)
+    _check_not_collapsed(job, spec.pose0, spec.pose1)
+    return job
+
+
+def _extent(points: np.ndarray) -> float:
+    return float(np.ptp(points, axis=0).max()) if len(points) > 1 else 0.0
+
+
+def _check_not_collapsed(job: MorphJob, pose0: np.ndarray, pose1: np.ndarray | None) -> None:
+    """Decode both end frames once before anything is answered: a morph whose end frame is not
+    finite, or collapses to a point while its input pose has an extent, is refused (422) rather
+    than streamed as a 200 of wrong frames."""
+    if len(pose0) < 2:
+        return
+    ends = np.asarray([job.times[0], job.times[-1]], dtype=np.float64)
+    with np.errstate(all="ignore"):
+        frames = np.asarray(job.morph(ends))
+    if not np.isfinite(frames).all():
+        raise NonFiniteError("the morph of these poses has non-finite coordinates (the coordinates are too large "
+                             "or too small for the computation); rescale the input", field="pose0")
+    for frame, pose, name in zip(frames, (pose0, pose0 if pose1 is None else pose1), ("pose0", "pose1")):
+        given = _extent(pose)
+        if given > 0 and _extent(frame) <= given * 1e-6:
+            raise NonFiniteError(f"the morph collapses {name} (which spans {given:g}) to a point: the coordinates "
+                                 "are too large or too small for the computation; rescale the input", field=name)
 
 
 def _alignment(alignment) -> dict[str, Any]:

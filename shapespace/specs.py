@@ -29,6 +29,13 @@ class Limits:
     max_output_bytes: int = 2 * GIB
     max_work: int = 200_000_000
     """frames x points (vertices or joints): the compute budget of one morph"""
+    max_document_bytes: int = 128 * MIB
+    """estimated size of a glb/gltf document, which is built whole in memory (about 7x its size)"""
+
+
+MAX_COORDINATE = 1e15
+"""Largest coordinate magnitude of any input (JSON or file): squared lengths and float32 output
+stay finite."""
 
 
 @dataclass(frozen=True)
@@ -75,6 +82,7 @@ class MeshSpec:
     options: dict[str, Any] = field(default_factory=dict)
     name: str = "mesh-morph"
     source: str = "pose0"
+    diagnostics: dict[str, Any] = field(default_factory=dict)
 
 
 @dataclass(frozen=True, eq=False)
@@ -96,6 +104,8 @@ class SkeletonSpec:
     align: bool = True
     name: str = "skeleton-morph"
     source: str = "parents"
+    diagnostics: dict[str, Any] = field(default_factory=dict)
+    """what the reader of the input found (reported in the header's diagnostics)"""
 
 
 def check_count(field: str, what: str, n: int, limit: int, setting: str) -> None:

@@ -32,7 +32,8 @@ def test_info_reports_methods_formats_limits_and_masks_secrets(make_client):
                                "sse": "text/event-stream", "f32": "application/octet-stream",
                                "glb": "model/gltf-binary", "gltf": "model/gltf+json", "obj": "model/obj"}
     assert info["limits"] == {"max_body_bytes": 128 << 20, "max_vertices": 250_000, "max_joints": 10_000,
-                              "max_frames": 77, "max_output_bytes": 2 << 30, "max_work": 200_000_000}
+                              "max_frames": 77, "max_output_bytes": 2 << 30, "max_work": 200_000_000,
+                              "max_document_bytes": 128 << 20}
     assert info["settings"]["api_keys"] == ["********"] and "very-secret" not in r.text
     assert info["settings"]["max_frames"] == 77 and info["settings"]["cors_origins"] == []
     assert "obj" in info["upload_formats"]["meshes.pose0"] and info["upload_formats"]["skeletons.bvh"] == ["bvh"]

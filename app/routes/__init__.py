@@ -1,40 +1,56 @@
 """What the resource routers share: dependencies, body reading, and OpenAPI fragments.
 
 The morph endpoints take JSON or multipart at one path, so they read the body themselves
-(`body_kind`, `json_body`, `read_form`) instead of declaring a body parameter; their request
+(`body_kind`, `read_body`, `read_form`) instead of declaring a body parameter; their request
 schemas are declared with `request_body` and added to the OpenAPI components by
 `app.main` (`OPENAPI_MODELS`, `UPLOAD_SCHEMAS`).
 
-`require_api_key` guards every /v1 route when keys are configured. The morph dependency takes a
-back-pressure slot (`app.admission`) after the key check and before the body is read; the job
-layer refuses work over the compute budget (`max_work`) before the morph is built.
+`require_api_key` guards every /v1 route when keys are configured. A morph or encode request
+then reads its whole body (`read_body`) before it takes a back-pressure slot (`app.admission`),
+so a slow or stalled client holds no slot: within `body_timeout_seconds` (else 408 and the
+connection is closed) and within a body budget derived from the limits (`body_budget`: a JSON
+body that cannot fit `max_vertices` / `max_joints` is refused from its Content-Length, or
+while it arrives, with 413; one whose separators already count more values than the limits
+allow with 422, before it is parsed). The job layer refuses work over the compute budget
+(`max_work`) before the morph is built.
 """
 
 from __future__ import annotations
 
 import hmac
+import re
 from collections.abc import Awaitable, Callable
 from typing import Annotated, Any
 
+import anyio
 import orjson
 from fastapi import Depends, Request
 from fastapi.responses import Response
 from pydantic import BaseModel
-from starlette.concurrency import run_in_threadpool
 from starlette.datastructures import UploadFile
 from starlette.exceptions import HTTPException
 from starlette.formparsers import MultiPartException
 
 from app import admission, schemas
 from app.problems import PROBLEM_MEDIA_TYPE, Problem, field_error, invalid
-from app.settings import SettingsDep
+from app.settings import Settings, SettingsDep
 from app.streaming import Stats
 from shapespace.io.inputs import Upload
 from shapespace.io.registry import OUTPUTS
+from shapespace.errors import LimitExceededError
 from shapespace.jobs import MorphJob
 
 MAX_FORM_FIELDS = 32
 MAX_FORM_FILES = 8
+MIB = 1 << 20
+# Bytes a legitimate JSON body needs per vertex or joint, generously: numbers of up to ~48
+# characters with their separators and indentation; faces up to 4 per vertex.
+JSON_BYTES_PER_VERTEX = 2 * 3 * 48 + 4 * 3 * 16
+JSON_BYTES_PER_JOINT = 2 * 3 * 48 + 2 * 4 * 48 + 2 * 300 + 64
+# Separators (commas) a legitimate JSON body has per vertex or joint, at most.
+JSON_VALUES_PER_VERTEX = 2 * 3 + 4 * 3
+JSON_VALUES_PER_JOINT = 2 * 3 + 2 * 4 + 4
+BODY_SLACK = MIB
 
 
 def get_stats(request: Request) -> Stats:
@@ -88,9 +104,90 @@ def body_kind(request: Request, *, multipart: bool) -> str:
                   errors=[field_error(None, detail, loc=["content-type"])])
 
 
-async def json_body(request: Request) -> bytes:
-    body_kind(request, multipart=False)
-    return await request.body()
+def body_budget(resource: str, kind: str, settings: Settings) -> int:
+    """The largest body a `resource` ('mesh' or 'skeleton') request of `kind` ('json' or
+    'multipart') can need within the limits: JSON bodies from the vertex or joint limit (plus
+    the times and some slack), uploads (which may carry textures and any number of motion
+    rows) `max_body_bytes`."""
+    if kind != "json":
+        return settings.max_body_bytes
+    if resource == "mesh":
+        need = JSON_BYTES_PER_VERTEX * settings.max_vertices
+    else:
+        need = JSON_BYTES_PER_JOINT * settings.max_joints
+    return min(settings.max_body_bytes, need + 32 * settings.max_frames + BODY_SLACK)
+
+
+def _too_large(budget: int, size: int | None, settings: Settings) -> Problem:
+    told = f"declares {size:,} bytes" if size is not None else "is larger"
+    detail = (f"the request body {told}; the limit for this request is {budget:,} bytes (max_body_bytes, or "
+              "what a body within max_vertices / max_joints and max_frames can need)")
+    return Problem(413, "Content Too Large", detail, slug="body-too-large", headers={"Connection": "close"})
+
+
+async def read_body(request: Request, settings: Settings, budget: int) -> bytes:
+    """The whole body, read within `body_timeout_seconds` and `budget` bytes.
+
+    Over the budget: 413 (from Content-Length at once, else as soon as the bytes arrive); too
+    slow: 408. Both close the connection. The body is kept on the request, so that
+    `request.form()` parses it without reading again.
+    """
+    declared = request.headers.get("content-length")
+    if declared is not None and declared.isdigit() and int(declared) > budget:
+        raise _too_large(budget, int(declared), settings)
+    chunks: list[bytes] = []
+    size = 0
+    try:
+        with anyio.fail_after(settings.body_timeout_seconds):
+            async for chunk in request.stream():
+                size += len(chunk)
+                if size > budget:
+                    raise _too_large(budget, None, settings)
+                chunks.append(chunk)
+    except TimeoutError:
+        detail = (f"the request body did not arrive within {settings.body_timeout_seconds:g} s "
+                  f"(body_timeout_seconds; {size:,} bytes came)")
+        raise Problem(408, "Request Timeout", detail, slug="request-timeout", headers={"Connection": "close"}) from None
+    body = b"".join(chunks)
+    chunks.clear()
+    request._body = body  # Starlette's cache of the body: request.body() and request.form() use it
+    return body
+
+
+def check_json_values(resource: str, body: bytes, settings: Settings) -> None:
+    """422 when the body's separators already count more values than the limits allow: a body of
+    millions of short points is refused before it is parsed into millions of objects."""
+    commas = body.count(b",")
+    if resource == "mesh":
+        allowed = JSON_VALUES_PER_VERTEX * settings.max_vertices
+        limit = f"max_vertices ({settings.max_vertices:,})"
+        field = "pose0"
+    else:
+        allowed = JSON_VALUES_PER_JOINT * settings.max_joints
+        limit = f"max_joints ({settings.max_joints:,})"
+        field = "pose0"
+    allowed += settings.max_frames + 1024
+    if commas > allowed:
+        raise LimitExceededError(f"the body holds {commas:,} comma-separated values, more than a request within "
+                                 f"{limit} and max_frames can have ({allowed:,}); send fewer points", field=field)
+
+
+def _boundary(request: Request) -> bytes | None:
+    match = re.search(r'boundary=(?:"([^"]+)"|([^;\s]+))', request.headers.get("content-type", ""), re.IGNORECASE)
+    return None if match is None else (match.group(1) or match.group(2)).encode("latin-1")
+
+
+def check_multipart_end(request: Request, body: bytes) -> None:
+    """400 unless the multipart body ends with its closing delimiter (a cut body would silently
+    lose its last part)."""
+    boundary = _boundary(request)
+    if boundary is None:
+        return  # the form parser refuses it
+    close = b"--" + boundary + b"--"
+    if not (body.startswith(close) or b"\n" + close in body):
+        raise Problem(400, "Malformed multipart body", "the multipart body could not be parsed: it ends without "
+                      "its closing delimiter (--boundary--); the upload was cut or is incomplete",
+                      slug="malformed-multipart")
 
 
 async def read_form(request: Request, file_fields: tuple[str, ...]) -> tuple[dict[str, str], dict[str, Upload]]:
@@ -121,23 +218,29 @@ async def read_form(request: Request, file_fields: tuple[str, ...]) -> tuple[dic
 
 
 def morph_job_dependency(from_json: Callable[..., MorphJob], from_upload: Callable[..., MorphJob],
-                         file_fields: tuple[str, ...]) -> Callable[..., Awaitable[MorphJob]]:
+                         file_fields: tuple[str, ...], resource: str) -> Callable[..., Awaitable[MorphJob]]:
     """A dependency that turns a JSON or multipart morph request into a `MorphJob`.
 
-    A wrong Content-Type is refused first; then the request waits for a slot (503 if none within
-    the queue's bounds) and only then reads its body. Body validation and the core's
-    precomputation are CPU work: they run on the slot's build thread (`Admission.build`, which
-    also frees the job when the request ends).
+    A wrong Content-Type is refused first; then the whole body is read (`read_body`: a timeout
+    and a budget), counted (JSON) or checked for its end (multipart), and only then does the
+    request wait for a slot (503 if none within the queue's bounds; a waiter whose client
+    leaves gives up its place). Body validation and the core's precomputation are CPU work: they
+    run on the slot's build thread (`Admission.build`, which also frees the job when the
+    request ends).
     """
 
     async def morph_job(request: Request, settings: SettingsDep, stats: StatsDep) -> MorphJob:
         accept = request.headers.get("accept")
         kind = body_kind(request, multipart=True)
+        body = await read_body(request, settings, body_budget(resource, kind, settings))
+        if kind == "json":
+            check_json_values(resource, body, settings)
+        else:
+            check_multipart_end(request, body)
         gate = request.app.state.admission
-        ticket = await admission.admit(request)  # released when the request ends (AdmissionMiddleware)
+        ticket = await admission.admit(request, len(body))  # released when the request ends
         try:
             if kind == "json":
-                body = await request.body()
                 return await gate.build(ticket, request, from_json, body, accept, settings, stats.decoded)
             fields, files = await read_form(request, file_fields)
             return await gate.build(ticket, request, from_upload, fields, files, accept, settings, stats.decoded)
@@ -148,12 +251,18 @@ def morph_job_dependency(from_json: Callable[..., MorphJob], from_upload: Callab
     return morph_job
 
 
-async def encoding_response(request: Request, settings: SettingsDep,
+async def encoding_response(request: Request, settings: SettingsDep, resource: str,
                             encode: Callable[..., dict[str, Any]]) -> Response:
-    """Answer an encode request: JSON body in, the encoding as JSON out."""
-    body = await json_body(request)
-    out = await run_in_threadpool(encode, body, settings)
-    return Response(orjson.dumps(out, option=orjson.OPT_SERIALIZE_NUMPY), media_type="application/json")
+    """Answer an encode request: JSON body in, the encoding as JSON out; read like a morph's
+    body, then built in a morph slot (an encode is a morph's precomputation)."""
+    body_kind(request, multipart=False)
+    body = await read_body(request, settings, body_budget(resource, "json", settings))
+    check_json_values(resource, body, settings)
+    gate = request.app.state.admission
+    ticket = await admission.admit(request, len(body))  # released when the request ends
+    out = await gate.build(ticket, request, encode, body, settings)
+    data = await gate.build(ticket, request, orjson.dumps, out, None, orjson.OPT_SERIALIZE_NUMPY)
+    return Response(data, media_type="application/json")
 
 
 # -- OpenAPI ----------------------------------------------------------------------------------
@@ -191,7 +300,9 @@ _PROBLEM = {"content": {PROBLEM_MEDIA_TYPE: {"schema": _ref("Problem")}}}
 ERROR_RESPONSES: dict[int | str, dict[str, Any]] = {
     400: {"description": "Malformed JSON or multipart body", **_PROBLEM},
     401: {"description": "API key missing or wrong (only when keys are configured)", **_PROBLEM},
-    413: {"description": "Request body larger than max_body_bytes", **_PROBLEM},
+    408: {"description": "The body did not arrive within body_timeout_seconds", **_PROBLEM},
+    413: {"description": "Request body larger than max_body_bytes, or than a body within the vertex or joint "
+          "limit can need", **_PROBLEM},
     415: {"description": "Unsupported Content-Type or upload file type", **_PROBLEM},
     422: {"description": "Invalid input: the detail and errors say what and where", **_PROBLEM},
     500: {"description": "Unexpected failure (logged)", **_PROBLEM},
@@ -208,4 +319,5 @@ MORPH_RESPONSES: dict[int | str, dict[str, Any]] = {
           "headers": {"Retry-After": {"description": "seconds to wait before retrying",
                                       "schema": {"type": "integer", "minimum": 1}}}, **_PROBLEM},
 }
+ENCODE_RESPONSES: dict[int | str, dict[str, Any]] = {**ERROR_RESPONSES, 503: MORPH_RESPONSES[503]}
 AUTH_RESPONSES: dict[int | str, dict[str, Any]] = {401: ERROR_RESPONSES[401]}

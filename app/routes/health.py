@@ -1,6 +1,6 @@
 """Liveness and service description: GET /healthz, GET /v1/info, GET /v1/stats.
 
-`/healthz` answers without touching the core (for load balancers and the test fixture that
+`/healthz` (GET or HEAD) answers without touching the core (for load balancers and the test fixture that
 waits for uvicorn). `/v1/info` tells a client what this deployment accepts: methods, formats,
 limits and the settings with secrets masked. `/v1/stats` counts this worker's decoded frames
 and streams, which is how the tests see that a stream stops when its client goes away. Both,
@@ -24,6 +24,11 @@ service_router = APIRouter(tags=["service"])
 
 @router.get("/healthz", response_model=schemas.Health, summary="Liveness probe")
 async def healthz() -> dict[str, str]:
+    return {"status": "ok"}
+
+
+@router.head("/healthz", include_in_schema=False)
+async def healthz_head() -> dict[str, str]:
     return {"status": "ok"}
 
 

@@ -14,7 +14,7 @@ from fastapi.responses import Response
 
 from app import schemas, streaming, translate
 from app.routes import (
-    ERROR_RESPONSES,
+    ENCODE_RESPONSES,
     MORPH_RESPONSES,
     StatsDep,
     encoding_response,
@@ -28,7 +28,7 @@ from shapespace.jobs import MorphJob
 router = APIRouter(prefix="/meshes", tags=["meshes"], dependencies=[Depends(require_api_key)])
 
 MeshJobDep = Annotated[MorphJob, Depends(morph_job_dependency(
-    translate.mesh_job_from_json, translate.mesh_job_from_upload, ("pose0", "pose1", "model")))]
+    translate.mesh_job_from_json, translate.mesh_job_from_upload, ("pose0", "pose1", "model"), "mesh"))]
 
 
 @router.post("/morph", summary="Morph a triangle mesh between two poses",
@@ -38,6 +38,6 @@ async def morph(job: MeshJobDep, request: Request, stats: StatsDep) -> Response:
 
 
 @router.post("/encode", summary="Shape-space point of a mesh pose", response_model=schemas.MeshEncoding,
-             openapi_extra=request_body(schemas.MeshEncodeRequest), responses=ERROR_RESPONSES)
+             openapi_extra=request_body(schemas.MeshEncodeRequest), responses=ENCODE_RESPONSES)
 async def encode(request: Request, settings: SettingsDep) -> Response:
-    return await encoding_response(request, settings, translate.mesh_encoding)
+    return await encoding_response(request, settings, "mesh", translate.mesh_encoding)

@@ -15,7 +15,7 @@ from fastapi.responses import Response
 
 from app import schemas, streaming, translate
 from app.routes import (
-    ERROR_RESPONSES,
+    ENCODE_RESPONSES,
     MORPH_RESPONSES,
     StatsDep,
     encoding_response,
@@ -29,7 +29,7 @@ from shapespace.jobs import MorphJob
 router = APIRouter(prefix="/skeletons", tags=["skeletons"], dependencies=[Depends(require_api_key)])
 
 SkeletonJobDep = Annotated[MorphJob, Depends(morph_job_dependency(
-    translate.skeleton_job_from_json, translate.skeleton_job_from_upload, ("bvh", "model")))]
+    translate.skeleton_job_from_json, translate.skeleton_job_from_upload, ("bvh", "model"), "skeleton"))]
 
 
 @router.post("/morph", summary="Morph a skeleton between two poses",
@@ -40,6 +40,6 @@ async def morph(job: SkeletonJobDep, request: Request, stats: StatsDep) -> Respo
 
 
 @router.post("/encode", summary="Shape-space point of a skeleton pose", response_model=schemas.SkeletonEncoding,
-             openapi_extra=request_body(schemas.SkeletonEncodeRequest), responses=ERROR_RESPONSES)
+             openapi_extra=request_body(schemas.SkeletonEncodeRequest), responses=ENCODE_RESPONSES)
 async def encode(request: Request, settings: SettingsDep) -> Response:
-    return await encoding_response(request, settings, translate.skeleton_encoding)
+    return await encoding_response(request, settings, "skeleton", translate.skeleton_encoding)

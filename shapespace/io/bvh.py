@@ -16,16 +16,27 @@ Conventions, as in the usual readers of CMU and Biovision data:
 * Several ROOT hierarchies are allowed (their roots all have parent ``-1``).
 
 Frames are 0-based.  Every problem raises ``FileFormatError`` with the line number.
+
+Reading is linear in the file and bounded as it goes: the hierarchy is tokenised a line at a
+time, joint names are looked up in a set and are at most `MAX_JOINT_NAME` characters (as in
+the JSON API), more than ``max_joints`` joints stop the parse (``LimitExceededError``), and the
+motion rows are parsed straight into one float64 array. A header whose ``Frames:`` count is
+below the number of motion rows (CMU files are often one short) is read with every row, and the
+disagreement is reported in ``BVHClip.diagnostics``; fewer rows than declared is a truncated
+file.
 """
 
 from __future__ import annotations
 
+import io
 import re
-from dataclasses import dataclass
-from typing import Sequence
+import warnings
+from dataclasses import dataclass, field
+from typing import Any, Sequence
 
 import numpy as np
 
+from ..errors import LimitExceededError
 from ..kinematics import forward_kinematics
 from .errors import FileFormatError, guard
 
@@ -34,6 +45,9 @@ __all__ = ["BVHClip", "read_bvh", "bvh_poses"]
 _CHANNELS = ("Xposition", "Yposition", "Zposition", "Xrotation", "Yrotation", "Zrotation")
 _CHANNEL_BY_LOWER = {name.lower(): name for name in _CHANNELS}
 _NUMBER = re.compile(r"[-+]?(\d+\.?\d*|\.\d+)([eE][-+]?\d+)?")
+_MOTION = re.compile(r"^[ \t\f\v]*MOTION(?=\s|$)", re.MULTILINE)
+MAX_JOINT_NAME = 256
+"""Longest joint name (characters), as in the JSON API."""
 
 
 @dataclass(frozen=True, eq=False)
@@ -54,6 +68,8 @@ class BVHClip:
     channels: tuple[tuple[str, ...], ...]
     motion: np.ndarray
     filename: str | None = None
+    diagnostics: dict[str, Any] = field(default_factory=dict)
+    """what the reader found and repaired (``bvh_frames_declared`` / ``bvh_frame_rows``)"""
 
     def channel_start(self, joint: int) -> int:
         """Index of the first motion column of ``joint``."""
@@ -61,31 +77,42 @@ class BVHClip:
 
 
 class _Tokens:
-    """Whitespace tokens of the hierarchy section with their line numbers."""
+    """Whitespace tokens of the hierarchy section with their line numbers, read a line at a time
+    (no list of every token)."""
 
-    def __init__(self, lines: list[str], filename: str | None):
+    def __init__(self, hierarchy: str, motion_line: int | None, filename: str | None):
         self.filename = filename
-        self.items: list[tuple[str, int]] = []
-        self.motion_line = None
-        for lineno, line in enumerate(lines, start=1):
-            parts = line.split()
-            if parts and parts[0] == "MOTION":
-                self.motion_line = lineno
-                break
-            self.items.extend((part, lineno) for part in parts)
-        self.pos = 0
+        self.motion_line = motion_line
+        self._lines = enumerate(io.StringIO(hierarchy), start=1)
+        self._queue: list[tuple[str, int]] = []
+        self._last_line = 1
+        self._fill()
+
+    def _fill(self) -> None:
+        while not self._queue:
+            line = next(self._lines, None)
+            if line is None:
+                return
+            lineno, text = line
+            self._last_line = lineno
+            self._queue = [(part, lineno) for part in reversed(text.split())]
+
+    @property
+    def more(self) -> bool:
+        return bool(self._queue)
 
     def error(self, problem: str, lineno: int | None = None) -> FileFormatError:
         if lineno is None:
-            lineno = self.items[min(self.pos, len(self.items) - 1)][1] if self.items else 1
+            lineno = self._queue[-1][1] if self._queue else self._last_line
         return FileFormatError(problem, filename=self.filename, where=f"line {lineno}")
 
     def next(self, what: str) -> tuple[str, int]:
-        if self.pos >= len(self.items):
-            where = self.motion_line if self.motion_line is not None else (self.items[-1][1] if self.items else 1)
+        if not self._queue:
+            where = self.motion_line if self.motion_line is not None else self._last_line
             raise self.error(f"the hierarchy ends early, expected {what}", where)
-        item = self.items[self.pos]
-        self.pos += 1
+        item = self._queue.pop()
+        if not self._queue:
+            self._fill()
         return item
 
     def expect(self, word: str) -> int:
@@ -105,22 +132,29 @@ class _Tokens:
 
     def rest_of_line(self, lineno: int) -> list[str]:
         words = []
-        while self.pos < len(self.items) and self.items[self.pos][1] == lineno and self.items[self.pos][0] != "{":
-            words.append(self.items[self.pos][0])
-            self.pos += 1
+        while self._queue and self._queue[-1][1] == lineno and self._queue[-1][0] != "{":
+            words.append(self._queue.pop()[0])
+        if not self._queue:
+            self._fill()
         return words
 
 
 @guard
-def read_bvh(data: bytes, *, filename: str | None = None) -> BVHClip:
-    """Parse a BVH file from bytes; raises ``FileFormatError`` naming the line of any problem."""
+def read_bvh(data: bytes, *, filename: str | None = None, max_joints: int | None = None) -> BVHClip:
+    """Parse a BVH file from bytes; raises ``FileFormatError`` naming the line of any problem,
+    ``LimitExceededError`` as soon as the hierarchy has more than ``max_joints`` joints."""
     if b"\x00" in data:
         raise FileFormatError("not a BVH file (binary data)", filename=filename)
     text = bytes(data).decode("utf-8", errors="replace")
-    lines = text.splitlines()
-    tokens = _Tokens(lines, filename)
-    if not tokens.items:
-        raise FileFormatError("the file is empty", filename=filename)
+    if "\n" not in text and "\r" in text:
+        text = text.replace("\r", "\n")
+    found = _MOTION.search(text)
+    hierarchy = text if found is None else text[:found.start()]
+    motion_line = None if found is None else hierarchy.count("\n") + 1
+    tokens = _Tokens(hierarchy, motion_line, filename)
+    if not tokens.more:
+        if found is None or not text.strip():
+            raise FileFormatError("the file is empty", filename=filename)
     first, lineno = tokens.next("HIERARCHY")
     if first != "HIERARCHY":
         raise tokens.error(f"not a BVH file: expected 'HIERARCHY', found {first[:40]!r}", lineno)
@@ -132,7 +166,8 @@ def read_bvh(data: bytes, *, filename: str | None = None) -> BVHClip:
     declared_at: list[int] = []  # first motion column of each joint, in declaration order of CHANNELS
     column = 0
     stack: list[int] = []
-    while tokens.pos < len(tokens.items):
+    seen: set[str] = set()
+    while tokens.more:
         token, lineno = tokens.next("a joint")
         if token in ("ROOT", "JOINT"):
             if token == "ROOT" and stack:
@@ -142,7 +177,7 @@ def read_bvh(data: bytes, *, filename: str | None = None) -> BVHClip:
             name = " ".join(tokens.rest_of_line(lineno))
             if not name:
                 raise tokens.error(f"{token} without a name", lineno)
-            _add_joint(tokens, names, name, lineno)
+            _add_joint(tokens, names, seen, name, lineno, max_joints)
             parents.append(stack[-1] if stack else -1)
             offsets.append(None)
             channels.append(())
@@ -153,7 +188,7 @@ def read_bvh(data: bytes, *, filename: str | None = None) -> BVHClip:
             site_line = tokens.expect("Site")
             if not stack:
                 raise tokens.error("End Site outside any joint", site_line)
-            _add_joint(tokens, names, f"{names[stack[-1]]}_end", site_line)
+            _add_joint(tokens, names, seen, f"{names[stack[-1]]}_end", site_line, max_joints)
             parents.append(stack[-1])
             tokens.expect("{")
             tokens.expect("OFFSET")
@@ -202,9 +237,11 @@ def read_bvh(data: bytes, *, filename: str | None = None) -> BVHClip:
     if not names:
         raise tokens.error("no ROOT joint in the hierarchy")
     if tokens.motion_line is None:
-        raise FileFormatError("no MOTION section (truncated file?)", filename=filename, where=f"line {len(lines)}")
+        raise FileFormatError("no MOTION section (truncated file?)", filename=filename,
+                              where=f"line {max(1, text.count(chr(10)) + (not text.endswith(chr(10))))}")
 
-    frame_count, frame_time, motion = _read_motion(lines, tokens.motion_line, column, filename)
+    frame_count, frame_time, motion, diagnostics = _read_motion(text[found.end():], tokens.motion_line, column,
+                                                                filename)
     order = np.concatenate(
         [np.arange(declared_at[j], declared_at[j] + len(channels[j])) for j in range(len(names)) if channels[j]]
         or [np.zeros(0, dtype=np.int64)]
@@ -223,23 +260,47 @@ def read_bvh(data: bytes, *, filename: str | None = None) -> BVHClip:
         channels=tuple(channels),
         motion=motion,
         filename=filename,
+        diagnostics=diagnostics,
     )
 
 
-def _add_joint(tokens: _Tokens, names: list[str], name: str, lineno: int) -> None:
-    if name in names:
+def _add_joint(tokens: _Tokens, names: list[str], seen: set[str], name: str, lineno: int,
+               max_joints: int | None) -> None:
+    if len(name) > MAX_JOINT_NAME:
+        raise tokens.error(f"joint name {name[:40]!r}... has {len(name):,} characters, at most {MAX_JOINT_NAME}",
+                           lineno)
+    if name in seen:
         raise tokens.error(f"joint name {name!r} is used twice", lineno)
+    if max_joints is not None and len(names) >= max_joints:
+        raise LimitExceededError(f"{tokens.filename or 'the file'}: line {lineno}: more than {max_joints:,} joints "
+                                 "(End Sites included), the limit is max_joints")
+    seen.add(name)
     names.append(name)
 
 
-def _read_motion(lines: list[str], motion_line: int, width: int, filename: str | None) -> tuple[int, float, np.ndarray]:
+def _read_motion(text: str, motion_line: int, width: int, filename: str | None
+                 ) -> tuple[int, float, np.ndarray, dict[str, Any]]:
+    """The motion section after its MOTION keyword: the frame count, the frame time, the rows
+    (parsed straight into one array) and the diagnostics of a count that disagrees."""
     def error(problem: str, lineno: int) -> FileFormatError:
         return FileFormatError(problem, filename=filename, where=f"line {lineno}")
 
-    body = [(lineno, line) for lineno, line in enumerate(lines[motion_line:], start=motion_line + 1) if line.strip()]
-    if len(body) < 2:
+    lines = io.StringIO(text)
+    lineno = motion_line
+    first = lines.readline()  # the rest of the MOTION line
+    if first.strip():
+        raise error(f"unexpected {first.strip()[:40]!r} after MOTION", lineno)
+    header: list[tuple[int, str]] = []
+    while len(header) < 2:
+        line = lines.readline()
+        if not line:
+            break
+        lineno += 1
+        if line.strip():
+            header.append((lineno, line))
+    if len(header) < 2:
         raise error("MOTION needs 'Frames:' and 'Frame Time:' lines (truncated file?)", motion_line)
-    (frames_line, frames_text), (time_line, time_text) = body[0], body[1]
+    (frames_line, frames_text), (time_line, time_text) = header
     match = re.fullmatch(r"\s*Frames:\s*(\d+)\s*", frames_text)
     if not match:
         raise error(f"expected 'Frames: <count>', found {frames_text.strip()[:60]!r}", frames_line)
@@ -252,29 +313,50 @@ def _read_motion(lines: list[str], motion_line: int, width: int, filename: str |
         raise error(f"frame time must be positive, found {frame_time}", time_line)
     if frame_count < 1:
         raise error("the clip has no frames", frames_line)
-    rows = body[2:]
-    if len(rows) != frame_count:
-        last = rows[-1][0] if rows else time_line
-        state = "truncated file?" if len(rows) < frame_count else "extra lines after the last frame"
-        raise error(f"'Frames: {frame_count}' but {len(rows)} frame lines follow ({state})", last)
-    split = [line.split() for _, line in rows]
-    for (lineno, _), values in zip(rows, split):
-        if len(values) != width:
-            raise error(f"frame line has {len(values)} values, the hierarchy has {width} channels", lineno)
+    body = text[lines.tell():]
+    rows = 0
+    last = time_line
+    for offset, line in enumerate(io.StringIO(body), start=time_line + 1):
+        values = len(line.split())
+        if values:
+            rows += 1
+            last = offset
+            if values != width:
+                raise error(f"frame line has {values} values, the hierarchy has {width} channels", offset)
+    if rows < frame_count:
+        raise error(f"'Frames: {frame_count}' but {rows} frame lines follow (truncated file?)", last)
+    diagnostics: dict[str, Any] = {}
+    if rows != frame_count:
+        diagnostics = {"bvh_frames_declared": frame_count, "bvh_frame_rows": rows}
+        frame_count = rows
     if width == 0:
-        return frame_count, frame_time, np.zeros((frame_count, 0))
+        return frame_count, frame_time, np.zeros((frame_count, 0)), diagnostics
     try:
-        motion = np.array(split, dtype=np.float64)
-    except ValueError:
-        for (lineno, _), values in zip(rows, split):
-            for value in values:
-                if not _NUMBER.fullmatch(value):
-                    raise error(f"{value[:40]!r} is not a number", lineno) from None
-        raise
-    bad = np.flatnonzero(~np.isfinite(motion).all(axis=1))
-    if len(bad):
-        raise error("frame has non-finite values", rows[bad[0]][0])
-    return frame_count, frame_time, motion
+        with warnings.catch_warnings():
+            warnings.simplefilter("error")
+            motion = np.fromstring(body, dtype=np.float64, sep=" ")
+        if motion.size != rows * width:
+            raise ValueError("unmatched data")
+    except (ValueError, DeprecationWarning):
+        motion = None
+    bad_token = None
+    if motion is None or not np.isfinite(motion).all():
+        for offset, line in enumerate(io.StringIO(body), start=time_line + 1):
+            for value in line.split():
+                try:
+                    number = float(value)
+                except ValueError:
+                    bad_token = (value, offset)
+                    break
+                if not np.isfinite(number):
+                    raise error("frame has non-finite values", offset)
+            if bad_token:
+                break
+        if bad_token is not None:
+            raise error(f"{bad_token[0][:40]!r} is not a number", bad_token[1])
+        if motion is None:
+            raise error("the motion rows are not numbers", time_line)
+    return frame_count, frame_time, motion.reshape(rows, width), diagnostics
 
 
 @guard

@@ -27,6 +27,13 @@ Buffers may be the GLB binary chunk, ``data:`` URIs, or (only when ``base_dir`` 
 files already on the server) files relative to ``base_dir``; a URI that leaves ``base_dir`` is
 refused.  Every problem raises ``FileFormatError`` naming the file and the offending object
 (``accessor 7``, ``animation 'Walk' channel 3``, ...).
+
+Sizes are bounded before anything is allocated: at most `MAX_NODES` nodes; with
+``max_vertices`` (the readers' argument, from the job limits) every POSITION accessor and the
+sum over the primitives read are held to it, and an accessor without a bufferView (zero-filled)
+to a few values per allowed vertex; with ``max_joints`` a skin's joints. Buffer-backed
+accessors are bounded by the bytes of the file. The node tree is walked once (parents,
+breadth-first order, each joint's nearest joint ancestor): linear in the nodes.
 """
 
 from __future__ import annotations
@@ -48,6 +55,7 @@ from urllib.parse import unquote, unquote_to_bytes, urlparse
 import numpy as np
 
 from .. import kinematics
+from ..errors import LimitExceededError
 from .errors import FileFormatError, guard
 
 __all__ = [
@@ -97,6 +105,9 @@ _INTERPOLATIONS = ("LINEAR", "STEP", "CUBICSPLINE")
 _COMPRESSION_EXTENSIONS = {"KHR_draco_mesh_compression", "EXT_meshopt_compression"}
 # Accessors without a bufferView are zero-filled; cap them so a forged count cannot exhaust memory.
 _MAX_ZERO_FILLED = 1 << 26
+_ZERO_FILLED_PER_VERTEX = 16  # values per allowed vertex, when a vertex limit is given
+MAX_NODES = 100_000
+"""Most nodes a glTF upload may have (a skeleton of max_joints joints needs max_joints nodes)."""
 # Times may exceed the last key by float32 rounding of the key times.
 _TIME_TOLERANCE = 1e-6
 
@@ -140,10 +151,14 @@ def _is_number(value: Any) -> bool:
 class _Document:
     """A parsed upload with checked, cached access to buffers, accessors and nodes."""
 
-    def __init__(self, data: bytes, filename: str | None, base_dir: str | Path | None):
+    def __init__(self, data: bytes, filename: str | None, base_dir: str | Path | None,
+                 max_vertices: int | None = None):
         from gltflib.models import GLTFModel
 
         self.filename = filename
+        self.max_vertices = max_vertices
+        self.max_zero_filled = _MAX_ZERO_FILLED if max_vertices is None else \
+            min(_MAX_ZERO_FILLED, _ZERO_FILLED_PER_VERTEX * max_vertices)
         self.base_dir = None if base_dir is None else Path(base_dir)
         data = bytes(data)
         self.bin_chunk: bytes | None = None
@@ -171,6 +186,10 @@ class _Document:
         self._accessors: dict[int, np.ndarray] = {}
         self._node_parents: np.ndarray | None = None
         self._node_order: list[int] | None = None
+        nodes = self.raw.get("nodes") if isinstance(self.raw, dict) else None
+        if isinstance(nodes, list) and len(nodes) > MAX_NODES:
+            raise LimitExceededError(f"{self.filename or 'the file'} has {len(nodes):,} nodes, the limit is "
+                                     f"{MAX_NODES:,}")
 
     def error(self, problem: str, where: str | None = None) -> FileFormatError:
         return FileFormatError(problem, filename=self.filename, where=where)
@@ -384,7 +403,7 @@ class _Document:
         if not _is_int(offset) or offset < 0:
             raise self.error(f"bad byteOffset {offset!r}", here)
         if acc.bufferView is None:
-            if count * width > _MAX_ZERO_FILLED:
+            if count * width > self.max_zero_filled:
                 raise self.error(f"count {count} is too large for an accessor without a bufferView", here)
             values = np.zeros((count, width), dtype=dtype)
         else:
@@ -487,7 +506,33 @@ class _Document:
             raise self.error("attributes is not an object", f"{self.mesh_label(mesh)} primitive {primitive}")
         return attributes
 
+    def position_count(self, accessor: Any, where: str) -> int:
+        """The declared count of a POSITION accessor, held to the vertex limit before it is read."""
+        i = self.index(accessor, "accessors", where)
+        count = getattr(self.items("accessors")[i], "count", None)
+        count = count if _is_int(count) else 0
+        if self.max_vertices is not None and count > self.max_vertices:
+            raise LimitExceededError(f"{where}: accessor {i} has {count:,} vertices, the limit is "
+                                     f"{self.max_vertices:,} (max_vertices)")
+        return count
+
+    def check_vertex_total(self, meshes: Sequence[int], label: str) -> None:
+        """The vertices of every primitive of `meshes` (counted from the accessors, nothing read)
+        held to the vertex limit."""
+        if self.max_vertices is None:
+            return
+        total = 0
+        for m in meshes:
+            for p, prim in enumerate(getattr(self.items("meshes")[m], "primitives", None) or []):
+                position = getattr(getattr(prim, "attributes", None), "POSITION", None)
+                if position is not None:
+                    total += self.position_count(position, f"{self.mesh_label(m)} primitive {p} POSITION")
+        if total > self.max_vertices:
+            raise LimitExceededError(f"{label} has {total:,} vertices in all, the limit is {self.max_vertices:,} "
+                                     "(max_vertices)")
+
     def positions(self, accessor: Any, where: str) -> np.ndarray:
+        self.position_count(accessor, where)
         return self.typed_accessor(accessor, where, types=("VEC3",), floats=True, integers=(5120, 5121, 5122, 5123))
 
     def primitive_geometry(self, mesh: int, p: int) -> tuple[np.ndarray, np.ndarray]:
@@ -832,14 +877,16 @@ def _check_times(doc: _Document, times: Any, duration: float, label: str, exact:
 
 
 def _joint_parents(doc: _Document, skin: int, joints: list[int]) -> np.ndarray:
-    node_parents, _ = doc.hierarchy()
+    """Each joint's nearest ancestor among the joints (its position in `joints`, -1 for none):
+    one pass over the nodes, parents first (a deep chain of nodes costs its length, once)."""
+    node_parents, order = doc.hierarchy()
     position = {node: j for j, node in enumerate(joints)}
-    parents = np.full(len(joints), -1, dtype=np.int64)
-    for j, node in enumerate(joints):
-        ancestor = node_parents[node]
-        while ancestor >= 0 and ancestor not in position:
-            ancestor = node_parents[ancestor]
-        parents[j] = position.get(int(ancestor), -1) if ancestor >= 0 else -1
+    nearest = np.full(len(node_parents), -1, dtype=np.int64)  # per node: the nearest joint above it
+    for n in order:
+        p = int(node_parents[n])
+        if p >= 0:
+            nearest[n] = position.get(p, nearest[p])
+    parents = np.asarray([nearest[node] for node in joints], dtype=np.int64)
     roots = [j for j in range(len(joints)) if parents[j] < 0]
     if len(roots) > 1:
         listed = ", ".join(f"{doc.node_name(joints[j])!r} (node {joints[j]})" for j in roots)
@@ -850,7 +897,8 @@ def _joint_parents(doc: _Document, skin: int, joints: list[int]) -> np.ndarray:
 
 @guard
 def read_scene_mesh(
-    data: bytes, *, filename: str | None = None, base_dir: str | Path | None = None
+    data: bytes, *, filename: str | None = None, base_dir: str | Path | None = None,
+    max_vertices: int | None = None,
 ) -> tuple[np.ndarray, np.ndarray]:
     """``(vertices, faces)`` of everything the default scene draws, as placed in the scene.
 
@@ -859,12 +907,16 @@ def read_scene_mesh(
     transformed by the node's world matrix.  Skins and morph targets are not applied (the bind
     pose is drawn), as in trimesh.  ``meshes.read_mesh`` uses this for GLB and glTF.
     """
-    doc = _Document(data, filename, base_dir)
+    doc = _Document(data, filename, base_dir, max_vertices)
     parents, _ = doc.hierarchy()
+    drawn = _scene_nodes(doc, parents)
+    meshes = [getattr(doc.items("nodes")[n], "mesh", None) for n in drawn]
+    doc.check_vertex_total([doc.index(m, "meshes", f"{doc.node_label(n)} mesh") for n, m in zip(drawn, meshes)
+                            if m is not None], "the scene")
     world = doc.world_matrices({})
     vertices, faces = [], []
     offset = 0
-    for n in _scene_nodes(doc, parents):
+    for n in drawn:
         mesh = getattr(doc.items("nodes")[n], "mesh", None)
         if mesh is None:
             continue
@@ -909,10 +961,14 @@ def read_morph_targets(
     *,
     filename: str | None = None,
     target: str | int = 1,
-    mesh: int = 0,
+    mesh: int | str | None = None,
     base_dir: str | Path | None = None,
+    max_vertices: int | None = None,
 ) -> tuple[np.ndarray, np.ndarray, np.ndarray, list[str]]:
     """``(faces, pose0, pose1, target_names)`` for morph target ``target`` of mesh ``mesh``.
+
+    ``mesh`` is a 0-based index, a mesh name or a string of digits; None: the first mesh that
+    has morph targets.
 
     ``pose0`` is the base POSITION of the mesh's primitives (concatenated in order, in mesh
     coordinates), ``pose1`` is ``pose0`` plus the target's POSITION displacement.  ``target`` is a
@@ -921,11 +977,12 @@ def read_morph_targets(
     accessor, else ``"target<i>"``.  A name matches exactly, else case-insensitively if that is
     unique; a string of digits that is not a name is an index.
     """
-    doc = _Document(data, filename, base_dir)
+    doc = _Document(data, filename, base_dir, max_vertices)
     if not doc.items("meshes"):
         raise doc.error("has no meshes", "mesh")
-    mesh_index, mesh_obj = doc.mesh(mesh)
+    mesh_index, mesh_obj = doc.mesh(_choose_mesh(doc, mesh))
     label = doc.mesh_label(mesh_index)
+    doc.check_vertex_total([mesh_index], label)
     primitives = mesh_obj.primitives
     target_lists = [getattr(p, "targets", None) or [] for p in primitives]
     counts = {len(t) if isinstance(t, list) else -1 for t in target_lists}
@@ -962,6 +1019,30 @@ def read_morph_targets(
     if len(all_faces) == 0:
         raise doc.error("has no triangles", label)
     return all_faces, np.concatenate(pose0), np.concatenate(pose1), names
+
+
+def _has_targets(mesh_obj: Any) -> bool:
+    primitives = getattr(mesh_obj, "primitives", None)
+    return isinstance(primitives, list) and any(isinstance(getattr(p, "targets", None), list) and p.targets
+                                                for p in primitives)
+
+
+def _choose_mesh(doc: _Document, mesh: Any) -> int:
+    """The index of the mesh asked for: an index, a name, a string of digits; None: the first
+    mesh with morph targets (mesh 0 when none has any, which then says so)."""
+    meshes = doc.items("meshes")
+    if mesh is None:
+        return next((i for i, m in enumerate(meshes) if _has_targets(m)), 0)
+    if isinstance(mesh, str):
+        names = [getattr(m, "name", None) for m in meshes]
+        if mesh in names:
+            return names.index(mesh)
+        if mesh.strip().isdigit():
+            mesh = int(mesh)
+        else:
+            listed = ", ".join(f"{i}: {n!r}" for i, n in enumerate(names[:20]))
+            raise doc.error(f"no mesh named {mesh[:80]!r}; the meshes are {listed}", "mesh")
+    return doc.index(mesh, "meshes", "mesh")
 
 
 def _target_names(doc: _Document, mesh_obj: Any, first_targets: list, count: int) -> list[str]:
@@ -1008,10 +1089,15 @@ def read_skin_poses(
     animation: int | str = 0,
     skin: int = 0,
     base_dir: str | Path | None = None,
+    max_joints: int | None = None,
 ) -> SkinPoses:
-    """The joints of ``skin`` at the two ``times`` (seconds) of ``animation`` (index or name)."""
+    """The joints of ``skin`` at the two ``times`` (seconds) of ``animation`` (index or name);
+    a skin of more than ``max_joints`` joints is refused before the nodes are walked."""
     doc = _Document(data, filename, base_dir)
     skin_index, joints = doc.skin(skin)
+    if max_joints is not None and len(joints) > max_joints:
+        raise LimitExceededError(f"skin {skin_index} has {len(joints):,} joints, the limit is {max_joints:,} "
+                                 "(max_joints)")
     parents = _joint_parents(doc, skin_index, joints)
     anim, label = doc.animation(animation)
     checked = _check_times(doc, times, doc.duration(anim, label), label, exact=2)

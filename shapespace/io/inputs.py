@@ -13,13 +13,13 @@ from __future__ import annotations
 
 import re
 from collections.abc import Callable, Mapping
-from dataclasses import dataclass
+from dataclasses import dataclass, replace
 from pathlib import PurePath
 from typing import Any
 
 import numpy as np
 
-from ..errors import ChoiceError, MismatchedPosesError, MissingInputError
+from ..errors import ChoiceError, MismatchedPosesError, MissingInputError, ShapeSpaceError
 from ..specs import Limits, MeshSpec, SkeletonSpec, check_count
 from .bvh import bvh_poses, read_bvh
 from .entries import Input, Parameter
@@ -48,11 +48,21 @@ def output_name(filename: str | None, default: str) -> str:
 
 
 def _read(upload: Upload, reader: Callable[[], Any]) -> Any:
-    """Run a reader; its FileFormatError is tagged with the upload's field."""
+    """Run a reader; its FileFormatError is tagged with the upload's field, and a limit it
+    enforced while reading (wrapped by the readers' guard) is raised as itself."""
     try:
         return reader()
     except FileFormatError as exc:
+        cause = exc.__cause__
+        if isinstance(cause, ShapeSpaceError):
+            cause.field = upload.field
+            cause.fields = (upload.field,)
+            raise cause from None
         exc.field = upload.field
+        raise
+    except ShapeSpaceError as exc:
+        exc.field = upload.field
+        exc.fields = (upload.field,)
         raise
 
 
@@ -70,12 +80,13 @@ def _suffix(upload: Upload, file_type: str | None, allowed: tuple[str, ...]) -> 
     return fmt
 
 
-def _mesh_file(upload: Upload, file_type: str | None) -> tuple[np.ndarray, np.ndarray]:
+def _mesh_file(upload: Upload, file_type: str | None, limits: Limits) -> tuple[np.ndarray, np.ndarray]:
     try:
         mesh_format(upload.filename, file_type)
     except FileFormatError as exc:
         raise UnsupportedFormatError(exc.problem, filename=upload.filename, field=upload.field) from None
-    return _read(upload, lambda: read_mesh(upload.data, filename=upload.filename, file_type=file_type))
+    return _read(upload, lambda: read_mesh(upload.data, filename=upload.filename, file_type=file_type,
+                                           max_vertices=limits.max_vertices))
 
 
 def _same_mesh(a: Upload, v0: np.ndarray, f0: np.ndarray, b: Upload, v1: np.ndarray, f1: np.ndarray) -> None:
@@ -98,12 +109,12 @@ def _same_mesh(a: Upload, v0: np.ndarray, f0: np.ndarray, b: Upload, v1: np.ndar
 def read_mesh_files(files: Mapping[str, Upload], params: Mapping[str, Any], limits: Limits) -> MeshSpec:
     """Two mesh files of one connectivity (pose1 absent: one pose, for encoding)."""
     first = files["pose0"]
-    v0, f0 = _mesh_file(first, params.get("file_type"))
+    v0, f0 = _mesh_file(first, params.get("file_type"), limits)
     check_count(first.field, "vertices", len(v0), limits.max_vertices, "max_vertices")
     pose1 = None
     if "pose1" in files:
         second = files["pose1"]
-        v1, f1 = _mesh_file(second, params.get("file_type"))
+        v1, f1 = _mesh_file(second, params.get("file_type"), limits)
         _same_mesh(first, v0, f0, second, v1, f1)
         pose1 = v1
     return MeshSpec(f0, v0, pose1, name=output_name(first.filename, "mesh-morph"), source=first.field)
@@ -115,24 +126,31 @@ def read_targets_file(files: Mapping[str, Upload], params: Mapping[str, Any], li
     _suffix(model, params.get("file_type"), GLTF_SUFFIXES)
     name = output_name(model.filename, "mesh-morph")
     if params.get("target") is None:
-        v0, f0 = _read(model, lambda: read_mesh(model.data, filename=model.filename, file_type=params.get("file_type")))
+        v0, f0 = _read(model, lambda: read_mesh(model.data, filename=model.filename, file_type=params.get("file_type"),
+                                                max_vertices=limits.max_vertices))
         check_count(model.field, "vertices", len(v0), limits.max_vertices, "max_vertices")
         return MeshSpec(f0, v0, None, name=name, source=model.field)
     faces, pose0, pose1, _ = _read(model, lambda: read_morph_targets(model.data, filename=model.filename,
-                                                                      target=params["target"]))
+                                                                      target=params["target"], mesh=_mesh_choice(params),
+                                                                      max_vertices=limits.max_vertices))
     check_count(model.field, "vertices", len(pose0), limits.max_vertices, "max_vertices")
     return MeshSpec(faces, pose0, pose1, name=name, source=model.field)
+
+
+def _mesh_choice(params: Mapping[str, Any]) -> str | None:
+    mesh = params.get("mesh")
+    return None if mesh is None or str(mesh).strip().lower() == "auto" else str(mesh)
 
 
 def read_bvh_file(files: Mapping[str, Upload], params: Mapping[str, Any], limits: Limits) -> SkeletonSpec:
     """A BVH clip posed at `frame0` and `frame1` (None: one pose, for encoding)."""
     upload = files["bvh"]
     _suffix(upload, None, ("bvh",))
-    clip = _read(upload, lambda: read_bvh(upload.data, filename=upload.filename))
+    clip = _read(upload, lambda: read_bvh(upload.data, filename=upload.filename, max_joints=limits.max_joints))
     check_count(upload.field, "joints", len(clip.names), limits.max_joints, "max_joints")
     frames = [params["frame0"]] + ([params["frame1"]] if params.get("frame1") is not None else [])
     positions, rotations = _read(upload, lambda: bvh_poses(clip, frames))
-    return _skeleton(clip.parents, clip.names, positions, rotations, upload)
+    return replace(_skeleton(clip.parents, clip.names, positions, rotations, upload), diagnostics=dict(clip.diagnostics))
 
 
 def read_skin_file(files: Mapping[str, Upload], params: Mapping[str, Any], limits: Limits) -> SkeletonSpec:
@@ -142,7 +160,7 @@ def read_skin_file(files: Mapping[str, Upload], params: Mapping[str, Any], limit
     t0, t1 = params["time0"], params.get("time1")
     poses = _read(model, lambda: read_skin_poses(model.data, filename=model.filename,
                                                  times=(t0, t0 if t1 is None else t1),
-                                                 animation=params["animation"]))
+                                                 animation=params["animation"], max_joints=limits.max_joints))
     check_count(model.field, "joints", len(poses.names), limits.max_joints, "max_joints")
     keep = 1 if t1 is None else 2
     return _skeleton(poses.parents, poses.names, poses.positions[:keep], poses.rotations[:keep], model)
@@ -161,7 +179,9 @@ FILE_INPUTS: dict[str, Input] = {i.name: i for i in (
           "two files of one mesh in two poses (same vertex count and faces)", read_mesh_files, (FILE_TYPE,)),
     Input("morph-targets", "mesh", ("model",), GLTF_SUFFIXES,
           "one glTF/GLB mesh with morph targets: pose0 the base, pose1 the base plus the target", read_targets_file,
-          (Parameter("target", str, "0", "morph target: a name or a 0-based index", required=True), FILE_TYPE)),
+          (Parameter("target", str, "0", "morph target: a name or a 0-based index", required=True),
+           Parameter("mesh", str, "auto", "the mesh: a name or a 0-based index; auto: the first mesh that has "
+                     "morph targets"), FILE_TYPE)),
     Input("bvh", "skeleton", ("bvh",), ("bvh",), "a BVH clip posed at two frames", read_bvh_file,
           (Parameter("frame0", int, 0, "0-based BVH frame of pose0"),
            Parameter("frame1", int, None, "0-based BVH frame of pose1", required=True))),

@@ -3,15 +3,22 @@
 Morphing needs two poses of the *same* mesh, so the one thing this reader must not do is change
 the vertex order or count: vertex ``i`` of one upload corresponds to vertex ``i`` of the other.
 
-* PLY, OFF, STL go through ``trimesh.load(..., process=False, maintain_order=True,
+* PLY and STL go through ``trimesh.load(..., process=False, maintain_order=True,
   force='mesh')``, which neither merges nor drops vertices.  Polygons become triangle fans
   ``(0, i, i + 1)``; trimesh puts the triangles of a mixed triangle/polygon file first, so only
   the vertex order is guaranteed there.  STL has no shared vertices: every face keeps its own
   three, in file order.  Truncated ASCII PLY files, which trimesh reads short, are caught by
   comparing with the header's counts.
-* OBJ is parsed here: trimesh 5.2 copies the whole vertex list once per ``usemtl``/``g`` group
-  and needs Pillow as soon as the file has texture coordinates.  Vertex lines are kept in order
-  (unused ones included), polygons fan-triangulated as trimesh does.
+* OBJ and OFF are parsed here, a line at a time, vertices straight into a float64 array: trimesh
+  5.2 copies the whole OBJ vertex list once per ``usemtl``/``g`` group and needs Pillow as soon
+  as the file has texture coordinates, and takes an OFF face line of any declared corner count.
+  Vertex lines are kept in order (unused ones included), polygons fan-triangulated as trimesh
+  does (for OFF, triangles first, as trimesh orders them).
+
+Sizes are bounded as early as the bytes show them (``max_vertices``, given by the inputs from
+the job limits): the vertex count a header declares (PLY, OFF, binary STL) or the ``v`` lines
+counted before parsing (OBJ), refused before anything is allocated; while parsing, the vertex
+count and the triangles (at most `FACES_PER_VERTEX` per allowed vertex) are counted.
 * GLB/glTF use ``gltf.read_scene_mesh`` (the default scene's meshes, primitives concatenated in
   order, node transforms applied, as trimesh does it) because trimesh loads corrupted accessors
   without complaint and reports the rest as bare ``TypeError``/``KeyError`` texts.
@@ -22,12 +29,17 @@ from __future__ import annotations
 import io
 import os
 import re
+from array import array
 from pathlib import Path
 
 import numpy as np
 
+from ..errors import LimitExceededError
 from .errors import FileFormatError, guard
 from .gltf import read_scene_mesh
+
+FACES_PER_VERTEX = 8
+"""Triangles a mesh file may have per allowed vertex (closed meshes have about 2)."""
 
 __all__ = ["MESH_FORMATS", "read_mesh", "mesh_format"]
 
@@ -68,28 +80,45 @@ def read_mesh(
     filename: str | None = None,
     file_type: str | None = None,
     base_dir: str | Path | None = None,
+    max_vertices: int | None = None,
 ) -> tuple[np.ndarray, np.ndarray]:
     """Vertices ``(n, 3)`` float64 and triangles ``(m, 3)`` int64, in the file's vertex order.
 
     ``file_type`` (one of ``MESH_FORMATS``) overrides the extension of ``filename``.
     ``base_dir`` only matters for glTF files whose buffers are separate files.  Raises
     ``FileFormatError`` on anything unreadable, empty, non-finite or with faces that index
-    missing vertices.
+    missing vertices; ``LimitExceededError`` as soon as the file shows more than
+    ``max_vertices`` vertices (or more than `FACES_PER_VERTEX` triangles per allowed vertex).
     """
     fmt = mesh_format(filename, file_type)
     data = bytes(data)
     if not data.strip():
         raise FileFormatError("the file is empty", filename=filename)
-    vertices, faces = MESH_READERS[fmt](data, filename, base_dir)
+    vertices, faces = MESH_READERS[fmt](data, filename, base_dir, max_vertices)
     return _validated(vertices, faces, filename)
 
 
-def _read_gltf(data: bytes, filename: str | None, base_dir: str | Path | None) -> tuple[np.ndarray, np.ndarray]:
-    return read_scene_mesh(data, filename=filename, base_dir=base_dir)
+def _check_counts(filename: str | None, vertices: int, faces: int | None, max_vertices: int | None) -> None:
+    """LimitExceededError when a file shows more vertices or triangles than the limit allows."""
+    if max_vertices is None:
+        return
+    name = filename or "the file"
+    if vertices > max_vertices:
+        raise LimitExceededError(f"{name} has {vertices:,} vertices or more, the limit is {max_vertices:,} "
+                                 "(max_vertices)")
+    if faces is not None and faces > FACES_PER_VERTEX * max_vertices:
+        raise LimitExceededError(f"{name} has {faces:,} triangles or more, the limit is {FACES_PER_VERTEX} per "
+                                 f"allowed vertex, {FACES_PER_VERTEX * max_vertices:,} (max_vertices)")
 
 
-def _read_ply(data: bytes, filename: str | None, base_dir: str | Path | None) -> tuple[np.ndarray, np.ndarray]:
-    declared = _check_ply_header(data, filename)
+def _read_gltf(data: bytes, filename: str | None, base_dir: str | Path | None,
+               max_vertices: int | None = None) -> tuple[np.ndarray, np.ndarray]:
+    return read_scene_mesh(data, filename=filename, base_dir=base_dir, max_vertices=max_vertices)
+
+
+def _read_ply(data: bytes, filename: str | None, base_dir: str | Path | None,
+              max_vertices: int | None = None) -> tuple[np.ndarray, np.ndarray]:
+    declared = _check_ply_header(data, filename, max_vertices)
     vertices, faces = _read_with_trimesh(data, "ply", filename)
     if declared is not None and len(vertices) != declared:
         raise FileFormatError(f"the header declares {declared} vertices but {len(vertices)} were read",
@@ -97,13 +126,98 @@ def _read_ply(data: bytes, filename: str | None, base_dir: str | Path | None) ->
     return vertices, faces
 
 
-def _read_stl(data: bytes, filename: str | None, base_dir: str | Path | None) -> tuple[np.ndarray, np.ndarray]:
-    _check_stl_size(data, filename)
+def _read_stl(data: bytes, filename: str | None, base_dir: str | Path | None,
+              max_vertices: int | None = None) -> tuple[np.ndarray, np.ndarray]:
+    binary = _check_stl_size(data, filename)
+    triangles = int.from_bytes(data[80:84], "little") if binary else data.count(b"vertex") // 3
+    _check_counts(filename, 3 * triangles, triangles, max_vertices)
     return _read_with_trimesh(data, "stl", filename)
 
 
-def _read_off(data: bytes, filename: str | None, base_dir: str | Path | None) -> tuple[np.ndarray, np.ndarray]:
-    return _read_with_trimesh(data, "off", filename)
+def _read_off(data: bytes, filename: str | None, base_dir: str | Path | None,
+              max_vertices: int | None = None) -> tuple[np.ndarray, np.ndarray]:
+    """ASCII OFF (``OFF``, ``COFF``, ``NOFF`` ... headers; extra values on a line, such as
+    colours, are ignored): the declared counts are checked before anything is read, and every
+    face's corner count against its line and the vertex count."""
+    if b"\x00" in data:
+        raise FileFormatError("not an ASCII OFF file (binary data)", filename=filename)
+    lines = _numbered_lines(data)
+
+    def content():
+        for lineno, raw in lines:
+            line = raw.split(b"#", 1)[0].strip()
+            if line:
+                yield lineno, line
+
+    rows = content()
+
+    def error(problem: str, lineno: int) -> FileFormatError:
+        return FileFormatError(problem, filename=filename, where=f"line {lineno}")
+
+    lineno, first = next(rows, (1, b""))
+    keyword, _, rest = first.partition(b" ")
+    if not re.fullmatch(rb"[A-Z0-9]*OFF", keyword.strip()) or b"BINARY" in rest.upper():
+        raise error(f"not an ASCII OFF file: the header is {first[:40].decode('latin-1')!r}", lineno)
+    counts = rest.split()
+    if not counts:
+        lineno, counted = next(rows, (lineno, b""))
+        counts = counted.split()
+    try:
+        n_vertices, n_faces = int(counts[0]), int(counts[1])
+    except (ValueError, IndexError):
+        raise error("expected the counts line 'vertices faces edges'", lineno) from None
+    if n_vertices < 0 or n_faces < 0:
+        raise error(f"negative counts {n_vertices} {n_faces}", lineno)
+    _check_counts(filename, n_vertices, n_faces, max_vertices)
+    vertices = np.empty((n_vertices, 3))
+    for i in range(n_vertices):
+        lineno, line = next(rows, (lineno, None))
+        if line is None:
+            raise error(f"the header declares {n_vertices} vertices but only {i} follow (truncated file?)", lineno)
+        parts = line.split()
+        if len(parts) < 3:
+            raise error(f"vertex line has {len(parts)} numbers, need 3", lineno)
+        try:
+            vertices[i] = (float(parts[0]), float(parts[1]), float(parts[2]))
+        except ValueError:
+            raise error(f"vertex coordinates are not numbers: {line[:80].decode('latin-1')!r}", lineno) from None
+    triangles = array("q")
+    polygons = array("q")
+    limit = None if max_vertices is None else FACES_PER_VERTEX * max_vertices
+    for f in range(n_faces):
+        lineno, line = next(rows, (lineno, None))
+        if line is None:
+            raise error(f"the header declares {n_faces} faces but only {f} follow (truncated file?)", lineno)
+        parts = line.split()
+        try:
+            corners = int(parts[0])
+        except ValueError:
+            raise error(f"face corner count {parts[0][:40].decode('latin-1')!r} is not an integer", lineno) from None
+        if not 3 <= corners <= len(parts) - 1 or corners > max(n_vertices, 3):
+            raise error(f"face declares {corners} corners but the line has {len(parts) - 1} values and the file "
+                        f"{n_vertices} vertices", lineno)
+        try:
+            index = [int(p) for p in parts[1:corners + 1]]
+        except ValueError:
+            raise error("face corners are not vertex indices", lineno) from None
+        if corners == 3:
+            triangles.extend(index)
+        elif corners == 4:  # as trimesh splits quads
+            polygons.extend((index[0], index[1], index[2], index[2], index[3], index[0]))
+        else:
+            for a, b in zip(index[1:-1], index[2:]):
+                polygons.extend((index[0], a, b))
+        if limit is not None and (len(triangles) + len(polygons)) // 3 > limit:
+            _check_counts(filename, n_vertices, (len(triangles) + len(polygons)) // 3, max_vertices)
+    faces = np.concatenate([np.frombuffer(triangles, dtype=np.int64), np.frombuffer(polygons, dtype=np.int64)])
+    return vertices, faces.reshape(-1, 3)
+
+
+def _numbered_lines(data: bytes):
+    """(line number, line) one at a time, without a list of every line (``\r``-only files too)."""
+    if b"\n" not in data and b"\r" in data:
+        data = data.replace(b"\r", b"\n")
+    return enumerate(io.BytesIO(data), start=1)
 
 
 def _read_with_trimesh(data: bytes, fmt: str, filename: str | None) -> tuple[np.ndarray, np.ndarray]:
@@ -149,64 +263,83 @@ def _validated(vertices: np.ndarray, faces: np.ndarray, filename: str | None) ->
     return np.ascontiguousarray(vertices), np.ascontiguousarray(faces)
 
 
-def _read_obj(data: bytes, filename: str | None) -> tuple[np.ndarray, np.ndarray]:
-    """Wavefront OBJ: ``v`` lines in order, ``f`` polygons as triangle fans, the rest ignored."""
-    text = data.decode("utf-8", errors="replace")
-    if "\x00" in text:
+def _read_obj(data: bytes, filename: str | None, max_vertices: int | None = None) -> tuple[np.ndarray, np.ndarray]:
+    """Wavefront OBJ: ``v`` lines in order, ``f`` polygons as triangle fans, the rest ignored.
+
+    The ``v`` lines are counted first (a byte count, no parsing) and refused over
+    ``max_vertices``; then the lines are read one at a time, coordinates straight into an array.
+    """
+    if b"\x00" in data:
         raise FileFormatError("not an OBJ file (binary data)", filename=filename)
-    vertices: list[tuple[float, float, float]] = []
-    faces: list[tuple[int, int, int]] = []
-    for lineno, raw in enumerate(text.splitlines(), start=1):
+    counted = sum(data.count(prefix) for prefix in (b"\nv ", b"\nv\t", b"\rv ")) + (data[:2] in (b"v ", b"v\t"))
+    _check_counts(filename, counted, None, max_vertices)
+    capacity = max(counted, 16)
+    vertices = np.empty((capacity, 3))
+    count = 0
+    faces = array("q")
+    face_limit = None if max_vertices is None else FACES_PER_VERTEX * max_vertices
+    for lineno, raw in _numbered_lines(data):
 
         def error(problem: str) -> FileFormatError:
             return FileFormatError(problem, filename=filename, where=f"line {lineno}")
 
         line = raw.strip()
-        if not line or line[0] == "#":
+        if not line or line[:1] == b"#":
             continue
         parts = line.split()
         key = parts[0]
-        if key == "v":
+        if key == b"v":
             if len(parts) < 4:
                 raise error(f"vertex line has {len(parts) - 1} numbers, need 3")
             try:
                 xyz = (float(parts[1]), float(parts[2]), float(parts[3]))
             except ValueError as exc:
-                raise error(f"vertex coordinates are not numbers: {line[:80]!r}") from exc
+                raise error(f"vertex coordinates are not numbers: {_text(line[:80])!r}") from exc
             if not all(np.isfinite(xyz)):
-                raise error(f"vertex {len(vertices) + 1} has non-finite coordinates {xyz}")
-            vertices.append(xyz)
-        elif key == "f":
+                raise error(f"vertex {count + 1} has non-finite coordinates {xyz}")
+            if count == capacity:
+                _check_counts(filename, count + 1, None, max_vertices)
+                capacity *= 2
+                vertices = np.resize(vertices, (capacity, 3))
+            vertices[count] = xyz
+            count += 1
+        elif key == b"f":
             if len(parts) < 4:
                 raise error(f"face has {len(parts) - 1} corners, need at least 3")
             corners = []
             for token in parts[1:]:
                 try:
-                    index = int(token.split("/", 1)[0])
+                    index = int(token.split(b"/", 1)[0])
                 except ValueError as exc:
-                    raise error(f"face corner {token[:40]!r} is not a vertex index") from exc
-                count = len(vertices)
+                    raise error(f"face corner {_text(token[:40])!r} is not a vertex index") from exc
                 resolved = index - 1 if index > 0 else count + index
                 if index == 0 or not 0 <= resolved < count:
-                    raise error(f"face corner {token[:40]!r} refers to a vertex not defined yet ({count} so far)")
+                    raise error(f"face corner {_text(token[:40])!r} refers to a vertex not defined yet "
+                                f"({count} so far)")
                 corners.append(resolved)
             first = corners[0]
             for a, b in zip(corners[1:-1], corners[2:]):
-                faces.append((first, a, b))
-        elif not re.fullmatch(r"[A-Za-z_][A-Za-z0-9_]*", key):
-            raise error(f"not an OBJ statement: {line[:80]!r}")
-    if not vertices:
+                faces.extend((first, a, b))
+            if face_limit is not None and len(faces) > 3 * face_limit:
+                _check_counts(filename, count, len(faces) // 3, max_vertices)
+        elif not re.fullmatch(rb"[A-Za-z_][A-Za-z0-9_]*", key):
+            raise error(f"not an OBJ statement: {_text(line[:80])!r}")
+    if not count:
         raise FileFormatError("no vertex ('v') lines: not an OBJ mesh", filename=filename)
-    return np.array(vertices, dtype=np.float64).reshape(-1, 3), np.array(faces, dtype=np.int64).reshape(-1, 3)
+    return vertices[:count].copy(), np.frombuffer(faces, dtype=np.int64).reshape(-1, 3).copy()
 
 
-def _check_stl_size(data: bytes, filename: str | None) -> None:
+def _text(data: bytes) -> str:
+    return data.decode("utf-8", errors="replace")
+
+
+def _check_stl_size(data: bytes, filename: str | None) -> bool:
     """A binary STL must be exactly 84 + 50 * triangles bytes; trimesh reads anything else as an
-    (empty) ASCII STL, which would hide a truncated upload."""
+    (empty) ASCII STL, which would hide a truncated upload. True for a binary STL."""
     if len(data) >= 84 and 84 + 50 * int.from_bytes(data[80:84], "little") == len(data):
-        return
+        return True
     if data.lstrip()[:5].lower() == b"solid":
-        return
+        return False
     if len(data) < 84:
         raise FileFormatError(f"not an STL file: {len(data)} bytes, no 'solid' header", filename=filename)
     triangles = int.from_bytes(data[80:84], "little")
@@ -217,8 +350,9 @@ def _check_stl_size(data: bytes, filename: str | None) -> None:
     )
 
 
-def _check_ply_header(data: bytes, filename: str | None) -> int | None:
-    """The declared vertex count; catches truncated ASCII PLY files, which trimesh reads short."""
+def _check_ply_header(data: bytes, filename: str | None, max_vertices: int | None = None) -> int | None:
+    """The declared vertex count (checked against the limit); catches truncated ASCII PLY files,
+    which trimesh reads short."""
     end = data.find(b"end_header")
     if not data.startswith(b"ply") or end < 0:
         raise FileFormatError("not a PLY file (no 'ply' magic or no 'end_header')", filename=filename)
@@ -235,9 +369,11 @@ def _check_ply_header(data: bytes, filename: str | None) -> int | None:
             counts.append((parts[1], int(parts[2])))
     if fmt is None:
         raise FileFormatError("PLY header has no 'format' line", filename=filename)
+    declared = dict(counts)
+    _check_counts(filename, declared.get("vertex", 0), declared.get("face"), max_vertices)
     if fmt == "ascii":
         body = data[end + len(b"end_header"):]
-        lines = sum(1 for line in body.splitlines() if line.strip())
+        lines = sum(1 for _, line in _numbered_lines(body) if line.strip())
         needed = sum(count for _, count in counts)
         if lines < needed:
             declared = ", ".join(f"{count} {name}" for name, count in counts)
@@ -248,11 +384,13 @@ def _check_ply_header(data: bytes, filename: str | None) -> int | None:
     return dict(counts).get("vertex")
 
 
-def _read_obj_file(data: bytes, filename: str | None, base_dir: str | Path | None) -> tuple[np.ndarray, np.ndarray]:
-    return _read_obj(data, filename)
+def _read_obj_file(data: bytes, filename: str | None, base_dir: str | Path | None,
+                   max_vertices: int | None = None) -> tuple[np.ndarray, np.ndarray]:
+    return _read_obj(data, filename, max_vertices)
 
 
 MESH_READERS = {"obj": _read_obj_file, "ply": _read_ply, "off": _read_off, "stl": _read_stl, "glb": _read_gltf,
                 "gltf": _read_gltf}
-"""Mesh file suffix -> reader of (bytes, file name, base folder) -> (vertices, faces): one entry a format."""
+"""Mesh file suffix -> reader of (bytes, file name, base folder, max vertices) -> (vertices, faces): one
+entry a format."""
 MESH_FORMATS = tuple(MESH_READERS)
