@@ -106,8 +106,9 @@ _COMPRESSION_EXTENSIONS = {"KHR_draco_mesh_compression", "EXT_meshopt_compressio
 # Accessors without a bufferView are zero-filled; cap them so a forged count cannot exhaust memory.
 _MAX_ZERO_FILLED = 1 << 26
 _ZERO_FILLED_PER_VERTEX = 16  # values per allowed vertex, when a vertex limit is given
-MAX_NODES = 100_000
-"""Most nodes a glTF upload may have (a skeleton of max_joints joints needs max_joints nodes)."""
+MAX_NODES = 12_000
+"""Most nodes a glTF upload may have: a skin of max_joints (10,000) joints fits; gltflib decodes about
+1,000 nodes a second, so this also bounds the CPU time of a forged node list."""
 # Times may exceed the last key by float32 rounding of the key times.
 _TIME_TOLERANCE = 1e-6
 
@@ -169,6 +170,10 @@ class _Document:
                 raise self.error("the file is empty")
             json_bytes = data
         self.raw = self._parse_json(json_bytes)
+        nodes = self.raw.get("nodes") if isinstance(self.raw, dict) else None
+        if isinstance(nodes, list) and len(nodes) > MAX_NODES:
+            raise LimitExceededError(f"{self.filename or 'the file'} has {len(nodes):,} nodes, the limit is "
+                                     f"{MAX_NODES:,}")
         _fill_sparse_offsets(self.raw)
         _check_json_types(self, self.raw, GLTFModel, "")
         try:
@@ -186,10 +191,6 @@ class _Document:
         self._accessors: dict[int, np.ndarray] = {}
         self._node_parents: np.ndarray | None = None
         self._node_order: list[int] | None = None
-        nodes = self.raw.get("nodes") if isinstance(self.raw, dict) else None
-        if isinstance(nodes, list) and len(nodes) > MAX_NODES:
-            raise LimitExceededError(f"{self.filename or 'the file'} has {len(nodes):,} nodes, the limit is "
-                                     f"{MAX_NODES:,}")
 
     def error(self, problem: str, where: str | None = None) -> FileFormatError:
         return FileFormatError(problem, filename=self.filename, where=where)
