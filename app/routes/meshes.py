@@ -14,14 +14,14 @@ from fastapi.responses import Response
 
 from app import schemas, streaming, translate
 from app.routes import (
-    ERROR_RESPONSES,
+    ENCODE_RESPONSES,
     MORPH_RESPONSES,
     StatsDep,
     encoding_response,
-    upload_fields,
     morph_job_dependency,
     request_body,
     require_api_key,
+    upload_fields,
 )
 from app.settings import SettingsDep
 from shapespace.jobs import MorphJob
@@ -29,7 +29,7 @@ from shapespace.jobs import MorphJob
 router = APIRouter(prefix="/meshes", tags=["meshes"], dependencies=[Depends(require_api_key)])
 
 MeshJobDep = Annotated[MorphJob, Depends(morph_job_dependency(
-    translate.mesh_job_from_json, translate.mesh_job_from_upload, tuple(upload_fields("mesh"))))]
+    translate.mesh_job_from_json, translate.mesh_job_from_upload, tuple(upload_fields("mesh")), "mesh"))]
 
 
 @router.post("/morph", summary="Morph a triangle mesh between two poses",
@@ -39,6 +39,6 @@ async def morph(job: MeshJobDep, request: Request, stats: StatsDep) -> Response:
 
 
 @router.post("/encode", summary="Shape-space point of a mesh pose", response_model=schemas.MeshEncoding,
-             openapi_extra=request_body(schemas.MeshEncodeRequest), responses=ERROR_RESPONSES)
+             openapi_extra=request_body(schemas.MeshEncodeRequest), responses=ENCODE_RESPONSES)
 async def encode(request: Request, settings: SettingsDep) -> Response:
-    return await encoding_response(request, settings, translate.mesh_encoding)
+    return await encoding_response(request, settings, "mesh", translate.mesh_encoding)
