@@ -6,8 +6,8 @@ list values may be JSON (``'["https://a.example", "https://b.example"]'``) or co
 tests build apps with other limits without touching the environment; routes read it through
 `SettingsDep`. API keys are `SecretStr`, so they never appear in logs, reprs or `/v1/info`.
 
-The operations settings (back-pressure, work budget, graceful shutdown, access log and metrics)
-are described, with every other variable, in the one table of docs/operations.md.
+Each setting's `description` is the documentation: the README's one settings table is made from
+them by docs/tables.py (and checked fresh by a test).
 """
 
 from __future__ import annotations
@@ -40,34 +40,45 @@ class Settings(BaseSettings):
 
     model_config = SettingsConfigDict(env_prefix="SHAPESPACE_", extra="ignore", frozen=True)
 
-    host: str = "127.0.0.1"
-    port: Annotated[int, Field(ge=1, le=65535)] = 8000
-    workers: Annotated[int, Field(ge=1)] = 1
-    log_level: Literal["critical", "error", "warning", "info", "debug", "trace"] = "info"
-    cors_origins: Annotated[list[str], NoDecode] = []
-    api_keys: Annotated[list[SecretStr], NoDecode] = []
-    max_body_bytes: Annotated[int, Field(gt=0)] = 128 * MIB
-    # the job limits: defaults are the core's `shapespace.specs.Limits`
-    max_vertices: Annotated[int, Field(gt=0)] = _JOB.max_vertices
-    max_joints: Annotated[int, Field(gt=0)] = _JOB.max_joints
-    max_frames: Annotated[int, Field(ge=2)] = _JOB.max_frames
-    max_output_bytes: Annotated[int, Field(gt=0)] = _JOB.max_output_bytes
-    # compute budget: frames x points (vertices or joints) of one morph request
-    max_work: Annotated[int, Field(gt=0)] = _JOB.max_work
-    # glb/gltf documents are built whole in memory: their estimated size has its own, smaller limit
-    max_document_bytes: Annotated[int, Field(gt=0)] = _JOB.max_document_bytes
-    # slow clients: a request's headers, and a morph's or encode's whole body, must arrive within these
-    header_timeout_seconds: Annotated[float, Field(gt=0)] = 10.0
-    body_timeout_seconds: Annotated[float, Field(gt=0)] = 30.0
-    # back-pressure (app.admission), per worker process
-    max_concurrent_morphs: Annotated[int, Field(ge=1)] = 2
-    morph_queue_size: Annotated[int, Field(ge=0)] = 32
-    queue_timeout_seconds: Annotated[float, Field(gt=0)] = 30.0
-    # uvicorn's timeout_graceful_shutdown for `python -m app.main`
-    shutdown_timeout_seconds: Annotated[int, Field(ge=0)] = 25
-    # app.observability: our JSON access log (replaces uvicorn's) and GET /metrics
-    access_log: bool = True
-    metrics_enabled: bool = True
+    host: str = Field("127.0.0.1", description="address to listen on (`0.0.0.0` in a container)")
+    port: Annotated[int, Field(ge=1, le=65535)] = Field(8000, description="TCP port")
+    workers: Annotated[int, Field(ge=1)] = Field(
+        1, description="uvicorn worker processes; match the CPUs you give the service")
+    log_level: Literal["critical", "error", "warning", "info", "debug", "trace"] = Field(
+        "info", description="`critical`, `error`, `warning`, `info`, `debug` or `trace`; the access log is at `info`")
+    cors_origins: Annotated[list[str], NoDecode] = Field(
+        [], description="browser origins allowed by CORS; none: no CORS headers at all")
+    api_keys: Annotated[list[SecretStr], NoDecode] = Field(
+        [], description="API keys; when set, every `/v1` route needs one (see below)")
+    max_body_bytes: Annotated[int, Field(gt=0)] = Field(
+        128 * MIB, description="request body size; over it: 413, from Content-Length or while reading")
+    max_vertices: Annotated[int, Field(gt=0)] = Field(_JOB.max_vertices, description="mesh vertices per request (422)")
+    max_joints: Annotated[int, Field(gt=0)] = Field(_JOB.max_joints, description="skeleton joints per request (422)")
+    max_frames: Annotated[int, Field(ge=2)] = Field(_JOB.max_frames, description="frames per request (422)")
+    max_output_bytes: Annotated[int, Field(gt=0)] = Field(
+        _JOB.max_output_bytes, description="estimated response size for the chosen format (422)")
+    max_work: Annotated[int, Field(gt=0)] = Field(
+        _JOB.max_work, description="compute budget of one morph: frames × points (vertices or joints); over it: 422 "
+        "before any frame")
+    max_document_bytes: Annotated[int, Field(gt=0)] = Field(
+        _JOB.max_document_bytes, description="estimated size of a glb/gltf document, which is built whole in memory "
+        "(422 before any work)")
+    header_timeout_seconds: Annotated[float, Field(gt=0)] = Field(
+        10.0, description="a request's headers must arrive within this, else the connection is closed (`python -m "
+        "app.main`)")
+    body_timeout_seconds: Annotated[float, Field(gt=0)] = Field(
+        30.0, description="a morph's or encode's whole body must arrive within this, else 408 and the connection is "
+        "closed")
+    max_concurrent_morphs: Annotated[int, Field(ge=1)] = Field(
+        2, description="morph requests that run at once in one worker")
+    morph_queue_size: Annotated[int, Field(ge=0)] = Field(
+        32, description="morph requests that may wait for a slot in one worker; beyond: 503 (0: no queue)")
+    queue_timeout_seconds: Annotated[float, Field(gt=0)] = Field(
+        30.0, description="longest wait in the queue; then 503")
+    shutdown_timeout_seconds: Annotated[int, Field(ge=0)] = Field(
+        25, description="after SIGTERM, how long running requests and streams may go on (0: cut at once)")
+    access_log: bool = Field(True, description="one JSON line per request on stderr")
+    metrics_enabled: bool = Field(True, description="`GET /metrics` (Prometheus)")
 
     @field_validator("cors_origins", "api_keys", mode="before")
     @classmethod

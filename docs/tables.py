@@ -1,8 +1,8 @@
-"""The documentation's tables of formats, methods, options and inputs, made from the registries.
+"""The documentation's tables of formats, methods, options, inputs and settings, made from the code.
 
 The README and docs/api.md hold each table between ``<!-- registry:NAME -->`` and
-``<!-- /registry:NAME -->``. ``python docs/tables.py`` rewrites them from `shapespace.methods`
-and `shapespace.io.registry`; ``python docs/tables.py --check`` exits 1 when one is stale
+``<!-- /registry:NAME -->``. ``python docs/tables.py`` rewrites them from `shapespace.methods`,
+`shapespace.io.registry` and `app.settings.Settings` (each field's description); ``python docs/tables.py --check`` exits 1 when one is stale
 (tests/test_docs.py runs it), so the docs never list a format or an option the code lacks.
 """
 
@@ -11,6 +11,8 @@ from __future__ import annotations
 import re
 import sys
 from pathlib import Path
+
+sys.path.insert(0, str(Path(__file__).resolve().parents[1]))  # this checkout's packages, from anywhere
 
 from shapespace.io.registry import INPUTS, OUTPUTS, PLURAL
 from shapespace.methods import DEFAULT_METHOD, METHODS, OPTIONS
@@ -58,7 +60,30 @@ def inputs() -> str:
     return "\n".join(rows)
 
 
-TABLES = {"formats": formats, "methods": methods, "options": options, "inputs": inputs}
+def _setting_default(value) -> str:
+    if isinstance(value, bool):
+        return f"`{'true' if value else 'false'}`"
+    if isinstance(value, list):
+        return "none" if not value else f"`{','.join(map(str, value))}`"
+    if isinstance(value, float) and value.is_integer():
+        value = int(value)
+    if isinstance(value, int) and value >= 1 << 20 and value % (1 << 20) == 0:
+        unit, size = ("GiB", value >> 30) if value % (1 << 30) == 0 else ("MiB", value >> 20)
+        return f"`{value}` ({size} {unit})"
+    return f"`{value}`"
+
+
+def settings() -> str:
+    from app.settings import Settings
+
+    rows = ["| variable | default | meaning |", "|---|---|---|"]
+    for name, field in Settings.model_fields.items():
+        assert field.description, f"Settings.{name} has no description"
+        rows.append(f"| `SHAPESPACE_{name.upper()}` | {_setting_default(field.default)} | {field.description} |")
+    return "\n".join(rows)
+
+
+TABLES = {"formats": formats, "methods": methods, "options": options, "inputs": inputs, "settings": settings}
 BLOCK = re.compile(r"(<!-- registry:(\w+) -->\n)(?:.*?\n)?(<!-- /registry:\2 -->)", re.S)
 
 
