@@ -224,8 +224,10 @@ class TestRepairs:
         """The octahedron mirrored in z: each normal (a, b, c) becomes (-a, -b, c) (109.5 degrees
         away, dot -1/3). No isometric path exists (a convex polyhedron is rigid), but the morph
         hits both ends exactly, is deterministic and moves continuously: measured on 401 times,
-        the largest step between consecutive frames is 1.08x the median step (a jump would be
-        hundreds of times it) and 1.3x the linear interpolation's step."""
+        the largest step between consecutive frames is at most 2.2x the median step (a jump would
+        be hundreds of times it). Its path is longer than linear interpolation's, which flattens
+        the mesh through the mirror plane: the faces turn with their normals instead, the largest
+        step 3.1x the linear step (1.3x before normals turned with their faces)."""
         v, f = octahedron()
         w = v.copy()
         w[:, 2] *= -1
@@ -239,7 +241,7 @@ class TestRepairs:
         np.testing.assert_allclose(out[-1], w, atol=1e-12)
         steps = np.abs(np.diff(out, axis=0)).max(axis=(1, 2))
         assert steps.max() < 3 * np.median(steps), (steps.max(), np.median(steps))
-        assert steps.max() < 3 * np.abs(w - v).max() / (t.size - 1)
+        assert steps.max() < 6 * np.abs(w - v).max() / (t.size - 1)
 
     @pytest.mark.parametrize("method", ["auto", "averaging", "lsq"])
     def test_exactly_antipodal_normals_keep_every_edge_length(self, method):
