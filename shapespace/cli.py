@@ -47,7 +47,7 @@ from shapespace.errors import ShapeSpaceError
 from shapespace.io.errors import FileFormatError
 from shapespace.io.inputs import GLTF_SUFFIXES, Upload, read_input
 from shapespace.io.obj_stream import frame_text
-from shapespace.io.registry import MESH_FORMATS, OUTPUTS
+from shapespace.io.registry import MESH_FORMATS, OUTPUTS, parameters
 from shapespace.jobs import mesh_encoding, mesh_job, skeleton_encoding, skeleton_job
 from shapespace.mesh import WELD_DEFAULT
 from shapespace.methods import DEFAULT_METHOD, METHODS, OPTIONS
@@ -161,6 +161,8 @@ def _add_input_flags(p: argparse.ArgumentParser, *, encode: bool) -> None:
     m = p.add_argument_group("mesh files")
     m.add_argument("--target", help="one glTF/GLB with morph targets: target name or 0-based index "
                    "(pose 1 = base + target" + ("" if encode else "; default 0") + ")")
+    m.add_argument("--mesh", help="one glTF/GLB with morph targets: " + parameters("mesh")["mesh"].help
+                   + " (default auto)")
     m.add_argument("--file-type", choices=MESH_FORMATS, help="mesh format of both files when the names do not tell")
     m.add_argument("--weld", action=argparse.BooleanOptionalAction, default=None,
                    help="merge vertices that coincide in both poses, e.g. UV seams (default: "
@@ -287,7 +289,7 @@ def classify(args: argparse.Namespace, *, encode: bool = False) -> Inputs:
     skeleton_times = args.time0 is not None or args.time1 is not None or args.animation is not None
     s0 = _suffix(p0, args.file_type)
     if p1 is not None:
-        if skeleton_frames or skeleton_times or args.target is not None:
+        if skeleton_frames or skeleton_times or args.target is not None or args.mesh is not None:
             raise CLIError("two files are one mesh in two poses: --frame0/--frame1, --time0/--time1, --animation "
                            "and --target go with a single file")
         for path in (p0, p1):
@@ -310,7 +312,7 @@ def classify(args: argparse.Namespace, *, encode: bool = False) -> Inputs:
                 raise CLIError(f"{p0}: give --time1 (and --time0, default 0): the animation times of the two poses")
             return Inputs("skeleton", {"model": p0}, {"time0": args.time0, "time1": args.time1,
                                                       "animation": args.animation, "file_type": args.file_type})
-        return Inputs("mesh", {"model": p0}, {"target": args.target, "file_type": args.file_type})
+        return Inputs("mesh", {"model": p0}, {"target": args.target, "mesh": args.mesh, "file_type": args.file_type})
     if s0 in MESH_FORMATS:
         if encode and not (skeleton_frames or skeleton_times or args.target is not None):
             return Inputs("mesh", {"pose0": p0}, {"file_type": args.file_type})

@@ -196,6 +196,7 @@ FILE_INPUTS: dict[str, Input] = {i.name: i for i in (
            Parameter("animation", str, "0", "animation: a name or a 0-based index"), FILE_TYPE)),
 )}
 
+
 def choose_input(kind: str, files: Mapping[str, Upload]) -> Input:
     """The input of `kind` ('mesh' or 'skeleton') whose file fields the given ones are (its
     first field at least), or ChoiceError naming every way."""
