@@ -291,7 +291,7 @@ def classify(args: argparse.Namespace, *, encode: bool = False) -> Inputs:
     if p1 is not None:
         if skeleton_frames or skeleton_times or args.target is not None or args.mesh is not None:
             raise CLIError("two files are one mesh in two poses: --frame0/--frame1, --time0/--time1, --animation "
-                           "and --target go with a single file")
+                           "--target and --mesh go with a single file")
         for path in (p0, p1):
             if _suffix(path, args.file_type) not in MESH_FORMATS:
                 raise CLIError(f"{path}: not a mesh file (give {', '.join(MESH_FORMATS)}, or --file-type)")
