@@ -24,6 +24,7 @@ from pydantic import AllowInfNan, BaseModel, ConfigDict, Field, Strict, WithJson
 from shapespace.io.registry import OUTPUTS, parameters
 from shapespace.mesh import WELD_DEFAULT
 from shapespace.methods import DEFAULT_METHOD, METHODS, OPTIONS
+from shapespace.specs import DEFAULT_ANIMATION, INTERPOLATIONS, TIMELINES
 
 MAX_COORDINATE = 1e15
 """Largest coordinate magnitude accepted: squared lengths and float32 output stay finite."""
@@ -43,6 +44,14 @@ ParentIndex = Annotated[int, Strict(), Field(ge=-1, le=MAX_INDEX)]
 UnitTime = Annotated[float, Strict(), AllowInfNan(False), Field(ge=0.0, le=1.0)]
 FrameCount = Annotated[int, Strict(), Field(ge=2)]
 Fps = Annotated[float, Strict(), AllowInfNan(False), Field(gt=0.0, le=1000.0)]
+Timeline = Literal[TIMELINES]  # type: ignore[valid-type]
+InterpolationName = Literal[INTERPOLATIONS]  # type: ignore[valid-type]
+AnimationName = Annotated[str, Field(min_length=1, max_length=256)]
+_TIMELINE_HELP = ("where frame i sits on the clip: uniform, at i / fps; times, at times[i] * (k - 1) / fps (times "
+                  "strictly increasing). The clip lasts k / fps either way: the last frame is held for 1 / fps, so a "
+                  "looping player shows every frame")
+_INTERPOLATION_HELP = "STEP or LINEAR between frames in glb/gltf output; default STEP for meshes, LINEAR for skeletons"
+_NAME_HELP = "name of the animation (the clip) in glb/gltf output and in the header of every format"
 WeldTolerance = Annotated[float, Strict(), AllowInfNan(False), Field(gt=0.0, le=MAX_COORDINATE)]
 JointName = Annotated[str, Strict(), Field(min_length=1, max_length=256)]
 QuaternionComponent = Annotated[float, Strict(), AllowInfNan(False), Field(ge=-MAX_COORDINATE, le=MAX_COORDINATE)]
@@ -68,6 +77,10 @@ class _Timing(_Strict):
         None, description="explicit morph times in [0, 1]; give this or `frames`")
     fps: Fps = Field(30.0, description="playback rate of glTF output (frame i at i / fps seconds)")
     format: FormatName | None = Field(None, description="output format; default from the Accept header, else json")
+    timeline: Timeline = Field("uniform", description=_TIMELINE_HELP)
+    interpolation: InterpolationName | None = Field(None, description=_INTERPOLATION_HELP)
+    name: Annotated[str, Strict(), Field(min_length=1, max_length=256)] = Field(DEFAULT_ANIMATION,
+                                                                                description=_NAME_HELP)
 
 
 class _Skeleton(_Strict):
@@ -193,6 +206,9 @@ class _Form(BaseModel):
     fps: Annotated[float, AllowInfNan(False), Field(gt=0.0, le=1000.0)] = 30.0
     format: FormatName | None = None
     align: bool = True
+    timeline: Timeline = Field("uniform", description=_TIMELINE_HELP)
+    interpolation: InterpolationName | None = Field(None, description=_INTERPOLATION_HELP)
+    name: AnimationName = Field(DEFAULT_ANIMATION, description=_NAME_HELP)
 
     @field_validator("times", mode="before")
     @classmethod
@@ -254,6 +270,12 @@ class MorphHeader(BaseModel):
     frames: int
     times: list[float]
     fps: float
+    name: str = Field(description="the animation's name (the clip of glb/gltf output)")
+    timeline: Literal[TIMELINES] = Field(description="uniform or times: where frame i sits on the clip")  # type: ignore[valid-type]
+    interpolation: Literal[INTERPOLATIONS] = Field(  # type: ignore[valid-type]
+        description="STEP or LINEAR: between frames of glb/gltf output")
+    key_times: list[float] = Field(description="seconds of each frame on the clip")
+    duration: float = Field(description="the clip's length, frames / fps: the last frame is held for 1 / fps")
     method: str | None = Field(description="the mesh method used ('auto' resolved); null for skeletons")
     names: list[str] | None = Field(None, description="skeleton joint names")
     parents: list[int] | None = Field(None, description="skeleton parent indices (-1 at the root)")

@@ -80,7 +80,8 @@ def choose_format(explicit: str | None, accept: str | None) -> str:
 
 
 def _timing(req: Any) -> Timing:
-    return Timing(req.frames, None if req.times is None else tuple(req.times), req.fps)
+    return Timing(req.frames, None if req.times is None else tuple(req.times), req.fps, req.timeline,
+                  req.interpolation, req.name)
 
 
 def _points(value: list) -> np.ndarray:

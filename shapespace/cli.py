@@ -51,7 +51,7 @@ from shapespace.io.registry import MESH_FORMATS, OUTPUTS
 from shapespace.jobs import mesh_encoding, mesh_job, skeleton_encoding, skeleton_job
 from shapespace.mesh import WELD_DEFAULT
 from shapespace.methods import DEFAULT_METHOD, METHODS, OPTIONS
-from shapespace.specs import Limits, MeshSpec, SkeletonSpec, Timing
+from shapespace.specs import DEFAULT_ANIMATION, INTERPOLATIONS, TIMELINES, Limits, MeshSpec, SkeletonSpec, Timing
 
 PROG = "shapespace"
 DEFAULT_FRAMES = 30
@@ -233,6 +233,13 @@ def build_parser() -> argparse.ArgumentParser:
                              help=f"{option.help}; {option.minimum}..{option.maximum}, default {option.default} "
                              f"(methods {users})")
     morph.add_argument("--fps", type=_fps, default=30.0, help="glTF playback rate: frame i at i / fps s (default 30)")
+    morph.add_argument("--timeline", choices=TIMELINES, default="uniform",
+                       help="where frame i sits on the clip: uniform (i / fps, the default) or times "
+                       "(times[i] * (k - 1) / fps); the clip lasts k / fps, the last frame held for 1 / fps")
+    morph.add_argument("--interpolation", choices=INTERPOLATIONS, default=None,
+                       help="between frames of glb/gltf output (default STEP for meshes, LINEAR for skeletons)")
+    morph.add_argument("--name", default=DEFAULT_ANIMATION,
+                       help=f"the animation's name in glb/gltf output and every header (default {DEFAULT_ANIMATION})")
     morph.add_argument("--format", choices=FORMATS, help="output format (see above)")
     morph.add_argument("-o", "--output", metavar="OUT", help="output file (every format but obj) or folder (obj); "
                        "streams go to stdout without it")
@@ -475,8 +482,9 @@ def cmd_morph(args: argparse.Namespace) -> int:
 
 def _morph_local(args, inputs: Inputs, fmt: str, progress: Progress) -> None:
     spec = read_spec(inputs, args)
-    timing = Timing(_frame_count(args), None, float(args.fps)) if args.times is None else \
-        Timing(None, tuple(args.times), float(args.fps))
+    clip = (args.timeline, args.interpolation, args.name)
+    timing = Timing(_frame_count(args), None, float(args.fps), *clip) if args.times is None else \
+        Timing(None, tuple(args.times), float(args.fps), *clip)
     build = mesh_job if inputs.kind == "mesh" else skeleton_job
     job = build(spec, timing, fmt if fmt in DOCUMENTS else "ndjson", LIMITS)
     frames = (FrameData(batch.start + i, float(t), batch.positions[i],
@@ -492,6 +500,9 @@ def _morph_local(args, inputs: Inputs, fmt: str, progress: Progress) -> None:
 
 
 def _morph_remote(args, inputs: Inputs, fmt: str, progress: Progress) -> None:
+    if (args.timeline, args.interpolation, args.name) != ("uniform", None, DEFAULT_ANIMATION):
+        raise CLIError("--timeline, --interpolation and --name are not sent by the Python client yet; run without "
+                       "--server (or send them in the request body yourself)")
     client_module = _client_module()
     with client_module.Client(args.server, args.api_key, timeout=args.timeout) as client:
         stream = _client_call(client, inputs, args, args.transport)

@@ -61,6 +61,26 @@ class MorphJob:
     name: str
     names: list[str] | None = None
     on_decode: Callable[[int], None] | None = None
+    timing: Timing = Timing()
+    """the clip: timeline, interpolation and animation name (its frames/times are already `times`)"""
+    source_document: Any = None
+    """the input glTF when the spec had one (`SourceDocument`): document outputs add the morph to it"""
+
+    @property
+    def interpolation(self) -> str:
+        """STEP or LINEAR between frames of document outputs (the timing's, else STEP for meshes)."""
+        if self.timing.interpolation is not None:
+            return self.timing.interpolation
+        return "STEP" if self.kind == "mesh" else "LINEAR"
+
+    @property
+    def animation(self) -> str:
+        """The name of the animation (clip)."""
+        return self.timing.name
+
+    def key_times(self) -> tuple[np.ndarray, float]:
+        """Seconds of each frame on the clip and the clip's length, frames / fps (`Timing.key_times`)."""
+        return self.timing.key_times(self.times)
 
     @property
     def count(self) -> int:
@@ -89,6 +109,9 @@ class MorphJob:
             "times": self.times.tolist(),
             "fps": self.fps,
         }
+        seconds, duration = self.key_times()
+        head.update({"name": self.animation, "timeline": self.timing.timeline, "interpolation": self.interpolation,
+                     "key_times": seconds.tolist(), "duration": duration})
         if self.kind == "mesh":
             head["method"] = self.morph.method
             head["faces"] = self.morph.faces
@@ -144,9 +167,11 @@ class MorphJob:
         return self.document(positions, rotations)
 
 
-def check_output(fmt: str, kind: str, n: int, k: int, faces: int, limits: Limits, *, orientations: bool) -> None:
-    """OutputTooLargeError when the format's estimate of k frames of n points is over the limit."""
-    size = output(fmt).estimate(kind, n, k, faces, orientations)
+def check_output(fmt: str, kind: str, n: int, k: int, faces: int, limits: Limits, *, orientations: bool,
+                 extra: int = 0) -> None:
+    """OutputTooLargeError when the format's estimate of k frames of n points (plus `extra` bytes: an input
+    document the output carries) is over the limit."""
+    size = output(fmt).estimate(kind, n, k, faces, orientations) + (extra if output(fmt).document else 0)
     if size > limits.max_output_bytes:
         raise OutputTooLargeError(f"the {fmt} output would be about {size:,} bytes ({k} frames of {n:,} points), "
                                   f"more than the limit of {limits.max_output_bytes:,} (max_output_bytes); "
@@ -206,9 +231,13 @@ def mesh_job(spec: MeshSpec, timing: Timing, fmt: str, limits: Limits = Limits()
     check_count(spec.source, "vertices", n, limits.max_vertices, "max_vertices")
     _pose1(spec)
     times = timing.resolve(limits)
-    check_output(fmt, "mesh", n, times.size, int(spec.faces.shape[0]), limits, orientations=False)
+    timing.check()
+    timing.key_times(times)
+    check_output(fmt, "mesh", n, times.size, int(spec.faces.shape[0]), limits, orientations=False,
+                 extra=_document_bytes(spec, times.size))
     check_work(times.size, n, limits, what="vertices")
-    return MorphJob("mesh", build_mesh(spec), times, timing.fps, fmt, spec.name, None, on_decode)
+    return MorphJob("mesh", build_mesh(spec), times, timing.fps, fmt, spec.name, None, on_decode, timing,
+                    spec.document)
 
 
 def skeleton_job(spec: SkeletonSpec, timing: Timing, fmt: str, limits: Limits = Limits(),
@@ -218,9 +247,22 @@ def skeleton_job(spec: SkeletonSpec, timing: Timing, fmt: str, limits: Limits = 
     check_count(spec.source, "joints", n, limits.max_joints, "max_joints")
     _pose1(spec)
     times = timing.resolve(limits)
-    check_output(fmt, "skeleton", n, times.size, 0, limits, orientations=spec.rotations0 is not None)
+    timing.check()
+    timing.key_times(times)
+    check_output(fmt, "skeleton", n, times.size, 0, limits, orientations=spec.rotations0 is not None,
+                 extra=_document_bytes(spec, times.size))
     check_work(times.size, n, limits, what="joints")
-    return MorphJob("skeleton", build_skeleton(spec), times, timing.fps, fmt, spec.name, spec.names, on_decode)
+    return MorphJob("skeleton", build_skeleton(spec), times, timing.fps, fmt, spec.name, spec.names, on_decode,
+                    timing, spec.document)
+
+
+def _document_bytes(spec: MeshSpec | SkeletonSpec, k: int) -> int:
+    """What an input document adds to a document output: its own size, and for a mesh the NORMAL and
+    TANGENT deltas of every frame (the POSITION deltas are in the output's own estimate)."""
+    document = spec.document
+    if document is None:
+        return 0
+    return int(document.size) + (k * 24 * int(spec.pose0.shape[0]) if isinstance(spec, MeshSpec) else 0)
 
 
 def _alignment(alignment) -> dict[str, Any]:

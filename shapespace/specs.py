@@ -18,6 +18,9 @@ from .mesh import WELD_DEFAULT
 from .methods import DEFAULT_METHOD
 
 MIB, GIB = 1 << 20, 1 << 30
+TIMELINES = ("uniform", "times")
+INTERPOLATIONS = ("STEP", "LINEAR")
+DEFAULT_ANIMATION = "shapespace-morph"
 
 
 @dataclass(frozen=True)
@@ -40,6 +43,43 @@ class Timing:
     frames: int | None = None
     times: tuple[float, ...] | None = None
     fps: float = 30.0
+    timeline: str = "uniform"
+    """where frame i sits on the clip: "uniform", at i / fps; "times", at times[i] * (k - 1) / fps (the morph
+    time scaled so t = 1 is the last frame's uniform place). Either way the clip lasts k / fps: the last frame is
+    held for 1 / fps, so a looping player shows every frame, pose 1 included."""
+    interpolation: str | None = None
+    """"STEP" or "LINEAR" between frames in document outputs; None: STEP for meshes, LINEAR for skeletons"""
+    name: str = DEFAULT_ANIMATION
+    """the name of the animation (clip) in document outputs and in the header of every output"""
+
+    def check(self) -> None:
+        """ChoiceError for a timeline or interpolation that is not one of the known ones."""
+        if self.timeline not in TIMELINES:
+            raise ChoiceError(f"timeline {self.timeline!r} is not one of {', '.join(TIMELINES)}", field="timeline")
+        if self.interpolation is not None and self.interpolation not in INTERPOLATIONS:
+            raise ChoiceError(f"interpolation {self.interpolation!r} is not one of {', '.join(INTERPOLATIONS)}",
+                              field="interpolation")
+        if not isinstance(self.name, str) or not self.name or len(self.name) > 256:
+            raise ChoiceError("name must be 1 to 256 characters", field="name")
+
+    def key_times(self, times: np.ndarray) -> tuple[np.ndarray, float]:
+        """Seconds of each frame on the clip (k,) and the clip's length k / fps (see `timeline`).
+
+        >>> Timing(frames=3, fps=10).key_times(np.linspace(0, 1, 3))
+        (array([0. , 0.1, 0.2]), 0.3)
+        >>> Timing(times=(0, 0.25, 1), fps=10, timeline="times").key_times(np.array([0, 0.25, 1]))
+        (array([0.  , 0.05, 0.2 ]), 0.3)
+        """
+        k = int(times.size)
+        if self.timeline == "times":
+            if k > 1 and not (np.diff(times) > 0).all():
+                raise ChoiceError("timeline 'times' places the frames at their times, so times must be strictly "
+                                  "increasing; use timeline 'uniform' for repeated or unordered times",
+                                  fields=("times", "timeline"))
+            seconds = np.asarray(times, dtype=np.float64) * (max(k - 1, 0) / self.fps)
+        else:
+            seconds = np.arange(k, dtype=np.float64) / self.fps
+        return seconds, k / self.fps
 
     def resolve(self, limits: Limits) -> np.ndarray:
         """Frame times (k,): i / (k - 1) for `frames`, else `times`; exactly one must be given."""
@@ -76,6 +116,9 @@ class MeshSpec:
     options: dict[str, Any] = field(default_factory=dict)
     name: str = "mesh-morph"
     source: str = "pose0"
+    document: Any = None
+    """the input glTF (`shapespace.io.gltf.SourceDocument`) when the mesh came from one: the glb/gltf output is
+    then that document with the morph added"""
 
 
 @dataclass(frozen=True, eq=False)
@@ -97,6 +140,9 @@ class SkeletonSpec:
     align: bool = True
     name: str = "skeleton-morph"
     source: str = "parents"
+    document: Any = None
+    """the input glTF (`shapespace.io.gltf.SourceDocument`) when the skin came from one: the glb/gltf output is
+    then that document with the morph added on its joint nodes"""
 
 
 def check_count(field: str, what: str, n: int, limit: int, setting: str) -> None:

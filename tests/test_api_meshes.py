@@ -110,7 +110,7 @@ def test_gltf_document_holds_every_frame(client, fmt):
     doc = json.loads(r.content[20:20 + struct.unpack_from("<I", r.content, 12)[0]]) if fmt == "glb" else r.json()
     assert len(doc["meshes"][0]["primitives"][0]["targets"]) == 4
     times = doc["accessors"][doc["animations"][0]["samplers"][0]["input"]]
-    assert times["max"] == pytest.approx([3 / 24])
+    assert times["max"] == pytest.approx([4 / 24])  # the closing key: frame 3 held for 1 / fps
 
 
 def test_weld_and_candidates_reach_the_core(client, decode_stream):

@@ -7,18 +7,20 @@ import numpy as np
 
 from .entries import Output
 from .gltf_writer import mesh_animation, skeleton_animation
-from .streams import HEADER_OVERHEAD
+from .streams import HEADER_OVERHEAD, TEXT_COORDINATE
 
 GLTF_SKELETON_JOINT = 1200 + 64 + 320  # node, accessors, channels as JSON; bind matrix; bone mesh
 GLTF_MESH_FRAME = 160
+GLTF_CLIP = 512
 
 
 def glb_bytes(kind: str, n: int, k: int, faces: int, orientations: bool) -> int:
     """Upper estimate of a GLB morph: meshes as a morph target per frame, skeletons as joint
     channels (rotation channels always, so `orientations` does not change it)."""
+    clip = GLTF_CLIP + k * TEXT_COORDINATE  # the closing key and the extras (fps, timeline, the times)
     if kind == "mesh":
-        return HEADER_OVERHEAD + 12 * n + 12 * faces + k * (12 * n + 8 + GLTF_MESH_FRAME) + 4 * k * k
-    return HEADER_OVERHEAD + n * GLTF_SKELETON_JOINT + k * (4 + 28 * n)
+        return HEADER_OVERHEAD + clip + 12 * n + 12 * faces + k * (12 * n + 8 + GLTF_MESH_FRAME) + 4 * k * (k + 1)
+    return HEADER_OVERHEAD + clip + n * GLTF_SKELETON_JOINT + (k + 1) * (4 + 28 * n)
 
 
 def gltf_bytes(kind: str, n: int, k: int, faces: int, orientations: bool) -> int:
@@ -26,15 +28,28 @@ def gltf_bytes(kind: str, n: int, k: int, faces: int, orientations: bool) -> int
     return glb_bytes(kind, n, k, faces, orientations) * 4 // 3 + HEADER_OVERHEAD
 
 
+def clip(job) -> dict:
+    """The job's clip as writer keywords: key times on the timeline, the closing key at
+    frames / fps, the interpolation, the animation's name and its extras (fps, timeline, frames)."""
+    seconds, duration = job.key_times()
+    extras = {"shapespace": {"fps": float(job.fps), "timeline": job.timing.timeline, "frames": int(job.times.size),
+                             "times": [float(t) for t in job.times], "interpolation": job.interpolation}}
+    return {"times": seconds, "duration": duration, "interpolation": job.interpolation,
+            "animation_name": job.animation, "extras": extras}
+
+
 def _writer(binary: bool):
     def write(job, frames: np.ndarray, rotations: np.ndarray | None = None) -> bytes:
         """The job's animation from its (k, n, 3) frames and, for a skeleton, (k, n, 4) world
-        joint orientations (None: identity joints)."""
+        joint orientations (None: identity joints); into the input document when the job has one."""
+        if job.source_document is not None:
+            from .gltf_roundtrip import write_roundtrip
+            return write_roundtrip(job, frames, rotations, binary=binary)
         if job.kind == "mesh":
             return mesh_animation(job.morph.faces, job.morph.pose0, frames, fps=job.fps, binary=binary,
-                                  name=job.name)
+                                  name=job.name, **clip(job))
         return skeleton_animation(job.morph.topology.parents, job.names, frames, frames_rotations=rotations,
-                                  fps=job.fps, binary=binary, name=job.name)
+                                  fps=job.fps, binary=binary, name=job.name, **clip(job))
     return write
 
 

@@ -42,7 +42,7 @@ from gltflib import (
 
 from ..kinematics import bone_octahedra, continuous_quaternions, inverse_bind_matrices, world_to_local
 
-__all__ = ["mesh_animation", "skeleton_animation"]
+__all__ = ["clip_keys", "mesh_animation", "skeleton_animation"]
 
 GENERATOR = "shapespace gltf_writer"
 
@@ -55,7 +55,8 @@ _COMPONENT_TYPES = {
 _COMPONENTS = {"SCALAR": 1, "VEC3": 3, "VEC4": 4, "MAT4": 16}
 
 
-def mesh_animation(faces, base, frames, *, fps=30.0, times=None, binary=True, name="shapespace") -> bytes:
+def mesh_animation(faces, base, frames, *, fps=30.0, times=None, binary=True, name="shapespace", duration=None,
+                   interpolation="STEP", animation_name=None, extras=None) -> bytes:
     """Encode a vertex animation of a triangle mesh as morph targets.
 
     faces (m,3) int, base (n,3) = pose0 vertex positions, frames (k,n,3) = positions per frame.
@@ -64,6 +65,11 @@ def mesh_animation(faces, base, frames, *, fps=30.0, times=None, binary=True, na
     STEP 'weights' animation with keys at i/fps (or `times`, in seconds) turns target i fully
     on at key i. Returns GLB bytes if binary else glTF JSON bytes (UTF-8) with the buffer
     embedded as a data URI.
+
+    `duration` (seconds, after the last key) adds a closing key that holds the last frame until
+    then, so a looping player shows the last frame for as long as the others (`clip_keys`);
+    `interpolation` is STEP or LINEAR (LINEAR blends consecutive frames); `animation_name`
+    names the animation (default `name`) and `extras` becomes its extras.
     """
     name = str(name)
     base = _float_array("base", base, (None, 3))
@@ -75,7 +81,7 @@ def mesh_animation(faces, base, frames, *, fps=30.0, times=None, binary=True, na
     if k == 0:
         raise ValueError("frames must have at least one frame")
     indices = _indices("faces", faces, n)
-    key_times = _key_times(k, fps, times)
+    key_times = clip_keys(k, fps, times, duration)
 
     doc = _Document()
     position = doc.add_accessor(_float32("base", base), "VEC3", BufferTarget.ARRAY_BUFFER)
@@ -86,7 +92,8 @@ def mesh_animation(faces, base, frames, *, fps=30.0, times=None, binary=True, na
         for i in range(k)
     ]
     time_accessor = doc.add_accessor(key_times, "SCALAR")
-    weights_accessor = doc.add_accessor(np.eye(k, dtype="<f4").reshape(-1), "SCALAR")
+    weights = np.eye(k, dtype="<f4")[_key_rows(k, key_times)]
+    weights_accessor = doc.add_accessor(weights.reshape(-1), "SCALAR")
 
     mesh = Mesh(
         name=name,
@@ -94,11 +101,13 @@ def mesh_animation(faces, base, frames, *, fps=30.0, times=None, binary=True, na
         weights=[0.0] * k,
     )
     animation = Animation(
-        name=name,
+        name=name if animation_name is None else str(animation_name),
         samplers=[
-            AnimationSampler(input=time_accessor, output=weights_accessor, interpolation=Interpolation.STEP.value)
+            AnimationSampler(input=time_accessor, output=weights_accessor,
+                             interpolation=_interpolation(interpolation))
         ],
         channels=[Channel(sampler=0, target=Target(node=0, path=AnimationTargetPath.WEIGHTS.value))],
+        extras=extras,
     )
     return doc.finish(
         nodes=[Node(name=name, mesh=0)],
@@ -120,6 +129,11 @@ def skeleton_animation(
     binary=True,
     bone_mesh=True,
     name="shapespace",
+    times=None,
+    duration=None,
+    interpolation="LINEAR",
+    animation_name=None,
+    extras=None,
 ) -> bytes:
     """Encode a skeleton animation as a glTF joint hierarchy with TRS animation and a skin.
 
@@ -132,6 +146,7 @@ def skeleton_animation(
     joins all joint nodes with inverse bind matrices from frame 0 and the root as skeleton.
     With bone_mesh, a scene-root mesh node shows each bone as a thin octahedron skinned
     rigidly to the joints at its two ends. Returns GLB bytes or embedded glTF JSON bytes.
+    `times`, `duration`, `interpolation`, `animation_name` and `extras` as for `mesh_animation`.
     """
     name = str(name)
     parents, root, children = _hierarchy(parents)
@@ -142,7 +157,8 @@ def skeleton_animation(
     if k == 0:
         raise ValueError("frames_positions must have at least one frame")
     world_rot = _world_rotations(frames_rotations, k, n)
-    key_times = _key_times(k, fps, None)
+    key_times = clip_keys(k, fps, times, duration)
+    rows = _key_rows(k, key_times)
 
     local_t, local_q = world_to_local(parents, positions, world_rot)
     translations = _float32("local joint translations", local_t)
@@ -165,11 +181,12 @@ def skeleton_animation(
     skin = Skin(name=name, joints=list(range(n)), skeleton=root, inverseBindMatrices=ibm_accessor)
 
     time_accessor = doc.add_accessor(key_times, "SCALAR")
-    translation_accessors = doc.add_accessor_block(np.ascontiguousarray(translations.transpose(1, 0, 2)), "VEC3")
-    rotation_accessors = doc.add_accessor_block(np.ascontiguousarray(rotations.transpose(1, 0, 2)), "VEC4")
+    translation_accessors = doc.add_accessor_block(
+        np.ascontiguousarray(translations[rows].transpose(1, 0, 2)), "VEC3")
+    rotation_accessors = doc.add_accessor_block(np.ascontiguousarray(rotations[rows].transpose(1, 0, 2)), "VEC4")
     samplers = []
     channels = []
-    linear = Interpolation.LINEAR.value
+    linear = _interpolation(interpolation)
     for j in range(n):
         for path, output in (
             (AnimationTargetPath.TRANSLATION, translation_accessors[j]),
@@ -177,7 +194,8 @@ def skeleton_animation(
         ):
             channels.append(Channel(sampler=len(samplers), target=Target(node=j, path=path.value)))
             samplers.append(AnimationSampler(input=time_accessor, output=output, interpolation=linear))
-    animation = Animation(name=name, samplers=samplers, channels=channels)
+    animation = Animation(name=name if animation_name is None else str(animation_name), samplers=samplers,
+                          channels=channels, extras=extras)
 
     meshes = None
     scene_nodes = [root]
@@ -326,6 +344,54 @@ def _indices(label: str, value, vertex_count: int) -> np.ndarray:
         if vertex_count - 1 < np.iinfo(dtype).max:
             return np.ascontiguousarray(array.reshape(-1), dtype=dtype)
     raise ValueError(f"{label}: too many vertices ({vertex_count}) for 32-bit indices")
+
+
+def clip_keys(k: int, fps, times=None, duration=None) -> np.ndarray:
+    """float32 key times of k frames: i / fps, or `times` (seconds); with `duration`, one more
+    key at `duration` that holds the last frame, every key the largest float32 not above its
+    time, so a player sampling at exactly i / fps gets frame i under STEP interpolation too.
+
+    >>> keys = clip_keys(3, 30.0, duration=0.1)
+    >>> len(keys), bool((keys.astype(float) <= [0, 1 / 30, 2 / 30, 0.1]).all()), float(keys[-1]) < 0.1
+    (4, True, True)
+    """
+    if duration is None:
+        return _key_times(k, fps, times)
+    seconds = _float_array("times", np.arange(k) / _fps(fps) if times is None else times, (k,))
+    end = float(duration)
+    if not np.isfinite(end) or (k and end <= seconds[-1]):
+        raise ValueError(f"duration must be finite and after the last key, got {duration}")
+    result = _float32_floor(np.append(seconds, end))
+    if result[0] < 0.0 or not (np.diff(result) > 0.0).all():
+        raise ValueError("key times must be non-negative and strictly increasing in float32")
+    return result
+
+
+def _float32_floor(seconds: np.ndarray) -> np.ndarray:
+    """The largest float32 not above each value."""
+    result = _float32("key times", seconds)
+    above = result.astype(np.float64) > seconds
+    result[above] = np.nextafter(result[above], np.float32(-np.inf))
+    return result
+
+
+def _key_rows(k: int, key_times: np.ndarray) -> np.ndarray:
+    """Frame index of every key: 0..k-1, and k-1 again for a closing key."""
+    return np.minimum(np.arange(key_times.shape[0]), k - 1)
+
+
+def _interpolation(value) -> str:
+    value = str(value)
+    if value not in (Interpolation.STEP.value, Interpolation.LINEAR.value):
+        raise ValueError(f"interpolation must be STEP or LINEAR, got {value!r}")
+    return value
+
+
+def _fps(fps) -> float:
+    fps = float(fps)
+    if not np.isfinite(fps) or fps <= 0.0:
+        raise ValueError(f"fps must be a positive finite number, got {fps}")
+    return fps
 
 
 def _key_times(k: int, fps, times) -> np.ndarray:
