@@ -1,5 +1,6 @@
 """Document outputs: the whole morph as one glTF 2.0 animation (GLB, or .gltf with the buffer
-embedded), written by `shapespace.io.gltf_writer` after the last frame is decoded."""
+embedded), written by `shapespace.io.gltf_writer` after the last frame is decoded; when the job's
+input was a glTF (`job.source_document`), by `shapespace.io.gltf_roundtrip` into that document."""
 
 from __future__ import annotations
 
@@ -54,7 +55,8 @@ def _writer(binary: bool):
 
 
 _ANIMATION = ("an animation at fps: meshes as one morph target per frame stepped by a weights channel; "
-              "skeletons as a joint hierarchy with a skin, translation and rotation channels and a bone mesh")
+              "skeletons as a joint hierarchy with a skin, translation and rotation channels and a bone mesh; "
+              "a glTF/GLB input (model) comes back as itself with the morph added as one animation")
 
 DOCUMENT_OUTPUTS: dict[str, Output] = {o.name: o for o in (
     Output("glb", "model/gltf-binary", f"binary glTF 2.0: {_ANIMATION}", glb_bytes,

@@ -1159,3 +1159,99 @@ def animation_info(
             }
         )
     return info
+
+
+# -- the input document, for writing it back with the morph added ---------------------------
+
+_IMAGE_TYPES = {".png": "image/png", ".jpg": "image/jpeg", ".jpeg": "image/jpeg", ".webp": "image/webp",
+                ".ktx2": "image/ktx2"}
+
+
+@dataclass(frozen=True, eq=False)
+class SourceDocument:
+    """An input glTF as `shapespace.io.gltf_roundtrip` writes it back: its JSON (``raw``, never
+    changed here), the bytes of every buffer a bufferView uses, and the external images beside a
+    .gltf (index -> (bytes, media type), read only when ``base_dir`` was given).
+
+    ``kind`` is ``"skin"`` (``skin``, its ``joints`` as node indices, in the order of the
+    spec's joints) or ``"mesh"`` (``mesh``, the vertex count of each of its primitives in the
+    order the spec concatenates them, each primitive's NORMAL and TANGENT as float arrays or
+    None, and the outputs of the existing weights samplers on nodes of the mesh as
+    ``(animation, sampler) -> (rows, targets)`` float arrays). ``size`` is the bytes read.
+    """
+
+    raw: dict
+    buffers: dict[int, bytes]
+    images: dict[int, tuple[bytes, str]]
+    kind: str
+    size: int
+    filename: str | None = None
+    skin: int | None = None
+    joints: tuple[int, ...] = ()
+    mesh: int | None = None
+    vertex_counts: tuple[int, ...] = ()
+    normals: tuple[np.ndarray | None, ...] = ()
+    tangents: tuple[np.ndarray | None, ...] = ()
+    weight_outputs: dict[tuple[int, int], np.ndarray] = dataclasses.field(default_factory=dict)
+
+
+@guard
+def read_source(
+    data: bytes,
+    *,
+    filename: str | None = None,
+    skin: int | None = None,
+    mesh: int | None = None,
+    base_dir: str | Path | None = None,
+) -> SourceDocument:
+    """The document of an upload whose skin ``skin`` or mesh ``mesh`` (give one) is morphed, with
+    what writing it back needs (see `SourceDocument`); the same checks as the pose readers."""
+    import copy
+
+    doc = _Document(data, filename, base_dir)
+    views = doc.items("bufferViews")
+    buffers: dict[int, bytes] = {}
+    for v, view in enumerate(views):
+        b = doc.index(getattr(view, "buffer", None), "buffers", f"bufferView {v}")
+        if b not in buffers:
+            buffers[b] = bytes(doc.buffer(b, f"bufferView {v}"))
+    images: dict[int, tuple[bytes, str]] = {}
+    size = len(data)
+    for i, image in enumerate(doc.raw.get("images") or []):
+        uri = image.get("uri") if isinstance(image, dict) else None
+        if isinstance(uri, str) and not uri.startswith("data:") and doc.base_dir is not None:
+            content = doc._external(uri, f"image {i}")
+            mime = image.get("mimeType") or _IMAGE_TYPES.get(Path(unquote(uri)).suffix.lower())
+            if mime is None:
+                raise doc.error(f"cannot tell the media type of {uri[:100]!r}", f"image {i}")
+            images[i] = (content, mime)
+            size += len(content)
+    raw = copy.deepcopy(doc.raw)
+    if skin is not None:
+        skin_index, joints = doc.skin(skin)
+        return SourceDocument(raw, buffers, images, "skin", size, filename, skin=skin_index, joints=tuple(joints))
+    if mesh is None:
+        raise ValueError("give skin or mesh")
+    mesh_index, mesh_obj = doc.mesh(mesh)
+    counts, normals, tangents = [], [], []
+    for p in range(len(mesh_obj.primitives)):
+        vertices, _ = doc.primitive_geometry(mesh_index, p)
+        attributes = doc.raw_attributes(mesh_index, p)
+        here = f"{doc.mesh_label(mesh_index)} primitive {p}"
+        counts.append(len(vertices))
+        normals.append(None if "NORMAL" not in attributes else
+                       doc.typed_accessor(attributes["NORMAL"], f"{here} NORMAL", types=("VEC3",), floats=True))
+        tangents.append(None if "TANGENT" not in attributes else
+                        doc.typed_accessor(attributes["TANGENT"], f"{here} TANGENT", types=("VEC4",), floats=True))
+    drawing = {n for n, node in enumerate(doc.items("nodes")) if getattr(node, "mesh", None) == mesh_index}
+    outputs: dict[tuple[int, int], np.ndarray] = {}
+    for a, animation in enumerate(doc.items("animations")):
+        for c, channel in enumerate(getattr(animation, "channels", None) or []):
+            target = getattr(channel, "target", None)
+            if getattr(target, "path", None) != "weights" or getattr(target, "node", None) not in drawing:
+                continue
+            sampler = doc.sampler_times(a, channel.sampler, f"animation {a} channel {c}")[0]
+            outputs[(a, channel.sampler)] = np.array(doc.typed_accessor(
+                sampler.output, f"animation {a} sampler {channel.sampler} output", types=("SCALAR",), floats=True))
+    return SourceDocument(raw, buffers, images, "mesh", size, filename, mesh=mesh_index, vertex_counts=tuple(counts),
+                          normals=tuple(normals), tangents=tuple(tangents), weight_outputs=outputs)

@@ -13,7 +13,7 @@ from __future__ import annotations
 
 import re
 from collections.abc import Callable, Mapping
-from dataclasses import dataclass
+from dataclasses import dataclass, replace
 from pathlib import Path, PurePath
 from typing import Any
 
@@ -24,7 +24,7 @@ from ..specs import Limits, MeshSpec, SkeletonSpec, check_count
 from .bvh import bvh_poses, read_bvh
 from .entries import Input, Parameter
 from .errors import FileFormatError, UnsupportedFormatError
-from .gltf import read_morph_targets, read_skin_poses
+from .gltf import read_morph_targets, read_skin_poses, read_source
 from .meshes import MESH_FORMATS, mesh_format, read_mesh
 
 GLTF_SUFFIXES = ("glb", "gltf")
@@ -126,7 +126,8 @@ def read_targets_file(files: Mapping[str, Upload], params: Mapping[str, Any], li
                                                                       target=params["target"],
                                                                       base_dir=model.base_dir))
     check_count(model.field, "vertices", len(pose0), limits.max_vertices, "max_vertices")
-    return MeshSpec(faces, pose0, pose1, name=name, source=model.field)
+    document = _read(model, lambda: read_source(model.data, filename=model.filename, mesh=0, base_dir=model.base_dir))
+    return MeshSpec(faces, pose0, pose1, name=name, source=model.field, document=document)
 
 
 def read_bvh_file(files: Mapping[str, Upload], params: Mapping[str, Any], limits: Limits) -> SkeletonSpec:
@@ -150,7 +151,11 @@ def read_skin_file(files: Mapping[str, Upload], params: Mapping[str, Any], limit
                                                  animation=params["animation"], base_dir=model.base_dir))
     check_count(model.field, "joints", len(poses.names), limits.max_joints, "max_joints")
     keep = 1 if t1 is None else 2
-    return _skeleton(poses.parents, poses.names, poses.positions[:keep], poses.rotations[:keep], model)
+    spec = _skeleton(poses.parents, poses.names, poses.positions[:keep], poses.rotations[:keep], model)
+    if t1 is None:
+        return spec
+    document = _read(model, lambda: read_source(model.data, filename=model.filename, skin=0, base_dir=model.base_dir))
+    return replace(spec, document=document)
 
 
 def _skeleton(parents, names, positions: np.ndarray, rotations: np.ndarray, upload: Upload) -> SkeletonSpec:

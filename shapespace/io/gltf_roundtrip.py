@@ -1,0 +1,313 @@
+"""Write a morph into the glTF it came from: the input document, everything in it kept, with the
+morph added as one new animation.
+
+The input's JSON is copied as it is (meshes, skins, materials, textures, samplers, UVs, other
+animations, extensions, extras, names); every object keeps its index. Its buffers become the one
+buffer of the output (the GLB binary chunk, or one data: URI for .gltf): each bufferView's bytes
+are copied, 4-byte aligned, and external images read beside a .gltf are embedded as bufferViews.
+Then:
+
+* a skeleton morph (from a skin) animates the skin's joint nodes: per frame, each joint's local
+  translation and rotation are found from the morph's world pose and its parent node's world
+  matrix in that frame (non-joint ancestors with their own static transforms, joint ancestors as
+  animated), so the joints' world positions are the morph's exactly; each joint keeps its own
+  scale. A joint node written as a `matrix` is rewritten as the same TRS (glTF animates TRS only).
+* a mesh morph (from morph targets) adds one morph target per frame to every primitive of the
+  mesh: POSITION deltas, NORMAL deltas where the primitive has normals (each authored normal turned
+  by the rotation that takes the smooth vertex normal of pose 0 to that of the frame, so hard edges
+  stay hard) and TANGENT deltas likewise; mesh and node weights and the outputs of the input's own
+  weights animations are padded with zeros for the new targets, and one weights channel per node
+  drawing the mesh plays them.
+
+The clip is the job's (`shapespace.io.documents.clip`): keys at the timeline's times, a closing key
+at frames / fps, STEP or LINEAR, named by the job's animation name.
+"""
+
+from __future__ import annotations
+
+import base64
+import json
+import struct
+
+import numpy as np
+from scipy.sparse import csr_matrix
+from scipy.spatial.transform import Rotation
+
+from ..kinematics import continuous_quaternions, polar_rotations, trs_matrix
+from .gltf_writer import clip_keys
+
+__all__ = ["write_roundtrip"]
+
+ARRAY_BUFFER = 34962
+FLOAT = 5126
+
+
+class _Blob:
+    """The output's one buffer, being filled with bufferViews (appended to the document's)."""
+
+    def __init__(self, doc: dict) -> None:
+        self.doc = doc
+        self.data = bytearray()
+
+    def view(self, data: bytes, target: int | None = None, stride: int | None = None) -> int:
+        self.data.extend(b"\x00" * (-len(self.data) % 4))
+        view = {"buffer": 0, "byteOffset": len(self.data), "byteLength": len(data)}
+        if target is not None:
+            view["target"] = target
+        if stride is not None:
+            view["byteStride"] = stride
+        self.data.extend(data)
+        self.doc.setdefault("bufferViews", []).append(view)
+        return len(self.doc["bufferViews"]) - 1
+
+    def accessor(self, values: np.ndarray, type_: str, target: int | None = None) -> int:
+        """A float32 accessor of `values` (rows, width) with min and max from the stored values."""
+        values = np.ascontiguousarray(values, dtype="<f4")
+        if not np.isfinite(values).all():
+            raise ValueError("the morph data exceeds the float32 range")
+        rows = values.reshape(values.shape[0], -1)
+        accessors = self.doc.setdefault("accessors", [])
+        accessors.append({"bufferView": self.view(values.tobytes(), target), "componentType": FLOAT,
+                          "count": int(rows.shape[0]), "type": type_,
+                          "min": [float(v) for v in rows.min(axis=0)], "max": [float(v) for v in rows.max(axis=0)]})
+        return len(accessors) - 1
+
+
+def write_roundtrip(job, frames: np.ndarray, rotations: np.ndarray | None = None, *, binary: bool = True) -> bytes:
+    """The job's input document (`job.source_document`) with the morph of `frames` (k, n, 3) and,
+    for a skeleton, world joint orientations `rotations` (k, n, 4), as GLB or embedded .gltf bytes."""
+    from .documents import clip
+
+    source = job.source_document
+    doc = json.loads(json.dumps(source.raw))
+    blob = _Blob(doc)
+    _copy_buffers(doc, blob, source)
+    keys = clip(job)
+    frames = np.asarray(frames, dtype=np.float64)
+    k = frames.shape[0]
+    times = clip_keys(k, job.fps, keys["times"], keys["duration"])
+    rows = np.minimum(np.arange(times.shape[0]), k - 1)
+    animation = {"name": keys["animation_name"], "samplers": [], "channels": [], "extras": keys["extras"]}
+    time_accessor = blob.accessor(times[:, None], "SCALAR")
+    if source.kind == "skin":
+        _add_skeleton(doc, blob, source, frames, rotations, rows, time_accessor, animation, keys["interpolation"])
+    else:
+        _add_mesh(doc, blob, source, job, frames, rows, time_accessor, animation, keys["interpolation"])
+    doc.setdefault("animations", []).append(animation)
+    blob.data.extend(b"\x00" * (-len(blob.data) % 4))
+    data = bytes(blob.data)
+    doc["buffers"] = [{"byteLength": len(data)}]
+    if not binary:
+        doc["buffers"][0]["uri"] = "data:application/octet-stream;base64," + base64.b64encode(data).decode("ascii")
+        return json.dumps(doc, allow_nan=False, separators=(",", ":")).encode()
+    text = json.dumps(doc, allow_nan=False, separators=(",", ":")).encode()
+    text += b" " * (-len(text) % 4)
+    total = 12 + 8 + len(text) + 8 + len(data)
+    return b"".join([b"glTF", struct.pack("<II", 2, total), struct.pack("<I", len(text)), b"JSON", text,
+                     struct.pack("<I", len(data)), b"BIN\x00", data])
+
+
+def _copy_buffers(doc: dict, blob: _Blob, source) -> None:
+    """Every bufferView's bytes into the one output buffer (indices kept); external images embedded."""
+    views = doc.get("bufferViews") or []
+    copied = []
+    for view in views:
+        start = int(view.get("byteOffset", 0))
+        data = source.buffers[int(view["buffer"])][start:start + int(view["byteLength"])]
+        blob.data.extend(b"\x00" * (-len(blob.data) % 4))
+        copied.append(len(blob.data))
+        blob.data.extend(data)
+    for view, offset in zip(views, copied):
+        view["buffer"], view["byteOffset"] = 0, offset
+    for i, (content, mime) in sorted(source.images.items()):
+        image = doc["images"][i]
+        image.pop("uri", None)
+        image["bufferView"], image["mimeType"] = blob.view(content), mime
+
+
+# -- skeletons ------------------------------------------------------------------------------
+
+
+def _static_local(node: dict) -> tuple[np.ndarray, np.ndarray, np.ndarray, np.ndarray]:
+    """A node's rest transform: its 4x4 matrix and its translation, rotation (xyzw), scale."""
+    if "matrix" in node:
+        matrix = np.asarray(node["matrix"], dtype=np.float64).reshape(4, 4).T
+        scale = np.linalg.norm(matrix[:3, :3], axis=0)
+        rotation = polar_rotations(matrix[None, :3, :3])[0]
+        return matrix, matrix[:3, 3].copy(), rotation, scale
+    t = np.asarray(node.get("translation", [0.0, 0.0, 0.0]), dtype=np.float64)
+    r = np.asarray(node.get("rotation", [0.0, 0.0, 0.0, 1.0]), dtype=np.float64)
+    s = np.asarray(node.get("scale", [1.0, 1.0, 1.0]), dtype=np.float64)
+    return trs_matrix(t, r, s), t, r / np.linalg.norm(r), s
+
+
+def _node_parents(nodes: list[dict]) -> np.ndarray:
+    parents = np.full(len(nodes), -1, dtype=np.int64)
+    for n, node in enumerate(nodes):
+        for c in node.get("children") or []:
+            parents[c] = n
+    return parents
+
+
+def _add_skeleton(doc, blob, source, frames, rotations, rows, time_accessor, animation, interpolation) -> None:
+    nodes = doc["nodes"]
+    parents = _node_parents(nodes)
+    joints = list(source.joints)
+    joint_of = {node: j for j, node in enumerate(joints)}
+    k = frames.shape[0]
+    if rotations is None:  # no orientations: the joints keep their rest world rotations
+        rest = _world_rest(nodes, parents)
+        rotations = np.broadcast_to(polar_rotations(rest[joints][:, :3, :3]), (k, len(joints), 4))
+    needed: list[int] = []  # the joints and their ancestors, parents first
+    seen: set[int] = set()
+    for node in joints:
+        chain = []
+        while node >= 0 and node not in seen:
+            seen.add(node)
+            chain.append(node)
+            node = int(parents[node])
+        needed.extend(reversed(chain))
+    order = sorted(needed, key=lambda n: _depth(parents, n))
+    world: dict[int, np.ndarray] = {}
+    local_t = np.empty((k, len(joints), 3))
+    local_q = np.empty((k, len(joints), 4))
+    for node in order:
+        matrix, t, r, s = _static_local(nodes[node])
+        parent = int(parents[node])
+        parent_world = world[parent] if parent >= 0 else np.broadcast_to(np.eye(4), (k, 4, 4))
+        if node not in joint_of:
+            world[node] = parent_world @ matrix
+            continue
+        j = joint_of[node]
+        inverse = np.linalg.inv(parent_world)
+        local_t[:, j] = np.einsum("kij,kj->ki", inverse[:, :3, :3], frames[:, j]) + inverse[:, :3, 3]
+        parent_rotation = Rotation.from_quat(polar_rotations(parent_world[:, :3, :3]))
+        local = parent_rotation.inv() * Rotation.from_quat(rotations[:, j])
+        local_q[:, j] = local.as_quat()
+        own = np.zeros((k, 4, 4))
+        own[:, :3, :3] = local.as_matrix() * s[None, None, :]
+        own[:, :3, 3] = local_t[:, j]
+        own[:, 3, 3] = 1.0
+        world[node] = parent_world @ own
+        if "matrix" in nodes[node]:  # glTF animates TRS nodes only: the same rest transform as TRS
+            del nodes[node]["matrix"]
+            nodes[node].update(translation=[float(v) for v in t], rotation=[float(v) for v in r],
+                               scale=[float(v) for v in s])
+    local_q = continuous_quaternions(local_q)
+    for j, node in enumerate(joints):
+        for path, values, type_ in (("translation", local_t[rows, j], "VEC3"), ("rotation", local_q[rows, j], "VEC4")):
+            output = blob.accessor(values, type_)
+            animation["channels"].append({"sampler": len(animation["samplers"]),
+                                          "target": {"node": node, "path": path}})
+            animation["samplers"].append({"input": time_accessor, "output": output, "interpolation": interpolation})
+
+
+def _depth(parents: np.ndarray, node: int) -> int:
+    depth = 0
+    while parents[node] >= 0:
+        node, depth = int(parents[node]), depth + 1
+    return depth
+
+
+def _world_rest(nodes: list[dict], parents: np.ndarray) -> np.ndarray:
+    world = np.empty((len(nodes), 4, 4))
+    for node in sorted(range(len(nodes)), key=lambda n: _depth(parents, n)):
+        local = _static_local(nodes[node])[0]
+        world[node] = local if parents[node] < 0 else world[parents[node]] @ local
+    return world
+
+
+# -- meshes ---------------------------------------------------------------------------------
+
+
+def vertex_normals(faces: np.ndarray, positions: np.ndarray) -> np.ndarray:
+    """Area-weighted smooth vertex normals (..., n, 3) of positions (..., n, 3); zero where a
+    vertex has no face of non-zero area.
+
+    >>> vertex_normals(np.array([[0, 1, 2]]), np.array([[0, 0, 0], [1, 0, 0], [0, 1, 0.0]])).tolist()
+    [[0.0, 0.0, 1.0], [0.0, 0.0, 1.0], [0.0, 0.0, 1.0]]
+    """
+    faces = np.asarray(faces, dtype=np.int64)
+    n = positions.shape[-2]
+    corners = faces.reshape(-1)
+    incidence = csr_matrix((np.ones(corners.size), (corners, np.repeat(np.arange(len(faces)), 3))),
+                           shape=(n, len(faces)))
+    a, b, c = (positions[..., faces[:, i], :] for i in range(3))
+    face_normals = np.cross(b - a, c - a)  # twice the area, outward by the winding
+    flat = face_normals.reshape(-1, len(faces), 3)
+    summed = np.stack([incidence @ f for f in flat]).reshape(positions.shape)
+    length = np.linalg.norm(summed, axis=-1, keepdims=True)
+    return np.divide(summed, length, out=np.zeros_like(summed), where=length > 0)
+
+
+def turn(vectors: np.ndarray, start: np.ndarray, end: np.ndarray) -> np.ndarray:
+    """`vectors` (..., 3) turned by the smallest rotation taking unit `start` to unit `end`;
+    unchanged where either is zero, `end` itself where they are opposite.
+
+    >>> turn(np.array([[1.0, 0, 0]]), np.array([[0, 0, 1.0]]), np.array([[0, 1.0, 0]])).round(12).tolist()
+    [[1.0, 0.0, 0.0]]
+    """
+    axis = np.cross(start, end)
+    cosine = np.einsum("...i,...i->...", start, end)[..., None]
+    opposite = cosine <= -1.0 + 1e-9
+    safe = np.where(opposite, 1.0, 1.0 + cosine)
+    turned = (vectors * cosine + np.cross(axis, vectors)
+              + axis * np.einsum("...i,...i->...", axis, vectors)[..., None] / safe)
+    missing = (np.linalg.norm(start, axis=-1) == 0) | (np.linalg.norm(end, axis=-1) == 0)
+    turned = np.where(missing[..., None], vectors, turned)
+    return np.where(opposite & ~missing[..., None], end * np.linalg.norm(vectors, axis=-1, keepdims=True), turned)
+
+
+def _add_mesh(doc, blob, source, job, frames, rows, time_accessor, animation, interpolation) -> None:
+    mesh = doc["meshes"][source.mesh]
+    primitives = mesh["primitives"]
+    k = frames.shape[0]
+    base = np.asarray(job.morph.pose0, dtype=np.float64)
+    faces = np.asarray(job.morph.faces, dtype=np.int64)
+    old = len(primitives[0].get("targets") or [])
+    need_normals = any(n is not None for n in source.normals)
+    base_normals = vertex_normals(faces, base) if need_normals else None
+    offset = 0
+    for p, primitive in enumerate(primitives):
+        count = source.vertex_counts[p]
+        part = slice(offset, offset + count)
+        offset += count
+        normals, tangents = source.normals[p], source.tangents[p]
+        targets = primitive.setdefault("targets", [])
+        for f in range(k):
+            target = {"POSITION": blob.accessor(frames[f, part] - base[part], "VEC3", ARRAY_BUFFER)}
+            if normals is not None or tangents is not None:
+                frame_normals = vertex_normals(faces, frames[f])[part]
+                start = base_normals[part]
+                if normals is not None:
+                    target["NORMAL"] = blob.accessor(turn(normals, start, frame_normals) - normals, "VEC3",
+                                                     ARRAY_BUFFER)
+                if tangents is not None:
+                    xyz = tangents[:, :3]
+                    target["TANGENT"] = blob.accessor(turn(xyz, start, frame_normals) - xyz, "VEC3", ARRAY_BUFFER)
+            targets.append(target)
+    total = old + k
+    if "weights" in mesh:
+        mesh["weights"] = list(mesh["weights"]) + [0.0] * k
+    extras = mesh.get("extras")
+    if isinstance(extras, dict) and isinstance(extras.get("targetNames"), list):
+        extras["targetNames"] = list(extras["targetNames"]) + [f"{animation['name']}_{f}" for f in range(k)]
+    drawing = [n for n, node in enumerate(doc.get("nodes") or []) if node.get("mesh") == source.mesh]
+    for n in drawing:
+        if "weights" in doc["nodes"][n]:
+            doc["nodes"][n]["weights"] = list(doc["nodes"][n]["weights"]) + [0.0] * k
+    for (a, s), values in sorted(source.weight_outputs.items()):
+        padded = np.zeros((values.size // max(old, 1), total))
+        padded[:, :old] = values.reshape(-1, old)
+        doc["animations"][a]["samplers"][s]["output"] = blob.accessor(padded.reshape(-1, 1), "SCALAR")
+    if not drawing:  # a mesh no node draws: a node of its own, in the scene, to play it
+        doc.setdefault("nodes", []).append({"name": mesh.get("name", "morph"), "mesh": source.mesh})
+        drawing = [len(doc["nodes"]) - 1]
+        scenes = doc.setdefault("scenes", [{"nodes": []}])
+        scenes[doc.get("scene", 0)].setdefault("nodes", []).append(drawing[0])
+    weights = np.zeros((rows.size, total))
+    weights[np.arange(rows.size), old + rows] = 1.0
+    output = blob.accessor(weights.reshape(-1, 1), "SCALAR")
+    animation["samplers"].append({"input": time_accessor, "output": output, "interpolation": interpolation})
+    for n in drawing:
+        animation["channels"].append({"sampler": 0, "target": {"node": n, "path": "weights"}})
