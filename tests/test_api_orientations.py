@@ -322,12 +322,13 @@ def test_skinned_gltf_upload_as_glb_rotates_its_joints(client):
     stream = client.post("/v1/skeletons/morph", files={"model": ("CesiumMan.glb", data)},
                          data={**fields, "format": "ndjson"})
     header, frames, _ = records(stream.content, "ndjson")
-    n = header["count"]
-    local = rotation_keys(doc, blob, n)
-    assert local.shape == (6, n, 4)
-    np.testing.assert_allclose(np.linalg.norm(local, axis=-1), 1.0, atol=1e-6)
-    assert np.abs(local[..., :3]).max() > 0.1  # the joints really rotate, not identity keys
-    same_rotation(world_from_local(local, header["parents"]), orientations(frames), atol=1e-5)
+    # issue 12: the output is CesiumMan itself with the morph on its own joint nodes (under its
+    # non-joint ancestors), so the joints' world orientations are read back by the glTF reader
+    from shapespace.io.gltf import read_skin_poses
+    seconds = header["key_times"]
+    poses = read_skin_poses(r.content, filename="out.glb", times=(seconds[1], seconds[4]), animation=header["name"])
+    assert np.abs(poses.rotations[0] - poses.rotations[1]).max() > 0.1  # the joints really rotate
+    same_rotation(poses.rotations, orientations(frames)[[1, 4]], atol=1e-5)
 
 
 @needs_node
@@ -339,7 +340,7 @@ def test_twist_glb_rolls_the_elbow_node(client, fmt):
     if fmt == "gltf":
         return
     doc, blob = glb_parts(r.content)
-    local = rotation_keys(doc, blob, 4)
+    local = rotation_keys(doc, blob, 4)[:5]  # the sixth key closes the clip, holding the last frame (issue 12)
     roll = Rotation.from_quat(local[:, 1]).as_rotvec()
     np.testing.assert_allclose(roll[:, 0], np.linspace(0, 1, 5) * np.pi / 2, atol=1e-6)
     np.testing.assert_allclose(roll[:, 1:], 0.0, atol=1e-6)
