@@ -63,6 +63,26 @@ class MorphJob:
     on_decode: Callable[[int], None] | None = None
     input_diagnostics: dict[str, Any] | None = None
     """what the input reader found (a BVH whose header frame count disagrees with its rows)"""
+    timing: Timing = Timing()
+    """the clip: timeline, interpolation and animation name (its frames/times are already `times`)"""
+    source_document: Any = None
+    """the input glTF when the spec had one (`SourceDocument`): document outputs add the morph to it"""
+
+    @property
+    def interpolation(self) -> str:
+        """STEP or LINEAR between frames of document outputs (the timing's, else STEP for meshes)."""
+        if self.timing.interpolation is not None:
+            return self.timing.interpolation
+        return "STEP" if self.kind == "mesh" else "LINEAR"
+
+    @property
+    def animation(self) -> str:
+        """The name of the animation (clip)."""
+        return self.timing.name
+
+    def key_times(self) -> tuple[np.ndarray, float]:
+        """Seconds of each frame on the clip and the clip's length, frames / fps (`Timing.key_times`)."""
+        return self.timing.key_times(self.times)
 
     @property
     def count(self) -> int:
@@ -91,6 +111,9 @@ class MorphJob:
             "times": self.times.tolist(),
             "fps": self.fps,
         }
+        seconds, duration = self.key_times()
+        head.update({"name": self.animation, "timeline": self.timing.timeline, "interpolation": self.interpolation,
+                     "key_times": seconds.tolist(), "duration": duration})
         if self.kind == "mesh":
             head["method"] = self.morph.method
             head["faces"] = self.morph.faces
@@ -146,11 +169,13 @@ class MorphJob:
         return self.document(positions, rotations)
 
 
-def check_output(fmt: str, kind: str, n: int, k: int, faces: int, limits: Limits, *, orientations: bool) -> None:
-    """OutputTooLargeError when the format's estimate of k frames of n points is over the limit:
-    `max_document_bytes` for a document (glb, gltf: built whole in memory), else `max_output_bytes`."""
+def check_output(fmt: str, kind: str, n: int, k: int, faces: int, limits: Limits, *, orientations: bool,
+                 extra: int = 0) -> None:
+    """OutputTooLargeError when the format's estimate of k frames of n points (plus `extra` bytes: an input
+    document the output carries) is over the limit: `max_document_bytes` for a document (glb, gltf: built
+    whole in memory), else `max_output_bytes`."""
     entry = output(fmt)
-    size = entry.estimate(kind, n, k, faces, orientations)
+    size = entry.estimate(kind, n, k, faces, orientations) + (extra if entry.document else 0)
     if entry.document and size > limits.max_document_bytes:
         raise OutputTooLargeError(f"the {fmt} document would be about {size:,} bytes ({k} frames of {n:,} points), "
                                   f"more than the limit of {limits.max_document_bytes:,} for documents, which are "
@@ -186,15 +211,17 @@ def check_coordinates(field: str, *arrays: np.ndarray | None) -> None:
                                  field=field, index=row)
 
 
-def check_key_times(fmt: str, k: int, fps: float) -> None:
-    """A document's key times i / fps must be finite and strictly increasing in float32."""
+def check_key_times(fmt: str, timing: Timing, times: np.ndarray) -> None:
+    """The clip's key times (and its end, frames / fps) are valid for the timeline; for a document
+    they must also be finite and strictly increasing in float32."""
+    seconds, duration = timing.key_times(times)
     if not output(fmt).document:
         return
-    seconds = np.arange(k, dtype=np.float64) / float(fps)
+    keys = np.append(seconds, duration)
     with np.errstate(over="ignore"):
-        single = seconds.astype(np.float32)
-    if not np.isfinite(single).all() or (k > 1 and not (np.diff(single) > 0).all()):
-        raise ShapeSpaceError(f"fps {fps:g} gives {fmt} key times i/fps (up to {seconds[-1]:g} s) that do not fit "
+        single = keys.astype(np.float32)
+    if not np.isfinite(single).all() or not (np.diff(single) > 0).all():
+        raise ShapeSpaceError(f"fps {timing.fps:g} gives {fmt} key times (up to {duration:g} s) that do not fit "
                               "float32 as increasing finite numbers; use a larger fps", field="fps")
 
 
@@ -244,11 +271,13 @@ def mesh_job(spec: MeshSpec, timing: Timing, fmt: str, limits: Limits = Limits()
     check_coordinates(spec.source if spec.source != "pose0" else "pose0", spec.pose0)
     check_coordinates("pose1" if spec.source == "pose0" else spec.source, spec.pose1)
     times = timing.resolve(limits)
-    check_output(fmt, "mesh", n, times.size, int(spec.faces.shape[0]), limits, orientations=False)
-    check_key_times(fmt, times.size, timing.fps)
+    timing.check()
+    check_key_times(fmt, timing, times)
+    check_output(fmt, "mesh", n, times.size, int(spec.faces.shape[0]), limits, orientations=False,
+                 extra=_document_bytes(spec, times.size))
     check_work(times.size, n, limits, what="vertices")
     job = MorphJob("mesh", build_mesh(spec), times, timing.fps, fmt, spec.name, None, on_decode,
-                   spec.diagnostics or None)
+                   spec.diagnostics or None, timing, spec.document)
     _check_not_collapsed(job, spec.pose0, spec.pose1)
     return job
 
@@ -262,13 +291,24 @@ def skeleton_job(spec: SkeletonSpec, timing: Timing, fmt: str, limits: Limits = 
     check_coordinates(spec.source if spec.source not in ("parents", "joints") else "pose0", spec.pose0)
     check_coordinates(spec.source if spec.source not in ("parents", "joints") else "pose1", spec.pose1)
     times = timing.resolve(limits)
-    check_output(fmt, "skeleton", n, times.size, 0, limits, orientations=spec.rotations0 is not None)
-    check_key_times(fmt, times.size, timing.fps)
+    timing.check()
+    check_key_times(fmt, timing, times)
+    check_output(fmt, "skeleton", n, times.size, 0, limits, orientations=spec.rotations0 is not None,
+                 extra=_document_bytes(spec, times.size))
     check_work(times.size, n, limits, what="joints")
     job = MorphJob("skeleton", build_skeleton(spec), times, timing.fps, fmt, spec.name, spec.names, on_decode,
-                   spec.diagnostics or None)
+                   spec.diagnostics or None, timing, spec.document)
     _check_not_collapsed(job, spec.pose0, spec.pose1)
     return job
+
+
+def _document_bytes(spec: MeshSpec | SkeletonSpec, k: int) -> int:
+    """What an input document adds to a document output: its own size, and for a mesh the NORMAL and
+    TANGENT deltas of every frame (the POSITION deltas are in the output's own estimate)."""
+    document = spec.document
+    if document is None:
+        return 0
+    return int(document.size) + (k * 24 * int(spec.pose0.shape[0]) if isinstance(spec, MeshSpec) else 0)
 
 
 def _extent(points: np.ndarray) -> float:

@@ -110,7 +110,7 @@ def test_gltf_document_holds_every_frame(client, fmt):
     doc = json.loads(r.content[20:20 + struct.unpack_from("<I", r.content, 12)[0]]) if fmt == "glb" else r.json()
     assert len(doc["meshes"][0]["primitives"][0]["targets"]) == 4
     times = doc["accessors"][doc["animations"][0]["samplers"][0]["input"]]
-    assert times["max"] == pytest.approx([3 / 24])
+    assert times["max"] == pytest.approx([4 / 24])  # the closing key: frame 3 held for 1 / fps
 
 
 def test_weld_and_candidates_reach_the_core(client, decode_stream):
@@ -257,9 +257,9 @@ def test_upload_glb_morph_target(client, decode_stream):
     primitive = out.doc["meshes"][0]["primitives"][0]
     np.testing.assert_array_equal(out.triangles(primitive, len(verts)), faces)
     np.testing.assert_allclose(out.accessor(primitive["attributes"]["POSITION"]), verts, atol=1e-6)
-    assert len(primitive["targets"]) == 3
-    np.testing.assert_allclose(out.morph_target(0)[2], verts, atol=1e-6)
-    np.testing.assert_allclose(out.morph_target(2)[2], targets[2], atol=1e-6)
+    assert len(primitive["targets"]) == 3 + 3  # the input's own three targets, then one per frame (issue 12)
+    np.testing.assert_allclose(out.morph_target(3 + 0)[2], verts, atol=1e-6)
+    np.testing.assert_allclose(out.morph_target(3 + 2)[2], targets[2], atol=1e-6)
 
 
 def test_upload_mismatched_counts_name_both(client):

@@ -24,7 +24,7 @@ from ..specs import Limits, MeshSpec, SkeletonSpec, check_count
 from .bvh import bvh_poses, read_bvh
 from .entries import Input, Parameter
 from .errors import FileFormatError, UnsupportedFormatError
-from .gltf import read_morph_targets, read_skin_poses
+from .gltf import read_morph_targets, read_skin_poses, read_source
 from .meshes import MESH_FORMATS, mesh_format, read_mesh
 
 GLTF_SUFFIXES = ("glb", "gltf")
@@ -137,7 +137,8 @@ def read_targets_file(files: Mapping[str, Upload], params: Mapping[str, Any], li
                                                                       base_dir=model.base_dir,
                                                                       max_vertices=limits.max_vertices))
     check_count(model.field, "vertices", len(pose0), limits.max_vertices, "max_vertices")
-    return MeshSpec(faces, pose0, pose1, name=name, source=model.field)
+    document = _read(model, lambda: read_source(model.data, filename=model.filename, mesh=0, base_dir=model.base_dir))
+    return MeshSpec(faces, pose0, pose1, name=name, source=model.field, document=document)
 
 
 def _mesh_choice(params: Mapping[str, Any]) -> str | None:
@@ -167,7 +168,11 @@ def read_skin_file(files: Mapping[str, Upload], params: Mapping[str, Any], limit
                                                  max_joints=limits.max_joints))
     check_count(model.field, "joints", len(poses.names), limits.max_joints, "max_joints")
     keep = 1 if t1 is None else 2
-    return _skeleton(poses.parents, poses.names, poses.positions[:keep], poses.rotations[:keep], model)
+    spec = _skeleton(poses.parents, poses.names, poses.positions[:keep], poses.rotations[:keep], model)
+    if t1 is None:
+        return spec
+    document = _read(model, lambda: read_source(model.data, filename=model.filename, skin=0, base_dir=model.base_dir))
+    return replace(spec, document=document)
 
 
 def _skeleton(parents, names, positions: np.ndarray, rotations: np.ndarray, upload: Upload) -> SkeletonSpec:
