@@ -17,9 +17,12 @@ shutdown timeout from `Settings`; see docs/operations.md) or ``python -m uvicorn
 
 from __future__ import annotations
 
+import asyncio
+import contextlib
 import os
 import shutil
 import tempfile
+from collections.abc import AsyncIterator
 from typing import Any
 
 from fastapi import FastAPI, Request
@@ -144,13 +147,24 @@ def _upload_schema(form, files: dict[str, str]) -> dict[str, Any]:
             "additionalProperties": False}
 
 
+@contextlib.asynccontextmanager
+async def lifespan(app: FastAPI) -> AsyncIterator[None]:
+    """Start the kernel warm-up off the event loop (`health.warm_up_worker`): /healthz answers at
+    once, /readyz once the kernels are compiled."""
+    task = asyncio.create_task(health.warm_up_worker(app))
+    try:
+        yield
+    finally:
+        task.cancel()
+
+
 def create_app(settings: Settings | None = None) -> FastAPI:
     """A new app with its own settings, counters, metrics and admission state (tests build
     several with other limits)."""
     settings = settings if settings is not None else Settings()
     observability.setup_logging(settings)
     metrics = observability.Metrics() if settings.metrics_enabled else None
-    app = FastAPI(title="shapespace", version=__version__, description=DESCRIPTION)
+    app = FastAPI(title="shapespace", version=__version__, description=DESCRIPTION, lifespan=lifespan)
     app.state.settings = settings
     app.state.metrics = metrics
     app.state.stats = observability.MeteredStats(metrics)

@@ -56,9 +56,11 @@ USER 10001:10001
 
 EXPOSE 8000
 
-# Standard library only (slim images have no curl); the port comes from the environment.
+# Readiness, not liveness: /readyz is 200 once this worker has compiled (or loaded) its numba
+# kernels, 503 before (urlopen raises, exit 1). Standard library only (slim images have no
+# curl); the port comes from the environment.
 HEALTHCHECK --interval=30s --timeout=5s --start-period=20s --retries=3 \
-    CMD ["python", "-c", "import json, os, sys, urllib.request; port = os.environ.get('SHAPESPACE_PORT', '8000'); r = urllib.request.urlopen(f'http://127.0.0.1:{port}/healthz', timeout=4); sys.exit(0 if r.status == 200 and json.load(r).get('status') == 'ok' else 1)"]
+    CMD ["python", "-c", "import json, os, sys, urllib.request; port = os.environ.get('SHAPESPACE_PORT', '8000'); r = urllib.request.urlopen(f'http://127.0.0.1:{port}/readyz', timeout=4); sys.exit(0 if r.status == 200 and json.load(r).get('status') == 'ready' else 1)"]
 
 # uvicorn handles SIGTERM itself (finishes in-flight requests, then stops its workers).
 CMD ["python", "-m", "app.main"]

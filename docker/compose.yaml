@@ -24,13 +24,14 @@ services:
       SHAPESPACE_MAX_FRAMES: ${SHAPESPACE_MAX_FRAMES:-2000}
       SHAPESPACE_MAX_OUTPUT_BYTES: ${SHAPESPACE_MAX_OUTPUT_BYTES:-2147483648}
       SHAPESPACE_MAX_WORK: ${SHAPESPACE_MAX_WORK:-200000000}
-    # The image's HEALTHCHECK, restated so that `docker compose ps` shows it from this file.
+    # The image's HEALTHCHECK (readiness, /readyz), restated so that `docker compose ps` shows it
+    # from this file.
     healthcheck:
       test:
         - CMD
         - python
         - -c
-        - "import json, os, sys, urllib.request; port = os.environ.get('SHAPESPACE_PORT', '8000'); r = urllib.request.urlopen(f'http://127.0.0.1:{port}/healthz', timeout=4); sys.exit(0 if r.status == 200 and json.load(r).get('status') == 'ok' else 1)"
+        - "import json, os, sys, urllib.request; port = os.environ.get('SHAPESPACE_PORT', '8000'); r = urllib.request.urlopen(f'http://127.0.0.1:{port}/readyz', timeout=4); sys.exit(0 if r.status == 200 and json.load(r).get('status') == 'ready' else 1)"
       interval: 30s
       timeout: 5s
       start_period: 20s

@@ -8,8 +8,10 @@ Two proofs, as docs/docker.md says:
   HEALTHCHECK, what `.dockerignore` leaves in the build context);
 * dynamically: the image's exact ``CMD`` run from the repository root (the image's WORKDIR
   holds the same layout) with the environment its ``ENV`` lines set, host forced to 127.0.0.1
-  and a free port; it must answer ``/healthz``, pass the image's own ``HEALTHCHECK`` command
-  within its ``--timeout``, start ``SHAPESPACE_WORKERS`` workers and stop on SIGTERM.
+  and a free port; it must answer ``/healthz`` (liveness), pass the image's own ``HEALTHCHECK``
+  command (readiness: ``/readyz``, 200 once the worker's kernels are warm) within its
+  ``--timeout`` and its ``--start-period``, start ``SHAPESPACE_WORKERS`` workers and stop on
+  SIGTERM. The same check fails against a server whose ``/readyz`` is still 503.
 
 ``python`` in CMD and HEALTHCHECK is run as ``sys.executable``: in the image it is the one
 interpreter that has the dependencies, here it is the one running the tests.
@@ -283,7 +285,8 @@ def test_healthcheck_uses_the_standard_library():
     assert not re.search(r"\b(curl|wget)\b", " ".join(check.command)), "slim images have no curl or wget"
     imported = {m.strip() for group in re.findall(r"import ([\w., ]+?);", code) for m in group.split(",")}
     assert imported and imported <= set(sys.stdlib_module_names) | {"urllib.request"}, imported
-    assert "/healthz" in code and "SHAPESPACE_PORT" in code
+    assert "/readyz" in code and "/healthz" not in code, "the HEALTHCHECK must probe readiness, not liveness"
+    assert "SHAPESPACE_PORT" in code and "'ready'" in code
     assert check.options == {"interval": "30s", "timeout": "5s", "start-period": "20s", "retries": "3"}
     inner = re.search(r"timeout=(\d+(?:\.\d+)?)", code)
     assert inner and float(inner.group(1)) < seconds(check.options["timeout"]), \
@@ -493,8 +496,17 @@ def test_image_cmd_serves_healthz_and_passes_its_healthcheck(tmp_path):
         assert response is not None, f"no answer on /healthz within 20 s:\n{log_path.read_text()}"
         assert response.status_code == 200 and response.json() == {"status": "ok"}, response.text
 
-        result = run_healthcheck(check, env)
-        assert result.returncode == 0, f"HEALTHCHECK failed ({result.returncode}): {result.stderr}"
+        # readiness comes once the kernels are warm; Docker ignores failures within --start-period
+        ready_by = time.monotonic() + seconds(check.options["start-period"])
+        while True:
+            result = run_healthcheck(check, env)
+            if result.returncode == 0 or time.monotonic() > ready_by:
+                break
+            time.sleep(0.5)
+        assert result.returncode == 0, (f"HEALTHCHECK still failing after --start-period ({result.returncode}): "
+                                        f"{result.stderr}")
+        ready = httpx.get(f"http://127.0.0.1:{port}/readyz", timeout=2)
+        assert ready.status_code == 200 and ready.json()["status"] == "ready", ready.text
 
         # app.main's __main__ took the worker count from SHAPESPACE_WORKERS
         while time.monotonic() < deadline and log_path.read_text().count("Started server process") < workers:
@@ -521,6 +533,47 @@ def test_image_cmd_serves_healthz_and_passes_its_healthcheck(tmp_path):
 
     # with nothing listening the same check fails, within its timeout
     assert run_healthcheck(check, env).returncode != 0
+
+
+def test_healthcheck_fails_while_the_worker_is_not_ready():
+    """A server live on /healthz but answering /readyz with the app's 503 problem is unhealthy to
+    the image's HEALTHCHECK (and a healthy one that says ready is healthy): it probes readiness."""
+    import http.server
+    import threading
+
+    ready = {"value": False}
+
+    class Handler(http.server.BaseHTTPRequestHandler):
+        def do_GET(self):
+            if self.path == "/healthz" or (self.path == "/readyz" and ready["value"]):
+                status, body, kind = 200, b'{"status": "ready"}' if ready["value"] else b'{"status": "ok"}', \
+                    "application/json"
+            else:
+                status, body, kind = 503, b'{"status": 503, "title": "Service Unavailable"}', \
+                    "application/problem+json"
+            self.send_response(status)
+            self.send_header("Content-Type", kind)
+            self.send_header("Content-Length", str(len(body)))
+            self.end_headers()
+            self.wfile.write(body)
+
+        def log_message(self, *args):
+            pass
+
+    httpd = http.server.ThreadingHTTPServer(("127.0.0.1", 0), Handler)
+    thread = threading.Thread(target=httpd.serve_forever, daemon=True)
+    thread.start()
+    try:
+        check = dockerfile_healthcheck(INSTRUCTIONS)
+        env = {k: v for k, v in os.environ.items() if not k.startswith("SHAPESPACE_")}
+        env.update(ENV, SHAPESPACE_PORT=str(httpd.server_address[1]))
+        assert run_healthcheck(check, env).returncode != 0, "HEALTHCHECK passed while /readyz was 503"
+        ready["value"] = True
+        result = run_healthcheck(check, env)
+        assert result.returncode == 0, result.stderr
+    finally:
+        httpd.shutdown()
+        httpd.server_close()
 
 
 def _group_alive(pgid: int) -> bool:
