@@ -24,9 +24,11 @@ protocol knows none; the body timeout, an app matter, holds under any launcher).
 from __future__ import annotations
 
 import asyncio
+import contextlib
 import os
 import shutil
 import tempfile
+from collections.abc import AsyncIterator
 from typing import Any
 
 from fastapi import FastAPI, Request
@@ -212,6 +214,17 @@ def _upload_schema(form, files: dict[str, str]) -> dict[str, Any]:
             "additionalProperties": False}
 
 
+@contextlib.asynccontextmanager
+async def lifespan(app: FastAPI) -> AsyncIterator[None]:
+    """Start the kernel warm-up off the event loop (`health.warm_up_worker`): /healthz answers at
+    once, /readyz once the kernels are compiled."""
+    task = asyncio.create_task(health.warm_up_worker(app))
+    try:
+        yield
+    finally:
+        task.cancel()
+
+
 def create_app(settings: Settings | None = None) -> FastAPI:
     """A new app with its own settings, counters, metrics and admission state (tests build
     several with other limits)."""
@@ -220,7 +233,7 @@ def create_app(settings: Settings | None = None) -> FastAPI:
     metrics = observability.Metrics() if settings.metrics_enabled else None
     # /docs and /redoc are app.routes.pages, from the package's own files (no CDN)
     app = FastAPI(title="shapespace", version=__version__, description=DESCRIPTION, docs_url=None, redoc_url=None,
-                  redirect_slashes=False)
+                  redirect_slashes=False, lifespan=lifespan)
     app.state.settings = settings
     app.state.metrics = metrics
     app.state.stats = observability.MeteredStats(metrics)
