@@ -19,6 +19,7 @@ from __future__ import annotations
 
 import hmac
 import re
+from dataclasses import replace
 from collections.abc import Awaitable, Callable
 from typing import Annotated, Any
 
@@ -35,13 +36,16 @@ from app import admission, schemas
 from app.problems import PROBLEM_MEDIA_TYPE, Problem, field_error, invalid
 from app.settings import Settings, SettingsDep
 from app.streaming import Stats
-from shapespace.io.inputs import Upload
+from shapespace.io.gltf import resource_name
+from shapespace.io.inputs import MAX_RESOURCES, Upload, is_archive, unpack_archive
 from shapespace.errors import LimitExceededError
 from shapespace.io.registry import INPUTS, OUTPUTS
 from shapespace.jobs import MorphJob
 
 MAX_FORM_FIELDS = 32
 MAX_FORM_FILES = 8
+RESOURCES_FIELD = "resources"
+"""The repeatable file part of a .gltf's external buffers and images, each named by its URI."""
 MIB = 1 << 20
 # Bytes a legitimate JSON body needs per vertex or joint, generously: numbers of up to ~48
 # characters with their separators and indentation; faces up to 4 per vertex.
@@ -190,18 +194,42 @@ def check_multipart_end(request: Request, body: bytes) -> None:
                       slug="malformed-multipart")
 
 
-async def read_form(request: Request, file_fields: tuple[str, ...]) -> tuple[dict[str, str], dict[str, Upload]]:
-    """A multipart body as (text fields, files read into memory); 400 if it does not parse."""
+async def read_form(request: Request, file_fields: tuple[str, ...], *,
+                    max_unpacked: int | None = None) -> tuple[dict[str, str], dict[str, Upload]]:
+    """A multipart body as (text fields, files read into memory); 400 if it does not parse.
+
+    Every field is given once, except `RESOURCES_FIELD`: up to `MAX_RESOURCES` files, each named
+    by the URI a .gltf upload refers to (``-F resources=@model.bin``), attached to every upload as
+    its `Upload.resources` (the readers resolve external URIs there, never on disk). A ``.zip``
+    upload is unpacked (`unpack_archive`, within `max_unpacked` bytes, default max_body_bytes)
+    into its .gltf/.glb and the files beside it.
+    """
     try:
-        form = await request.form(max_files=MAX_FORM_FILES, max_fields=MAX_FORM_FIELDS)
+        form = await request.form(max_files=MAX_FORM_FILES + MAX_RESOURCES, max_fields=MAX_FORM_FIELDS)
     except (MultiPartException, HTTPException) as exc:
         reason = exc.message if isinstance(exc, MultiPartException) else exc.detail
         raise Problem(400, "Malformed multipart body", f"the multipart body could not be parsed: {reason}",
                       slug="malformed-multipart") from None
     fields: dict[str, str] = {}
     files: dict[str, Upload] = {}
+    resources: dict[str, bytes] = {}
     try:
         for key, value in form.multi_items():
+            if key == RESOURCES_FIELD:
+                if not isinstance(value, UploadFile):
+                    raise invalid(key, f"{key} must be file uploads, each named by the URI the .gltf refers to "
+                                  f"(with curl: -F '{key}=@model.bin')")
+                if len(resources) >= MAX_RESOURCES:
+                    raise invalid(key, f"more than {MAX_RESOURCES} {key} parts; pack the files in a .glb")
+                try:
+                    name = resource_name(value.filename or "")
+                except ValueError as exc:
+                    raise invalid(key, f"the {key} part named {(value.filename or '')[:100]!r} {exc}; name each "
+                                  "part by the relative URI the .gltf refers to") from None
+                if name in resources:
+                    raise invalid(key, f"the {key} part {name[:100]!r} is given twice")
+                resources[name] = await value.read()
+                continue
             if key in fields or key in files:
                 raise invalid(key, f"{key} is given twice")
             if isinstance(value, UploadFile):
@@ -214,6 +242,17 @@ async def read_form(request: Request, file_fields: tuple[str, ...]) -> tuple[dic
                 fields[key] = value
     finally:
         await form.close()
+    archives = [k for k, upload in files.items() if is_archive(upload)]
+    if archives and resources:
+        raise invalid(RESOURCES_FIELD, f"{archives[0]} is a zip: put the resources inside it, not in {RESOURCES_FIELD} "
+                      "parts")
+    if max_unpacked is None:
+        max_unpacked = request.app.state.settings.max_body_bytes
+    for key, upload in files.items():
+        if is_archive(upload):
+            files[key] = await anyio.to_thread.run_sync(unpack_archive, upload, max_unpacked)
+        else:
+            files[key] = replace(upload, resources=resources)
     return fields, files
 
 
@@ -242,7 +281,7 @@ def morph_job_dependency(from_json: Callable[..., MorphJob], from_upload: Callab
         try:
             if kind == "json":
                 return await gate.build(ticket, request, from_json, body, accept, settings, stats.decoded)
-            fields, files = await read_form(request, file_fields)
+            fields, files = await read_form(request, file_fields, max_unpacked=settings.max_body_bytes)
             return await gate.build(ticket, request, from_upload, fields, files, accept, settings, stats.decoded)
         except BaseException:
             ticket.release()

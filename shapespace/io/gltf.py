@@ -25,7 +25,10 @@ CUBICSPLINE interpolation, clamped outside each sampler's key range.
 
 Buffers may be the GLB binary chunk, ``data:`` URIs, or (only when ``base_dir`` is given, as for
 files already on the server) files relative to ``base_dir``; a URI that leaves ``base_dir`` is
-refused.  Every problem raises ``FileFormatError`` naming the file and the offending object
+refused.  For uploads, ``base_dir`` may instead be a mapping of resources (`resource_name` of
+each uploaded file -> its bytes, as `shapespace.io.inputs.Upload.resources`): a relative URI is
+then looked up there by name, never on disk (absolute URIs and ``..`` are refused, a URI that
+names no resource is an error naming the missing file).  Every problem raises ``FileFormatError`` naming the file and the offending object
 (``accessor 7``, ``animation 'Walk' channel 3``, ...).
 
 Sizes are bounded before anything is allocated: at most `MAX_NODES` nodes; with
@@ -49,6 +52,7 @@ import struct
 import typing
 from dataclasses import dataclass
 from pathlib import Path
+from collections.abc import Mapping
 from typing import Any, Sequence
 from urllib.parse import unquote, unquote_to_bytes, urlparse
 
@@ -141,6 +145,20 @@ class _Channel:
     where: str
 
 
+def resource_name(path: str) -> str:
+    """A relative resource path normalised (``/`` separators, no ``.`` or empty segments), or
+    ValueError for an absolute path, one with ``..``, or an empty one."""
+    text = path.replace("\\", "/")
+    if text.startswith("/") or re.match(r"^[A-Za-z]:", text):
+        raise ValueError("is absolute")
+    parts = [part for part in text.split("/") if part not in ("", ".")]
+    if ".." in parts:
+        raise ValueError("contains '..'")
+    if not parts or any("\x00" in part for part in parts):
+        raise ValueError("names no file")
+    return "/".join(parts)
+
+
 def _is_int(value: Any) -> bool:
     return isinstance(value, (int, np.integer)) and not isinstance(value, bool)
 
@@ -160,7 +178,8 @@ class _Document:
         self.max_vertices = max_vertices
         self.max_zero_filled = _MAX_ZERO_FILLED if max_vertices is None else \
             min(_MAX_ZERO_FILLED, _ZERO_FILLED_PER_VERTEX * max_vertices)
-        self.base_dir = None if base_dir is None else Path(base_dir)
+        self.resources: Mapping[str, bytes] | None = base_dir if isinstance(base_dir, Mapping) else None
+        self.base_dir = None if base_dir is None or self.resources is not None else Path(base_dir)
         data = bytes(data)
         self.bin_chunk: bytes | None = None
         if data[:4] == _GLB_MAGIC:
@@ -317,6 +336,8 @@ class _Document:
         parsed = urlparse(uri)
         if parsed.netloc or (parsed.scheme and len(parsed.scheme) > 1):
             raise self.error(f"refers to the remote resource {uri[:100]!r}, which is not fetched", where)
+        if self.resources is not None:
+            return self._resource(uri, where)
         if self.base_dir is None:
             raise self.error(
                 f"is stored in the external file {uri[:100]!r}; upload a .glb or a .gltf with embedded (data:) buffers",
@@ -330,6 +351,26 @@ class _Document:
             return path.read_bytes()
         except OSError as exc:
             raise self.error(f"cannot read the external file {uri[:100]!r} ({exc.strerror or exc})", where) from exc
+
+    def _resource(self, uri: str, where: str) -> bytes:
+        """The uploaded resource a relative URI names: by its normalised path, else by its file
+        name when exactly one resource has it (browsers and curl send base names)."""
+        assert self.resources is not None
+        try:
+            name = resource_name(unquote(uri))
+        except ValueError as exc:
+            raise self.error(f"the URI {uri[:100]!r} {exc}; only relative paths inside the upload are read",
+                             where) from None
+        if name in self.resources:
+            return self.resources[name]
+        base = name.rsplit("/", 1)[-1]
+        same = [k for k in self.resources if k.rsplit("/", 1)[-1] == base]
+        if len(same) == 1:
+            return self.resources[same[0]]
+        given = ", ".join(sorted(self.resources)[:10]) or "none"
+        raise self.error(f"is stored in the external file {name[:100]!r}, which was not uploaded (resources given: "
+                         f"{given[:300]}); send it as a resources part (curl -F 'resources=@{base[:100]}'), "
+                         "zip the .gltf with its files, or upload a .glb", where)
 
     def buffer_view(self, index: Any, where: str) -> tuple[memoryview, int | None]:
         i = self.index(index, "bufferViews", where)
@@ -1306,7 +1347,8 @@ def read_source(
     size = len(data)
     for i, image in enumerate(doc.raw.get("images") or []):
         uri = image.get("uri") if isinstance(image, dict) else None
-        if isinstance(uri, str) and not uri.startswith("data:") and doc.base_dir is not None:
+        if isinstance(uri, str) and not uri.startswith("data:") and (doc.base_dir is not None or
+                                                                     doc.resources is not None):
             content = doc._external(uri, f"image {i}")
             mime = image.get("mimeType") or _IMAGE_TYPES.get(Path(unquote(uri)).suffix.lower())
             if mime is None:

@@ -11,7 +11,9 @@ A file the reader cannot take is an `UnsupportedFormatError`, one it cannot read
 
 from __future__ import annotations
 
+import io
 import re
+import zipfile
 from collections.abc import Callable, Mapping
 from dataclasses import dataclass, replace
 from pathlib import Path, PurePath
@@ -19,12 +21,12 @@ from typing import Any
 
 import numpy as np
 
-from ..errors import ChoiceError, MismatchedPosesError, MissingInputError, ShapeSpaceError
+from ..errors import ChoiceError, LimitExceededError, MismatchedPosesError, MissingInputError, ShapeSpaceError
 from ..specs import Limits, MeshSpec, SkeletonSpec, check_count
 from .bvh import bvh_poses, read_bvh
 from .entries import Input, Parameter
 from .errors import FileFormatError, UnsupportedFormatError
-from .gltf import read_morph_targets, read_skin_poses, read_source
+from .gltf import read_morph_targets, read_skin_poses, read_source, resource_name
 from .meshes import MESH_FORMATS, mesh_format, read_mesh
 
 GLTF_SUFFIXES = ("glb", "gltf")
@@ -40,6 +42,90 @@ class Upload:
     filename: str | None
     data: bytes
     base_dir: Path | None = None
+    resources: Mapping[str, bytes] | None = None
+    """Uploaded resources by `resource_name` (the ``resources`` parts, or the files of a zip): a
+    .gltf's external URIs are looked up here by name, never on disk; None: ``base_dir`` (or none)."""
+
+    @property
+    def origin(self) -> Path | Mapping[str, bytes] | None:
+        """Where the glTF readers resolve external URIs (their ``base_dir`` argument)."""
+        return self.resources if self.resources is not None else self.base_dir
+
+
+MAX_RESOURCES = 64
+"""Most resource files one glTF upload may bring (``resources`` parts, or members of a zip)."""
+ARCHIVE_SUFFIXES = ("zip",)
+_CHUNK = 1 << 20
+
+
+def is_archive(upload: Upload) -> bool:
+    return PurePath(upload.filename or "").suffix.lower().lstrip(".") in ARCHIVE_SUFFIXES
+
+
+def unpack_archive(upload: Upload, max_bytes: int, max_members: int = MAX_RESOURCES) -> Upload:
+    """The .gltf (or .glb) inside a zip upload, with the zip's other files as its `resources`
+    (paths relative to the model's folder in the zip).
+
+    Bounded before anything is inflated: at most `max_members` + 1 files, and a declared
+    uncompressed total of at most `max_bytes`; while inflating, the bytes actually read are
+    counted against the same budget (a member longer than it declares fails its check). Member
+    paths are normalised; absolute ones and ``..`` are refused, as are encrypted members.
+    """
+    def fail(problem: str) -> FileFormatError:
+        return FileFormatError(problem, filename=upload.filename, field=upload.field)
+
+    try:
+        archive = zipfile.ZipFile(io.BytesIO(upload.data))
+    except (zipfile.BadZipFile, zipfile.LargeZipFile, ValueError, OSError) as exc:
+        raise fail(f"not a readable zip file ({exc})") from None
+    with archive:
+        infos = archive.infolist()
+        if len(infos) > max_members + 1:
+            raise LimitExceededError(f"{upload.filename} holds {len(infos):,} entries; a zip may hold the model and at "
+                                     f"most {max_members} resources", field=upload.field)
+        members: dict[str, zipfile.ZipInfo] = {}
+        for info in infos:
+            if info.is_dir() or info.filename.startswith("__MACOSX/"):
+                continue
+            try:
+                name = resource_name(info.filename)
+            except ValueError as exc:
+                raise fail(f"the member {info.filename[:100]!r} {exc}; members must be relative paths") from None
+            if name in members:
+                raise fail(f"the member {name[:100]!r} is stored twice")
+            if info.flag_bits & 0x1:
+                raise fail(f"the member {name[:100]!r} is encrypted")
+            members[name] = info
+        declared = sum(info.file_size for info in members.values())
+        if declared > max_bytes:
+            raise LimitExceededError(f"{upload.filename} declares {declared:,} bytes uncompressed; the limit is "
+                                     f"{max_bytes:,} (max_body_bytes)", field=upload.field)
+        models = [name for name in members if PurePath(name).suffix.lower().lstrip(".") in GLTF_SUFFIXES]
+        if len(models) != 1:
+            found = ", ".join(models[:5]) if models else "none"
+            raise fail(f"a zip upload must hold exactly one .gltf or .glb (found {found})")
+        model = models[0]
+        folder = model.rsplit("/", 1)[0] + "/" if "/" in model else ""
+        left = max_bytes
+        contents: dict[str, bytes] = {}
+        for name, info in members.items():
+            if name != model and not name.startswith(folder):
+                continue
+            chunks = []
+            try:
+                with archive.open(info) as member:
+                    while chunk := member.read(min(_CHUNK, left + 1)):
+                        left -= len(chunk)
+                        if left < 0:
+                            raise LimitExceededError(f"{upload.filename} inflates to more than {max_bytes:,} bytes "
+                                                     "(max_body_bytes)", field=upload.field)
+                        chunks.append(chunk)
+            except (zipfile.BadZipFile, zipfile.LargeZipFile, NotImplementedError, EOFError, OSError,
+                    RuntimeError, ValueError) as exc:
+                raise fail(f"cannot inflate the member {name[:100]!r} ({exc})") from None
+            contents[name if name == model else name[len(folder):]] = b"".join(chunks)
+    data = contents.pop(model)
+    return Upload(upload.field, PurePath(model).name, data, None, resources=contents)
 
 
 def output_name(filename: str | None, default: str) -> str:
@@ -88,7 +174,7 @@ def _mesh_file(upload: Upload, file_type: str | None, limits: Limits) -> tuple[n
     except FileFormatError as exc:
         raise UnsupportedFormatError(exc.problem, filename=upload.filename, field=upload.field) from None
     return _read(upload, lambda: read_mesh(upload.data, filename=upload.filename, file_type=file_type,
-                                           base_dir=upload.base_dir, max_vertices=limits.max_vertices))
+                                           base_dir=upload.origin, max_vertices=limits.max_vertices))
 
 
 def _same_mesh(a: Upload, v0: np.ndarray, f0: np.ndarray, b: Upload, v1: np.ndarray, f1: np.ndarray) -> None:
@@ -129,15 +215,15 @@ def read_targets_file(files: Mapping[str, Upload], params: Mapping[str, Any], li
     name = output_name(model.filename, "mesh-morph")
     if params.get("target") is None:
         v0, f0 = _read(model, lambda: read_mesh(model.data, filename=model.filename, file_type=params.get("file_type"),
-                                                base_dir=model.base_dir, max_vertices=limits.max_vertices))
+                                                base_dir=model.origin, max_vertices=limits.max_vertices))
         check_count(model.field, "vertices", len(v0), limits.max_vertices, "max_vertices")
         return MeshSpec(f0, v0, None, name=name, source=model.field)
     faces, pose0, pose1, _ = _read(model, lambda: read_morph_targets(model.data, filename=model.filename,
                                                                       target=params["target"], mesh=_mesh_choice(params),
-                                                                      base_dir=model.base_dir,
+                                                                      base_dir=model.origin,
                                                                       max_vertices=limits.max_vertices))
     check_count(model.field, "vertices", len(pose0), limits.max_vertices, "max_vertices")
-    document = _read(model, lambda: read_source(model.data, filename=model.filename, mesh=0, base_dir=model.base_dir))
+    document = _read(model, lambda: read_source(model.data, filename=model.filename, mesh=0, base_dir=model.origin))
     return MeshSpec(faces, pose0, pose1, name=name, source=model.field, document=document)
 
 
@@ -164,14 +250,14 @@ def read_skin_file(files: Mapping[str, Upload], params: Mapping[str, Any], limit
     t0, t1 = params["time0"], params.get("time1")
     poses = _read(model, lambda: read_skin_poses(model.data, filename=model.filename,
                                                  times=(t0, t0 if t1 is None else t1),
-                                                 animation=params["animation"], base_dir=model.base_dir,
+                                                 animation=params["animation"], base_dir=model.origin,
                                                  max_joints=limits.max_joints))
     check_count(model.field, "joints", len(poses.names), limits.max_joints, "max_joints")
     keep = 1 if t1 is None else 2
     spec = _skeleton(poses.parents, poses.names, poses.positions[:keep], poses.rotations[:keep], model)
     if t1 is None:
         return spec
-    document = _read(model, lambda: read_source(model.data, filename=model.filename, skin=0, base_dir=model.base_dir))
+    document = _read(model, lambda: read_source(model.data, filename=model.filename, skin=0, base_dir=model.origin))
     return replace(spec, document=document)
 
 
