@@ -15,6 +15,7 @@ import os
 import re
 import struct
 import time
+import urllib.parse
 from collections.abc import Mapping, Sequence
 from dataclasses import dataclass, field
 from pathlib import Path
@@ -153,6 +154,47 @@ def read_upload(source: FileSource) -> tuple[str, bytes]:
         return str(name), bytes(data)
     path = Path(source)
     return path.name, path.read_bytes()
+
+
+MAX_RESOURCES = 64
+
+
+def gltf_resources(source: FileSource, data: bytes) -> list[tuple[str, tuple[str, bytes]]]:
+    """The ``resources`` parts of a .gltf given as a path: every relative external URI of its
+    buffers and images (``data:`` and remote URIs, and paths with ``..`` or absolute ones, which
+    the service refuses anyway, are not read), read beside the file and named by the URI.
+
+    Files that are not there are left out: the service then names the missing one. Not a .gltf
+    path (a .glb, ``(filename, data)``, unreadable JSON): no parts.
+    """
+    if isinstance(source, tuple) or _suffix(os.fspath(source)) != "gltf":
+        return []
+    try:
+        doc = json.loads(data)
+    except (ValueError, UnicodeDecodeError):
+        return []
+    if not isinstance(doc, dict):
+        return []
+    folder = Path(source).parent
+    parts: dict[str, bytes] = {}
+    for key in ("buffers", "images"):
+        items = doc.get(key)
+        for item in items if isinstance(items, list) else []:
+            uri = item.get("uri") if isinstance(item, dict) else None
+            if not isinstance(uri, str) or uri.startswith("data:") or ":" in uri.split("/", 1)[0]:
+                continue
+            name = urllib.parse.unquote(uri).replace("\\", "/")
+            segments = [s for s in name.split("/") if s not in ("", ".")]
+            if name.startswith("/") or not segments or ".." in segments:
+                continue
+            name = "/".join(segments)
+            path = folder.joinpath(*segments)
+            if name not in parts and path.is_file():
+                parts[name] = path.read_bytes()
+    if len(parts) > MAX_RESOURCES:
+        raise ValueError(f"{os.fspath(source)} refers to {len(parts)} external files; the service takes at most "
+                         f"{MAX_RESOURCES} (pack it as a .glb)")
+    return [("resources", (name, content)) for name, content in parts.items()]
 
 
 def count_vertices(filename: str, data: bytes, file_type: str | None = None) -> int | None:
@@ -359,7 +401,7 @@ class BaseClient:
                 raise ValueError(f"one file is a glTF/GLB with morph targets; {first[0]} is not (give path1 too)")
             if target is not None:
                 fields["target"] = str(target)
-            files = [("model", first)]
+            files = [("model", first), *gltf_resources(path0, first[1])]
         else:
             if target is not None:
                 raise ValueError("target goes with one glTF/GLB file that has morph targets, not with two files")
@@ -384,7 +426,7 @@ class BaseClient:
             fields.update(time0=repr(float(time0)), time1=repr(float(time1)))
             if animation is not None:
                 fields["animation"] = str(animation)
-            files = [("model", upload)]
+            files = [("model", upload), *gltf_resources(path, upload[1])]
         else:
             raise ValueError(f"{upload[0]}: a skeleton file must be .bvh, .glb or .gltf")
         return MorphRequest("skeleton", "/v1/skeletons/morph", _stream_format(format, None, self.F32_THRESHOLD),
