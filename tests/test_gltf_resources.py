@@ -228,3 +228,10 @@ def test_client_sends_the_resources_itself(server):
                 list(stream)
     remote = ok("morph", SPHERE, "--target", 0, "--frames", 4, "--server", server)
     assert remote == ok("morph", SPHERE, "--target", 0, "--frames", 4)
+
+
+def test_openapi_names_the_resources_part(server):
+    schemas = httpx.get(server + "/openapi.json").json()["components"]["schemas"]
+    for name in ("MeshMorphUpload", "SkeletonMorphUpload"):
+        part = schemas[name]["properties"]["resources"]
+        assert part["format"] == "binary" and "repeat the part" in part["description"]

@@ -323,9 +323,11 @@ def upload_fields(kind: str) -> dict[str, str]:
     return fields
 
 
+RESOURCES_DOC = (f"a file a .gltf upload refers to (an external buffer or image), named by its URI; repeat the part "
+                 f"for each file, at most {MAX_RESOURCES} (or send the .gltf and its files as one .zip in model)")
 UPLOAD_SCHEMAS: dict[str, tuple[type[BaseModel], dict[str, str]]] = {
-    "MeshMorphUpload": (schemas.MeshUploadForm, upload_fields("mesh")),
-    "SkeletonMorphUpload": (schemas.SkeletonUploadForm, upload_fields("skeleton")),
+    "MeshMorphUpload": (schemas.MeshUploadForm, {**upload_fields("mesh"), RESOURCES_FIELD: RESOURCES_DOC}),
+    "SkeletonMorphUpload": (schemas.SkeletonUploadForm, {**upload_fields("skeleton"), RESOURCES_FIELD: RESOURCES_DOC}),
 }
 
 
