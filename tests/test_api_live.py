@@ -22,13 +22,13 @@ import numpy as np
 import pytest
 
 import shapespace
-from shapespace.io import read_mesh, read_skin_poses
-from tests import gltf_validator
+from shapespace.io import read_mesh
+from tests import gltf_validator, oracles
 from tests.shapes import DATA, fold, grid_sheet, strip
 
 HAND = DATA / "meshes" / "hand"
 HORSE = DATA / "meshes" / "horse-gallop"
-CESIUM = DATA / "gltf" / "CesiumMan.glb"
+BVH = DATA / "bvh" / "01_01.bvh"
 THREE_CHECK = Path(__file__).resolve().parent / "node" / "three_check.mjs"
 TIMEOUT = httpx.Timeout(120.0)
 
@@ -146,15 +146,16 @@ def test_horse_glb_is_valid_and_plays_the_json_frames_in_three(server):
 
 @needs_node
 def test_skeleton_glb_joints_in_three(server):
-    files = {"model": ("CesiumMan.glb", CESIUM.read_bytes())}
-    fields = {"time0": "0.2", "time1": "1.4", "frames": "4", "fps": "8"}
+    """A BVH morph's joint hierarchy (the skeleton writer; a skinned glTF upload comes back as its
+    own document instead, played by three.js in tests/test_roundtrip_gltf.py)."""
+    files = {"bvh": ("01_01.bvh", BVH.read_bytes())}
+    fields = {"frame0": "0", "frame1": "300", "frames": "4", "fps": "8"}
     r = httpx.post(server + "/v1/skeletons/morph", files=files, data={**fields, "format": "glb"}, timeout=TIMEOUT)
     assert r.status_code == 200, r.text
-    assert_valid_gltf(r.content, "CesiumMan-morph.glb")
+    assert_valid_gltf(r.content, "01_01-morph.glb")
     header, json_frames, _ = read_ndjson(server, "/v1/skeletons/morph", files=files,
                                          data={**fields, "format": "ndjson"})
-    poses = read_skin_poses(files["model"][1], filename="CesiumMan.glb", times=(0.2, 1.4))
-    assert header["names"] == list(poses.names)
+    assert header["names"] == oracles.read_bvh(BVH).names
     shown = three_positions(r.content, "skeleton", [i / 8 for i in range(4)])
     scale = float(np.ptp(json_frames.reshape(-1, 3), axis=0).max())
     np.testing.assert_allclose(shown, json_frames, atol=1e-5 * scale)

@@ -58,7 +58,7 @@ def test_stats_count_frames_and_streams(client):
     assert glb[:4] == b"glTF" and struct.unpack_from("<I", glb, 8)[0] == len(glb)
     gltf = json.loads(glb[20:20 + struct.unpack_from("<I", glb, 12)[0]])
     times = gltf["accessors"][gltf["animations"][0]["samplers"][0]["input"]]
-    assert times["count"] == 7  # one key per decoded frame
+    assert times["count"] == 8  # one key per decoded frame, and the closing key at frames / fps (the loop)
     after = client.get("/v1/stats").json()
     assert after["frames_decoded"] - before["frames_decoded"] == 14
     assert after["streams_started"] - before["streams_started"] == 1
