@@ -24,7 +24,7 @@ from typing import Any
 import numpy as np
 
 from .errors import MissingInputError, NonFiniteError, OutputTooLargeError, ShapeSpaceError, WorkLimitError
-from .io.registry import output
+from .io.registry import check_kind, output
 from .kinematics import continuous_quaternions
 from .mesh import MeshMorph
 from .methods import resolve_options
@@ -67,6 +67,8 @@ class MorphJob:
     """the clip: timeline, interpolation and animation name (its frames/times are already `times`)"""
     source_document: Any = None
     """the input glTF when the spec had one (`SourceDocument`): document outputs add the morph to it"""
+    source_bvh: Any = None
+    """the input BVH clip when the skeleton came from one (`BVHClip`): the bvh output keeps its hierarchy"""
 
     @property
     def interpolation(self) -> str:
@@ -265,6 +267,7 @@ def build_skeleton(spec: SkeletonSpec) -> SkeletonMorph:
 def mesh_job(spec: MeshSpec, timing: Timing, fmt: str, limits: Limits = Limits(),
              on_decode: Callable[[int], None] | None = None) -> MorphJob:
     """A checked, built mesh morph that answers in `fmt` (a registered output)."""
+    check_kind(fmt, "mesh")
     n = int(spec.pose0.shape[0])
     check_count(spec.source, "vertices", n, limits.max_vertices, "max_vertices")
     _pose1(spec)
@@ -285,6 +288,7 @@ def mesh_job(spec: MeshSpec, timing: Timing, fmt: str, limits: Limits = Limits()
 def skeleton_job(spec: SkeletonSpec, timing: Timing, fmt: str, limits: Limits = Limits(),
                  on_decode: Callable[[int], None] | None = None) -> MorphJob:
     """A checked, built skeleton morph that answers in `fmt` (a registered output)."""
+    check_kind(fmt, "skeleton")
     n = int(spec.parents.shape[0])
     check_count(spec.source, "joints", n, limits.max_joints, "max_joints")
     _pose1(spec)
@@ -297,7 +301,7 @@ def skeleton_job(spec: SkeletonSpec, timing: Timing, fmt: str, limits: Limits = 
                  extra=_document_bytes(spec, times.size))
     check_work(times.size, n, limits, what="joints")
     job = MorphJob("skeleton", build_skeleton(spec), times, timing.fps, fmt, spec.name, spec.names, on_decode,
-                   spec.diagnostics or None, timing, spec.document)
+                   spec.diagnostics or None, timing, spec.document, spec.bvh)
     _check_not_collapsed(job, spec.pose0, spec.pose1)
     return job
 

@@ -153,6 +153,9 @@ class SkeletonSpec:
     document: Any = None
     """the input glTF (`shapespace.io.gltf.SourceDocument`) when the skin came from one: the glb/gltf output is
     then that document with the morph added on its joint nodes"""
+    bvh: Any = None
+    """the parsed input clip (`shapespace.io.bvh.BVHClip`) when the skeleton came from a BVH: the bvh output then
+    has its hierarchy, channel order and offsets"""
 
 
 def check_count(field: str, what: str, n: int, limit: int, setting: str) -> None:

@@ -154,7 +154,8 @@ def read_bvh_file(files: Mapping[str, Upload], params: Mapping[str, Any], limits
     check_count(upload.field, "joints", len(clip.names), limits.max_joints, "max_joints")
     frames = [params["frame0"]] + ([params["frame1"]] if params.get("frame1") is not None else [])
     positions, rotations = _read(upload, lambda: bvh_poses(clip, frames))
-    return replace(_skeleton(clip.parents, clip.names, positions, rotations, upload), diagnostics=dict(clip.diagnostics))
+    return replace(_skeleton(clip.parents, clip.names, positions, rotations, upload), diagnostics=dict(clip.diagnostics),
+                   bvh=clip)
 
 
 def read_skin_file(files: Mapping[str, Upload], params: Mapping[str, Any], limits: Limits) -> SkeletonSpec:
