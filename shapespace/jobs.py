@@ -68,6 +68,8 @@ class MorphJob:
     source_document: Any = None
     """the input glTF when the spec had one (`SourceDocument`): document outputs add the morph to it"""
     source_bvh: Any = None
+    uvs: np.ndarray | None = None
+    """(n, 2) texture coordinates of the input mesh's vertices (`MeshSpec.uvs`): TEXCOORD_0 of glb/gltf"""
     """the input BVH clip when the skeleton came from one (`BVHClip`): the bvh output keeps its hierarchy"""
 
     @property
@@ -280,7 +282,7 @@ def mesh_job(spec: MeshSpec, timing: Timing, fmt: str, limits: Limits = Limits()
                  extra=_document_bytes(spec, times.size))
     check_work(times.size, n, limits, what="vertices")
     job = MorphJob("mesh", build_mesh(spec), times, timing.fps, fmt, spec.name, None, on_decode,
-                   spec.diagnostics or None, timing, spec.document)
+                   spec.diagnostics or None, timing, spec.document, uvs=spec.uvs)
     _check_not_collapsed(job, spec.pose0, spec.pose1)
     return job
 

@@ -127,6 +127,9 @@ class MeshSpec:
     document: Any = None
     """the input glTF (`shapespace.io.gltf.SourceDocument`) when the mesh came from one: the glb/gltf output is
     then that document with the morph added"""
+    uvs: np.ndarray | None = None
+    """(n, 2) float64 texture coordinates of the vertices when the mesh file has them (OBJ ``vt``), else None:
+    TEXCOORD_0 of the glb/gltf output"""
 
 
 @dataclass(frozen=True, eq=False)

@@ -20,7 +20,9 @@ def glb_bytes(kind: str, n: int, k: int, faces: int, orientations: bool) -> int:
     channels (rotation channels always, so `orientations` does not change it)."""
     clip = GLTF_CLIP + k * TEXT_COORDINATE  # the closing key and the extras (fps, timeline, the times)
     if kind == "mesh":
-        return HEADER_OVERHEAD + clip + 12 * n + 12 * faces + k * (12 * n + 8 + GLTF_MESH_FRAME) + 4 * k * (k + 1)
+        normals_uvs = 12 * n + 8 * n + k * (12 * n + GLTF_MESH_FRAME)  # NORMAL, TEXCOORD_0, NORMAL deltas
+        return (HEADER_OVERHEAD + clip + 12 * n + 12 * faces + k * (12 * n + 8 + GLTF_MESH_FRAME) + 4 * k * (k + 1)
+                + normals_uvs)
     return HEADER_OVERHEAD + clip + n * GLTF_SKELETON_JOINT + (k + 1) * (4 + 28 * n)
 
 
@@ -48,7 +50,7 @@ def _writer(binary: bool):
             return write_roundtrip(job, frames, rotations, binary=binary)
         if job.kind == "mesh":
             return mesh_animation(job.morph.faces, job.morph.pose0, frames, fps=job.fps, binary=binary,
-                                  name=job.name, **clip(job))
+                                  name=job.name, normals=True, uvs=getattr(job, "uvs", None), **clip(job))
         return skeleton_animation(job.morph.topology.parents, job.names, frames, frames_rotations=rotations,
                                   fps=job.fps, binary=binary, name=job.name, **clip(job))
     return write

@@ -52,11 +52,11 @@ _COMPONENT_TYPES = {
     np.dtype("<u2"): ComponentType.UNSIGNED_SHORT,
     np.dtype("<u4"): ComponentType.UNSIGNED_INT,
 }
-_COMPONENTS = {"SCALAR": 1, "VEC3": 3, "VEC4": 4, "MAT4": 16}
+_COMPONENTS = {"SCALAR": 1, "VEC2": 2, "VEC3": 3, "VEC4": 4, "MAT4": 16}
 
 
 def mesh_animation(faces, base, frames, *, fps=30.0, times=None, binary=True, name="shapespace", duration=None,
-                   interpolation="STEP", animation_name=None, extras=None) -> bytes:
+                   interpolation="STEP", animation_name=None, extras=None, normals=False, uvs=None) -> bytes:
     """Encode a vertex animation of a triangle mesh as morph targets.
 
     faces (m,3) int, base (n,3) = pose0 vertex positions, frames (k,n,3) = positions per frame.
@@ -70,6 +70,10 @@ def mesh_animation(faces, base, frames, *, fps=30.0, times=None, binary=True, na
     then, so a looping player shows the last frame for as long as the others (`clip_keys`);
     `interpolation` is STEP or LINEAR (LINEAR blends consecutive frames); `animation_name`
     names the animation (default `name`) and `extras` becomes its extras.
+
+    `normals` True adds smooth area-weighted vertex normals (`shapespace.normals`): NORMAL on the
+    base and, in every target, the NORMAL delta to frame i's normals (the service's and the CLI's glb/gltf
+    of a mesh file do, `shapespace.io.documents`); `uvs` (n, 2) adds TEXCOORD_0.
     """
     name = str(name)
     base = _float_array("base", base, (None, 3))
@@ -87,8 +91,21 @@ def mesh_animation(faces, base, frames, *, fps=30.0, times=None, binary=True, na
     position = doc.add_accessor(_float32("base", base), "VEC3", BufferTarget.ARRAY_BUFFER)
     index_accessor = doc.add_accessor(indices, "SCALAR", BufferTarget.ELEMENT_ARRAY_BUFFER)
     displacements = _float32("frames - base", frames - base[None])
+    base_normal = normal_accessor = None
+    if normals:
+        from ..normals import vertex_normals
+        base_normal = vertex_normals(np.asarray(faces), base)
+        frame_normals = vertex_normals(np.asarray(faces), frames, fallback=base_normal)
+        normal_accessor = doc.add_accessor(_float32("base normals", base_normal), "VEC3", BufferTarget.ARRAY_BUFFER)
+        normal_deltas = _float32("normal deltas", frame_normals) - _float32("base normals", base_normal)[None]
+    uv_accessor = None
+    if uvs is not None:
+        uv_accessor = doc.add_accessor(_float32("uvs", _float_array("uvs", uvs, (n, 2))), "VEC2",
+                                       BufferTarget.ARRAY_BUFFER)
     targets = [
-        Attributes(POSITION=doc.add_accessor(displacements[i], "VEC3", BufferTarget.ARRAY_BUFFER))
+        Attributes(POSITION=doc.add_accessor(displacements[i], "VEC3", BufferTarget.ARRAY_BUFFER),
+                   NORMAL=None if not normals else doc.add_accessor(normal_deltas[i], "VEC3",
+                                                                    BufferTarget.ARRAY_BUFFER))
         for i in range(k)
     ]
     time_accessor = doc.add_accessor(key_times, "SCALAR")
@@ -97,7 +114,8 @@ def mesh_animation(faces, base, frames, *, fps=30.0, times=None, binary=True, na
 
     mesh = Mesh(
         name=name,
-        primitives=[Primitive(attributes=Attributes(POSITION=position), indices=index_accessor, targets=targets)],
+        primitives=[Primitive(attributes=Attributes(POSITION=position, NORMAL=normal_accessor, TEXCOORD_0=uv_accessor),
+                              indices=index_accessor, targets=targets)],
         weights=[0.0] * k,
     )
     animation = Animation(

@@ -25,7 +25,7 @@ from .bvh import bvh_poses, read_bvh
 from .entries import Input, Parameter
 from .errors import FileFormatError, UnsupportedFormatError
 from .gltf import read_morph_targets, read_skin_poses, read_source
-from .meshes import MESH_FORMATS, mesh_format, read_mesh
+from .meshes import MESH_FORMATS, mesh_format, read_mesh, read_mesh_uvs
 
 GLTF_SUFFIXES = ("glb", "gltf")
 
@@ -119,7 +119,9 @@ def read_mesh_files(files: Mapping[str, Upload], params: Mapping[str, Any], limi
         v1, f1 = _mesh_file(second, params.get("file_type"), limits)
         _same_mesh(first, v0, f0, second, v1, f1)
         pose1 = v1
-    return MeshSpec(f0, v0, pose1, name=output_name(first.filename, "mesh-morph"), source=first.field)
+    uvs = read_mesh_uvs(first.data, filename=first.filename, file_type=params.get("file_type"))
+    return MeshSpec(f0, v0, pose1, name=output_name(first.filename, "mesh-morph"), source=first.field,
+                    uvs=uvs if uvs is not None and len(uvs) == len(v0) else None)
 
 
 def read_targets_file(files: Mapping[str, Upload], params: Mapping[str, Any], limits: Limits) -> MeshSpec:

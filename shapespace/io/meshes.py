@@ -41,7 +41,7 @@ from .gltf import read_scene_mesh
 FACES_PER_VERTEX = 8
 """Triangles a mesh file may have per allowed vertex (closed meshes have about 2)."""
 
-__all__ = ["MESH_FORMATS", "read_mesh", "mesh_format"]
+__all__ = ["MESH_FORMATS", "read_mesh", "read_mesh_uvs", "mesh_format"]
 
 _EXTENSION_ALIASES = {"stla": "stl", "stlb": "stl"}
 
@@ -96,6 +96,52 @@ def read_mesh(
         raise FileFormatError("the file is empty", filename=filename)
     vertices, faces = MESH_READERS[fmt](data, filename, base_dir, max_vertices)
     return _validated(vertices, faces, filename)
+
+
+def read_mesh_uvs(data: bytes, *, filename: str | None = None, file_type: str | None = None) -> np.ndarray | None:
+    """Texture coordinates (n, 2) float64 of the vertices `read_mesh` returns, or None when the file has none.
+
+    OBJ: the ``vt`` of each face corner ``v/vt``; a vertex no face uses gets (0, 0). None when the file has no
+    ``vt``, when a corner has none, or when a vertex has different ``vt`` values in different faces (a UV
+    seam, which a per-vertex attribute cannot hold without splitting the vertex). Other formats: None.
+
+    >>> read_mesh_uvs(b"v 0 0 0\\nv 1 0 0\\nv 0 1 0\\nvt 0 0\\nvt 1 0\\nvt 0 1\\nf 1/1 2/2 3/3\\n", filename="t.obj").tolist()
+    [[0.0, 0.0], [1.0, 0.0], [0.0, 1.0]]
+    """
+    if mesh_format(filename, file_type) != "obj":
+        return None
+    data = bytes(data)
+    if b"\nvt" not in data and not data.startswith(b"vt"):
+        return None
+    texcoords: list[tuple[float, float]] = []
+    count = 0
+    chosen: dict[int, tuple[float, float]] = {}
+    for _, raw in _numbered_lines(data):
+        parts = raw.split()
+        if not parts:
+            continue
+        if parts[0] == b"v":
+            count += 1
+        elif parts[0] == b"vt" and len(parts) >= 3:
+            texcoords.append((float(parts[1]), float(parts[2])))
+        elif parts[0] == b"f":
+            for token in parts[1:]:
+                fields = token.split(b"/")
+                if len(fields) < 2 or not fields[1]:
+                    return None
+                v, t = int(fields[0]), int(fields[1])
+                v = v - 1 if v > 0 else count + v
+                t = t - 1 if t > 0 else len(texcoords) + t
+                if not 0 <= t < len(texcoords):
+                    return None
+                uv = texcoords[t]
+                if chosen.setdefault(v, uv) != uv:
+                    return None
+    uvs = np.zeros((count, 2))
+    for v, uv in chosen.items():
+        if 0 <= v < count:
+            uvs[v] = uv
+    return uvs if chosen else None
 
 
 def _check_counts(filename: str | None, vertices: int, faces: int | None, max_vertices: int | None) -> None:
