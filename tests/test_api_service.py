@@ -34,7 +34,8 @@ def test_info_reports_methods_formats_limits_and_masks_secrets(make_client):
     assert info["method_options"]["linear"] == {}
     assert info["formats"] == {"json": "application/json", "ndjson": "application/x-ndjson",
                                "sse": "text/event-stream", "f32": "application/octet-stream",
-                               "glb": "model/gltf-binary", "gltf": "model/gltf+json", "obj": "model/obj"}
+                               "glb": "model/gltf-binary", "gltf": "model/gltf+json", "obj": "model/obj",
+                               "bvh": "text/plain"}
     assert info["limits"] == {"max_body_bytes": 128 << 20, "max_vertices": 250_000, "max_joints": 10_000,
                               "max_frames": 77, "max_output_bytes": 2 << 30, "max_work": 200_000_000,
                               "max_document_bytes": 128 << 20}
