@@ -54,6 +54,7 @@ from starlette.types import ASGIApp, Message, Receive, Scope, Send
 from app.problems import problem_of
 from app.settings import Settings
 from app.streaming import Stats
+from shapespace.cache import process_cache
 
 ACCESS_LOGGER = "app.access"
 APP_LOGGER = "app"
@@ -240,8 +241,16 @@ class Metrics:
                                     "queue (those that had to wait)", buckets=WAIT_BUCKETS, registry=r)
         self.rejected = Counter("shapespace_morphs_rejected", "Morph requests refused with 503, by reason: "
                                 "queue_full, timeout", ["reason"], registry=r)
+        self.topology_cache = Counter("shapespace_topology_cache", "Topology cache lookups of mesh morphs, by "
+                                      "result: hit, miss; and evict (entries pushed out by the byte bound)",
+                                      ["result"], registry=r)
+        process_cache().add_listener(self.topology_cache_event)
         self.slots = Gauge("shapespace_morph_slots", "Morph slots (max_concurrent_morphs, summed over workers)",
                            multiprocess_mode="livesum", registry=r)
+
+    # shapespace.cache.TopologyCache listener
+    def topology_cache_event(self, name: str) -> None:
+        self.topology_cache.labels(result=name).inc()
 
     # app.admission.Observer
     def admission_changed(self, running: int, waiting: int) -> None:

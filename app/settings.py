@@ -77,6 +77,9 @@ class Settings(BaseSettings):
         30.0, description="longest wait in the queue; then 503")
     shutdown_timeout_seconds: Annotated[int, Field(ge=0)] = Field(
         25, description="after SIGTERM, how long running requests and streams may go on (0: cut at once)")
+    topology_cache_bytes: Annotated[int, Field(ge=0)] = Field(
+        256 * MIB, description="bytes of mesh topologies (edges, dual graph, the lsq factorisation) each worker keeps "
+        "for reuse by later morphs of the same connectivity, least recently used out (0: no cache)")
     access_log: bool = Field(True, description="one JSON line per request on stderr")
     metrics_enabled: bool = Field(True, description="`GET /metrics` (Prometheus)")
 

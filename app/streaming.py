@@ -3,9 +3,9 @@
 Stream formats (json, ndjson, sse, f32) send a header record at once and then each frame as
 soon as it is decoded: each step of the job's one batching loop (`MorphJob.batches`, a mesh
 frame or a small batch of skeleton frames) and its encoding to bytes run in a worker thread, so
-the event loop stays free and the first frame leaves long before the last is computed. When
-the client goes away Starlette cancels the response task; the step in flight finishes, no
-further step starts. A failure after the first byte cannot change the status any more, so it
+the event loop stays free and the first frame leaves long before the last is computed; the next
+step is decoded while the previous one is being sent (one step ahead). When the client goes
+away Starlette cancels the response task; the step in flight finishes, no further step starts. A failure after the first byte cannot change the status any more, so it
 becomes a final error record (and no end record).
 
 Document formats (glb, gltf) are whole files: the frames are decoded in the same steps (the
@@ -15,6 +15,8 @@ Which format is which, and its encoder or writer, is `shapespace.io.registry`'s.
 
 from __future__ import annotations
 
+import asyncio
+import contextvars
 import logging
 import threading
 from collections.abc import AsyncIterator
@@ -62,7 +64,12 @@ def error_record(problem: Problem) -> dict[str, Any]:
 
 
 async def frame_stream(job: MorphJob, encoder: Encoder, header: bytes, stats: Stats) -> AsyncIterator[bytes]:
-    """The header bytes, then each decoded step's frames as bytes, then end (or error)."""
+    """The header bytes, then each decoded step's frames as bytes, then end (or error).
+
+    One step is always decoded ahead: the first starts before the header is sent, and step k + 1
+    starts on a worker thread as soon as step k's bytes are handed on, so decoding the next
+    frame overlaps sending this one. At most one step is in flight; when the client leaves, the
+    one in flight finishes and no further step starts."""
     stats.add("streams_started")
     batches = job.batches()
 
@@ -74,13 +81,23 @@ async def frame_stream(job: MorphJob, encoder: Encoder, header: bytes, stats: St
                                       None if batch.rotations is None else batch.rotations[i])
                         for i, t in enumerate(batch.times))
 
+    loop = asyncio.get_running_loop()
+
+    def ahead() -> asyncio.Future:
+        return loop.run_in_executor(None, contextvars.copy_context().run, step)
+
     outcome = "streams_disconnected"
+    pending: asyncio.Future | None = None
     try:
+        pending = ahead()
         yield header
         try:
-            while (chunk := await anyio.to_thread.run_sync(step)) is not None:
+            while (chunk := await pending) is not None:
+                pending = ahead()
                 yield chunk
+            pending = None
         except Exception as exc:
+            pending = None
             outcome = "streams_failed"
             log.error("morph stream failed after its first byte: %s", exc, exc_info=exc)
             yield encoder.error(error_record(problem_of(exc)))
@@ -88,7 +105,15 @@ async def frame_stream(job: MorphJob, encoder: Encoder, header: bytes, stats: St
         outcome = "streams_completed"
         yield encoder.end(int(job.times.size))
     finally:
+        if pending is not None and not pending.done():
+            # the client left: the step in flight finishes on its thread; nobody reads its result
+            pending.add_done_callback(_discard)
         stats.add(outcome)
+
+
+def _discard(future: asyncio.Future) -> None:
+    if not future.cancelled():
+        future.exception()
 
 
 class FrameStreamResponse(StreamingResponse):
@@ -106,6 +131,12 @@ class FrameStreamResponse(StreamingResponse):
             await self.body_iterator.aclose()
 
 
+def cache_header(job: MorphJob) -> dict[str, str]:
+    """`X-Shapespace-Cache: hit|miss|off` for a mesh morph (the header record's `cache`, for every
+    format, documents included)."""
+    return {"X-Shapespace-Cache": job.morph.cache_status or "off"} if job.kind == "mesh" else {}
+
+
 async def respond(job: MorphJob, request: Request, stats: Stats) -> Response:
     """The response for a built job: a stream, or a whole document."""
     entry = output(job.format)
@@ -113,7 +144,7 @@ async def respond(job: MorphJob, request: Request, stats: Stats) -> Response:
         encoder = entry.encoder()
         header = encoder.header(job.header())
         return FrameStreamResponse(frame_stream(job, encoder, header, stats), media_type=entry.media_type,
-                                   headers=STREAM_HEADERS)
+                                   headers={**STREAM_HEADERS, **cache_header(job)})
     frames = np.empty((job.times.size, job.count, 3))
     rotations = np.empty((job.times.size, job.count, 4)) if job.orientations else None
     batches = job.batches()
@@ -123,7 +154,8 @@ async def respond(job: MorphJob, request: Request, stats: Stats) -> Response:
             data = await anyio.to_thread.run_sync(job.document, frames, rotations)
             stats.add("documents")
             return Response(data, media_type=entry.media_type,
-                            headers={"Content-Disposition": f'attachment; filename="{job.name}.{job.format}"'})
+                            headers={"Content-Disposition": f'attachment; filename="{job.name}.{job.format}"',
+                                     **cache_header(job)})
         frames[batch.start:batch.start + batch.times.size] = batch.positions
         if rotations is not None:
             rotations[batch.start:batch.start + batch.times.size] = batch.rotations

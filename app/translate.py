@@ -21,6 +21,7 @@ from app import schemas
 from app.problems import Problem, field_error, from_validation, invalid
 from app.settings import Settings
 from shapespace import jobs
+from shapespace.cache import process_cache
 from shapespace.errors import ChoiceError
 from shapespace.io.inputs import Upload, read_input
 from shapespace.io.registry import DEFAULT_OUTPUT, media_types
@@ -168,7 +169,8 @@ def mesh_job_from_json(body: bytes, accept: str | None, settings: Settings, on_d
                        ) -> jobs.MorphJob:
     req = parse_json(schemas.MeshMorphRequest, body)
     spec = _mesh_spec(req, req.pose1, req.method, _options(req))
-    return jobs.mesh_job(spec, _timing(req), choose_format(req.format, accept), settings.job_limits, on_decode)
+    return jobs.mesh_job(spec, _timing(req), choose_format(req.format, accept), settings.job_limits, on_decode,
+                         process_cache(settings.topology_cache_bytes))
 
 
 def mesh_job_from_upload(fields: dict[str, str], files: dict[str, Upload], accept: str | None,
@@ -177,7 +179,8 @@ def mesh_job_from_upload(fields: dict[str, str], files: dict[str, Upload], accep
     fmt = choose_format(form.format, accept)
     spec = replace(read_input("mesh", files, form.model_dump(), settings.job_limits), method=form.method,
                    align=form.align, weld=form.weld, options=_options(form))
-    return jobs.mesh_job(spec, _timing(form), fmt, settings.job_limits, on_decode)
+    return jobs.mesh_job(spec, _timing(form), fmt, settings.job_limits, on_decode,
+                         process_cache(settings.topology_cache_bytes))
 
 
 def mesh_encoding(body: bytes, settings: Settings) -> dict[str, Any]:

@@ -23,6 +23,7 @@ from typing import Any
 
 import numpy as np
 
+from .cache import TopologyCache
 from .errors import MissingInputError, NonFiniteError, OutputTooLargeError, ShapeSpaceError, WorkLimitError
 from .io.registry import output
 from .kinematics import continuous_quaternions
@@ -117,6 +118,7 @@ class MorphJob:
         if self.kind == "mesh":
             head["method"] = self.morph.method
             head["faces"] = self.morph.faces
+            head["cache"] = self.morph.cache_status or "off"
         else:
             head["method"] = None
             head["names"] = self.names
@@ -242,12 +244,13 @@ def _renamed(build: Callable[[], Any], rename: dict[str, str]) -> Any:
         raise
 
 
-def build_mesh(spec: MeshSpec, *, method: str | None = None) -> MeshMorph:
-    """The core morph of a mesh spec (`method` overrides the spec's; encoding uses 'linear')."""
+def build_mesh(spec: MeshSpec, *, method: str | None = None, cache: TopologyCache | None = None) -> MeshMorph:
+    """The core morph of a mesh spec (`method` overrides the spec's; encoding uses 'linear'),
+    its pose-independent part looked up in and kept in `cache` when given."""
     options = resolve_options({k: v for k, v in spec.options.items() if v is not None})
     pose1 = spec.pose0 if spec.pose1 is None else spec.pose1
     return MeshMorph(spec.faces, spec.pose0, pose1, method=method or spec.method,
-                     align=spec.align and spec.pose1 is not None, weld=spec.weld, **options)
+                     align=spec.align and spec.pose1 is not None, weld=spec.weld, cache=cache, **options)
 
 
 def build_skeleton(spec: SkeletonSpec) -> SkeletonMorph:
@@ -263,8 +266,9 @@ def build_skeleton(spec: SkeletonSpec) -> SkeletonMorph:
 
 
 def mesh_job(spec: MeshSpec, timing: Timing, fmt: str, limits: Limits = Limits(),
-             on_decode: Callable[[int], None] | None = None) -> MorphJob:
-    """A checked, built mesh morph that answers in `fmt` (a registered output)."""
+             on_decode: Callable[[int], None] | None = None, cache: TopologyCache | None = None) -> MorphJob:
+    """A checked, built mesh morph that answers in `fmt` (a registered output); `cache`: the
+    process's topology cache (`shapespace.cache`), None for none."""
     n = int(spec.pose0.shape[0])
     check_count(spec.source, "vertices", n, limits.max_vertices, "max_vertices")
     _pose1(spec)
@@ -276,7 +280,7 @@ def mesh_job(spec: MeshSpec, timing: Timing, fmt: str, limits: Limits = Limits()
     check_output(fmt, "mesh", n, times.size, int(spec.faces.shape[0]), limits, orientations=False,
                  extra=_document_bytes(spec, times.size))
     check_work(times.size, n, limits, what="vertices")
-    job = MorphJob("mesh", build_mesh(spec), times, timing.fps, fmt, spec.name, None, on_decode,
+    job = MorphJob("mesh", build_mesh(spec, cache=cache), times, timing.fps, fmt, spec.name, None, on_decode,
                    spec.diagnostics or None, timing, spec.document)
     _check_not_collapsed(job, spec.pose0, spec.pose1)
     return job

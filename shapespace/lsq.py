@@ -19,7 +19,8 @@ The factor (`factorize`) is CHOLMOD's supernodal Cholesky with its fill-reducing
 SuperLU with the COLAMD ordering. SuperLU's minimum-degree orderings are not an option:
 MMD_AT_PLUS_A takes minutes at 150k vertices where CHOLMOD and COLAMD take about 2 s. A
 factor is built and freed by the thread that owns its morph (scipy's SuperLU frees memory
-only on the thread that allocated it; see app/admission.py).
+only on the thread that allocated it; see app/admission.py); cholespy's CHOLMOD factor has no
+such restriction (measured; a cached factor outlives its request, see shapespace/cache.py).
 
 Optional refinement (local/global, as-rigid-as-possible): fit each face's in-plane rotation
 of its target triangle to the current positions, rebuild the target edge vectors, re-solve.
@@ -70,12 +71,24 @@ class Factor:
         csc = sp.csc_matrix(matrix)
         csc.sum_duplicates()
         csc.sort_indices()
+        self.nnz = int(csc.nnz)
         if backend == "cholmod":
             self._impl = cholespy.CholeskySolverD(csc.shape[0], csc.indptr.astype(np.int32),
                                                   csc.indices.astype(np.int32), csc.data.astype(np.float64),
                                                   cholespy.MatrixType.CSC)
         else:
             self._impl = splu(csc, permc_spec="COLAMD")
+
+    @staticmethod
+    def backend_thread_bound(backend: str) -> bool:
+        """Whether a factor of `backend` must be freed on the thread that built it: SuperLU
+        ('colamd') yes (scipy issue #15921), CHOLMOD ('cholmod', cholespy) no (measured, see
+        shapespace/cache.py)."""
+        return backend == "colamd"
+
+    @property
+    def thread_bound(self) -> bool:
+        return self.backend_thread_bound(self.backend)
 
     def solve(self, rhs: np.ndarray) -> np.ndarray:
         """The solution (k, r) of matrix x = rhs for (k, r) float64 right-hand sides."""

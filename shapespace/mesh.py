@@ -37,6 +37,7 @@ from scipy.spatial.transform import Rotation
 
 from . import kernels, topology, validation
 from .alignment import RigidAlignment
+from .cache import Topology, TopologyCache, topology_key
 from .errors import BudgetExceededError, TopologyError
 from .lsq import LeastSquaresSolver, rest_triangles
 from .methods import BUDGET, CANDIDATES, FIRST_EDGES, ITERATIONS
@@ -89,15 +90,23 @@ class MeshSpace:
     faces : (m, 3) int64, validated
     poses : one or two (n, 3) float64 poses (used for repairs and the spanning-tree weights)
     roots : optional root face per dual component (for order-invariance experiments)
+    repair : the faces' `topology.Repair` in these poses, when already computed
+    shared : a cached `shapespace.cache.Topology` (edges, dual graph, is_polygon) of these faces
+        with this repair's valid mask, instead of computing them
     """
 
-    def __init__(self, faces: np.ndarray, poses: tuple[np.ndarray, ...], roots: np.ndarray | None = None):
+    def __init__(self, faces: np.ndarray, poses: tuple[np.ndarray, ...], roots: np.ndarray | None = None, *,
+                 repair: topology.Repair | None = None, shared=None):
         self.faces = faces
         self.n_vertices = poses[0].shape[0]
-        self.repair = topology.repair_faces(faces, poses)
+        self.repair = topology.repair_faces(faces, poses) if repair is None else repair
         self.valid = self.repair.valid
-        self.edges, self.face_edges = topology.unique_edges(faces)
-        self.graph = topology.dual_graph(self.face_edges, self.valid, self.edges.shape[0])
+        if shared is None:
+            self.edges, self.face_edges = topology.unique_edges(faces)
+            self.graph = topology.dual_graph(self.face_edges, self.valid, self.edges.shape[0])
+        else:  # a cached `shapespace.cache.Topology` of these faces and this valid mask
+            self.edges, self.face_edges, self.graph = shared.edges, shared.face_edges, shared.graph
+            self.__dict__["is_polygon"] = shared.is_polygon
         normals = [topology.face_normals(faces, p)[0] for p in poses]
         self._weights = (topology.dihedral_change(self.graph.arcs, normals[0], normals[-1])
                          if len(poses) > 1 else np.zeros(self.graph.arcs.shape[0]))
@@ -279,6 +288,10 @@ class MeshMorph:
     first_edges : int
         The paper's remedy for its order dependence (Section 6): decode from this many root
         faces per component, chosen by farthest-point sampling, and average the results.
+    cache : a `shapespace.cache.TopologyCache`: the pose-independent part (edges, dual graph,
+        the 'lsq' factorisation) is looked up by the hash of the welded faces, the valid-face
+        mask, the vertex count, the method and the options, and kept there on a miss;
+        `cache_status` is then "hit" or "miss" (None without a cache). Frames are the same.
 
     Examples
     --------
@@ -294,7 +307,8 @@ class MeshMorph:
 
     def __init__(self, faces, pose0, pose1, *, method: str = "auto", align: bool = True,
                  weld: bool | float = WELD_DEFAULT, candidates: int = CANDIDATES.default, budget: int = BUDGET.default,
-                 iterations: int = ITERATIONS.default, first_edges: int = FIRST_EDGES.default, roots=None):
+                 iterations: int = ITERATIONS.default, first_edges: int = FIRST_EDGES.default, roots=None,
+                 cache: TopologyCache | None = None):
         registered_method(method)
         candidates, budget = CANDIDATES.check(candidates), BUDGET.check(budget)
         self.iterations = ITERATIONS.check(iterations)
@@ -306,7 +320,16 @@ class MeshMorph:
         self.keep, self.inverse = self._weld(weld)
         p0, p1 = self.pose0[self.keep], self.pose1[self.keep]
         faces_w = self.inverse[self.faces]
-        self.space = MeshSpace(faces_w, (p0, p1), roots)
+        repair = topology.repair_faces(faces_w, (p0, p1))
+        self.cache_status: str | None = None
+        shared = key = None
+        if cache is not None and cache.enabled:
+            key = topology_key(faces_w, repair.valid, p0.shape[0], method,
+                               {"candidates": candidates, "budget": budget, "iterations": self.iterations,
+                                "first_edges": first_edges})
+            shared = cache.get(key)
+            self.cache_status = "miss" if shared is None else "hit"
+        self.space = MeshSpace(faces_w, (p0, p1), roots, repair=repair, shared=shared)
         self.spaces = [self.space] if first_edges == 1 else [
             self.space.with_roots(r) for r in self.space.farthest_roots(p0, int(first_edges))]
         placed = self.space.placed
@@ -326,7 +349,15 @@ class MeshMorph:
         self._roots = [self._root_motion(space) for space in self.spaces]
         self._hinges = [self._hinge_motion(space) for space in self.spaces]
         if self.method == "lsq":
-            self.solver
+            if shared is not None and shared.solver is not None:
+                self.__dict__["solver"] = shared.solver
+            elif key is not None:  # built where the cache can free it (shapespace/cache.py)
+                self.__dict__["solver"] = cache.build(self._new_solver)
+            else:
+                self.solver
+        if key is not None and shared is None:
+            cache.put(key, Topology(self.space.edges, self.space.face_edges, self.space.graph, self.space.is_polygon,
+                                    self.__dict__.get("solver")))
 
     def _weld(self, weld) -> tuple[np.ndarray, np.ndarray]:
         n = self.pose0.shape[0]
@@ -394,6 +425,9 @@ class MeshMorph:
     @cached_property
     def solver(self) -> LeastSquaresSolver:
         """The factorised least-squares system of 'lsq' (built once, on first use)."""
+        return self._new_solver()
+
+    def _new_solver(self) -> LeastSquaresSolver:
         return LeastSquaresSolver(self.space.faces, self.space.valid, self.space.n_vertices)
 
     def _root_motion(self, space: MeshSpace) -> tuple:
