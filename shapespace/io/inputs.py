@@ -26,6 +26,7 @@ from ..specs import Limits, MeshSpec, SkeletonSpec, check_count
 from .bvh import bvh_poses, read_bvh
 from .entries import Input, Parameter
 from .errors import FileFormatError, UnsupportedFormatError
+from .arrays import ARRAY_SUFFIXES, read_array
 from .gltf import read_morph_targets, read_skin_poses, read_source, resource_name
 from .meshes import MESH_FORMATS, mesh_format, read_mesh, read_mesh_uvs
 
@@ -194,6 +195,22 @@ def _same_mesh(a: Upload, v0: np.ndarray, f0: np.ndarray, b: Upload, v1: np.ndar
                                    f"{f1[i].tolist()}", field=b.field, index=i)
 
 
+def read_array_files(files: Mapping[str, Upload], params: Mapping[str, Any], limits: Limits) -> MeshSpec:
+    """Faces and poses as binary arrays (`shapespace.io.arrays`): no text to parse (pose1 absent: one pose)."""
+    def read(name: str, what: str, rows: int) -> np.ndarray:
+        upload = files[name]
+        _suffix(upload, None, ARRAY_SUFFIXES)
+        return _read(upload, lambda: read_array(upload.data, filename=upload.filename, what=what, max_rows=rows))
+
+    pose0 = read("pose0", "points", limits.max_vertices)
+    faces = read("faces", "faces", 8 * limits.max_vertices)
+    pose1 = read("pose1", "points", limits.max_vertices) if "pose1" in files else None
+    if pose1 is not None and pose1.shape != pose0.shape:
+        raise MismatchedPosesError(f"pose0 has {len(pose0):,} points but pose1 has {len(pose1):,}; the two arrays "
+                                   "must be the same mesh in two poses", field="pose1")
+    return MeshSpec(faces, pose0, pose1, name=output_name(files["pose0"].filename, "mesh-morph"), source="pose0")
+
+
 def read_mesh_files(files: Mapping[str, Upload], params: Mapping[str, Any], limits: Limits) -> MeshSpec:
     """Two mesh files of one connectivity (pose1 absent: one pose, for encoding)."""
     first = files["pose0"]
@@ -273,6 +290,9 @@ def _skeleton(parents, names, positions: np.ndarray, rotations: np.ndarray, uplo
 
 FILE_TYPE = Parameter("file_type", str, None, "format of the files when their names do not tell it")
 FILE_INPUTS: dict[str, Input] = {i.name: i for i in (
+    Input("mesh-arrays", "mesh", ("faces", "pose0", "pose1"), ARRAY_SUFFIXES,
+          "faces (m, 3) integers and two poses (n, 3) floats as binary arrays: .npy, or raw little-endian "
+          ".f32/.f64 poses and .i32/.u32/.i64 faces", read_array_files),
     Input("mesh-files", "mesh", ("pose0", "pose1"), MESH_FORMATS,
           "two files of one mesh in two poses (same vertex count and faces)", read_mesh_files, (FILE_TYPE,)),
     Input("morph-targets", "mesh", ("model",), GLTF_SUFFIXES,
