@@ -91,10 +91,21 @@ def test_help_documents_the_commands_and_flags():
     assert "serve" in ok("serve", "--help").decode()
 
 
+def same_records(a: bytes, b: bytes) -> bool:
+    """The same NDJSON records byte for byte, but for the header's cache state (hit, miss or off:
+    where the morph ran, not what it is)."""
+    head_a, _, rest_a = a.partition(b"\n")
+    head_b, _, rest_b = b.partition(b"\n")
+    headers = [json.loads(h) for h in (head_a, head_b)]
+    for h in headers:
+        assert h.pop("cache") in ("hit", "miss", "off")
+    return headers[0] == headers[1] and rest_a == rest_b
+
+
 def test_mesh_ndjson_is_the_same_locally_and_on_the_server(server):
     local = ok("morph", HAND0, HAND10, "--frames", 5)
     remote = ok("morph", HAND0, HAND10, "--frames", 5, "--server", server)
-    assert local == remote  # byte for byte: the same records, the same float64 text
+    assert same_records(local, remote)  # byte for byte: the same records, the same float64 text
     header, positions, _ = records(local)
     assert header["count"] == HAND_VERTICES and positions.shape == (5, HAND_VERTICES, 3)
     f32 = ok("morph", HAND0, HAND10, "--frames", 5, "--server", server, "--transport", "f32")

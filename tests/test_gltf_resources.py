@@ -26,7 +26,7 @@ from shapespace.io.errors import FileFormatError
 from shapespace.io.inputs import MAX_RESOURCES, Upload, unpack_archive
 from tests import oracles
 from tests.shapes import DATA
-from tests.test_cli import ok, records
+from tests.test_cli import same_records, ok, records
 
 ROOT = Path(__file__).resolve().parents[1]
 
@@ -227,7 +227,7 @@ def test_client_sends_the_resources_itself(server):
                                          frames=4) as stream:
                 list(stream)
     remote = ok("morph", SPHERE, "--target", 0, "--frames", 4, "--server", server)
-    assert remote == ok("morph", SPHERE, "--target", 0, "--frames", 4)
+    assert same_records(remote, ok("morph", SPHERE, "--target", 0, "--frames", 4))
 
 
 def test_openapi_names_the_resources_part(server):

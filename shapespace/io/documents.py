@@ -11,7 +11,7 @@ from .gltf_writer import mesh_animation, skeleton_animation
 from .streams import HEADER_OVERHEAD, TEXT_COORDINATE
 
 GLTF_SKELETON_JOINT = 1200 + 64 + 320  # node, accessors, channels as JSON; bind matrix; bone mesh
-GLTF_MESH_FRAME = 160
+GLTF_MESH_FRAME = 224  # a target accessor, view and weight as JSON (with min and max)
 GLTF_CLIP = 512
 
 
