@@ -340,8 +340,16 @@ def test_cors_preflight_refusals_are_problems_and_log_lines_carry_ids():
         assert ok.status_code == 200
         # a morph still waiting for its slot when the shutdown timeout runs out is not a 500
         holder = _hold_the_slot(server)
-        waiter = threading.Thread(target=lambda: httpx.post(server.base + "/v1/skeletons/morph", json=SKELETON,
-                                                            timeout=30), daemon=True)
+        outcome: list = []
+
+        def wait_in_the_queue() -> None:
+            """The queued morph: the shutdown cuts it, so the answer is 503 or no answer at all."""
+            try:
+                outcome.append(httpx.post(server.base + "/v1/skeletons/morph", json=SKELETON, timeout=30).status_code)
+            except httpx.TransportError as exc:
+                outcome.append(type(exc).__name__)
+
+        waiter = threading.Thread(target=wait_in_the_queue, daemon=True)
         waiter.start()
         wait_until(lambda: gauge(server, "shapespace_morph_queue_waiting") == 1)
         server.signal(signal.SIGTERM)
@@ -350,6 +358,8 @@ def test_cors_preflight_refusals_are_problems_and_log_lines_carry_ids():
             holder.__exit__(None, None, None)
         except httpx.HTTPError:
             pass
+        waiter.join(timeout=30)
+        assert outcome and outcome[0] in (503, "RemoteProtocolError", "ReadError"), outcome
         records = server.log_records()
     assert not [r for r in records if "unparsed" in r], [r for r in records if "unparsed" in r][:3]
     # uvicorn may end the process before a cancelled request's access line is written; any
