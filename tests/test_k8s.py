@@ -286,7 +286,12 @@ def test_the_deployment_environment_serves_its_probes(tmp_path):
         while (status := probe("readinessProbe")) != 200:
             assert status in (503, None) and time.monotonic() < deadline, log_path.read_text()
             time.sleep(0.2)
-        seconds = httpx.get(f"http://127.0.0.1:{port}/readyz", timeout=5).json()["warmup_seconds"]
+        # the deployment runs two workers behind one port: each connection reaches one of them, and a
+        # worker still warming up answers 503, so read the figure from the first worker that answers 200
+        while (ready := httpx.get(f"http://127.0.0.1:{port}/readyz", timeout=5)).status_code != 200:
+            assert ready.status_code == 503 and time.monotonic() < deadline, ready.text
+            time.sleep(0.2)
+        seconds = ready.json()["warmup_seconds"]
         compiled = float(re.search(r"ready in (\d+\.\d+) s", warm.stderr).group(1))
         print(f"ready with the copied cache: warm-up {seconds:.2f} s (compiling into an empty cache: {compiled:.2f} s)")
         assert seconds < compiled / 2, "the pod's copied cache was not used: the worker compiled again"
