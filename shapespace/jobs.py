@@ -19,6 +19,7 @@ from __future__ import annotations
 
 from collections.abc import Callable, Iterator
 from dataclasses import dataclass
+from dataclasses import field as dataclass_field
 from typing import Any
 
 import numpy as np
@@ -72,6 +73,8 @@ class MorphJob:
     uvs: np.ndarray | None = None
     """(n, 2) texture coordinates of the input mesh's vertices (`MeshSpec.uvs`): TEXCOORD_0 of glb/gltf"""
     """the input BVH clip when the skeleton came from one (`BVHClip`): the bvh output keeps its hierarchy"""
+    ends: dict[float, np.ndarray] = dataclass_field(default_factory=dict)
+    """frames (n, 3) the end-frame check decoded, by t (caller order): the first and last frame of the answer"""
 
     @property
     def interpolation(self) -> str:
@@ -137,11 +140,7 @@ class MorphJob:
         a worker thread's, never an event loop's. Non-finite results are an error, never output.
         """
         times = np.asarray(times, dtype=np.float64)
-        frames = np.ascontiguousarray(self.morph(times))
-        if self.on_decode is not None:
-            self.on_decode(int(frames.shape[0]))
-        if not np.isfinite(frames).all():
-            raise RuntimeError("the decoded frame has non-finite coordinates")
+        frames = self._checked(self.morph(times))
         if not self.orientations:
             return frames, None
         rotations = self.morph.orientations(times)
@@ -149,11 +148,27 @@ class MorphJob:
             raise RuntimeError("the decoded frame has non-finite joint orientations")
         return frames, continuous_quaternions(rotations, previous)
 
+    def _checked(self, frames: np.ndarray) -> np.ndarray:
+        """Decoded positions (T, n, 3), counted; non-finite ones are an error."""
+        frames = np.ascontiguousarray(frames)
+        if self.on_decode is not None:
+            self.on_decode(int(frames.shape[0]))
+        if not np.isfinite(frames).all():
+            raise RuntimeError("the decoded frame has non-finite coordinates")
+        return frames
+
     def batches(self) -> Iterator[Batch]:
         """Every frame, a step (`batch` frames) at a time, orientations continuous across steps.
 
         Each `next` decodes one step, so a caller can run each step on a worker thread and stop
         between steps (a client gone)."""
+        if self.kind == "mesh":  # one frame a step; the end frames the checks decoded are reused
+            decoded = self.morph.frames(np.asarray([t for t in self.times.tolist() if t not in self.ends]))
+            for k, t in enumerate(self.times.tolist()):
+                frame = self.ends.get(t)
+                yield Batch(k, self.times[k:k + 1], self._checked((next(decoded) if frame is None else frame)[None]),
+                            None)
+            return
         previous = None
         for start in range(0, self.times.size, self.batch):
             times = self.times[start:start + self.batch]
@@ -342,6 +357,7 @@ def _check_not_collapsed(job: MorphJob, pose0: np.ndarray, pose1: np.ndarray | N
         if given > 0 and _extent(frame) <= given * 1e-6:
             raise NonFiniteError(f"the morph collapses {name} (which spans {given:g}) to a point: the coordinates "
                                  "are too large or too small for the computation; rescale the input", field=name)
+    job.ends.update(zip(ends.tolist(), frames))
 
 
 def _alignment(alignment) -> dict[str, Any]:

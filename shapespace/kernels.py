@@ -275,7 +275,7 @@ def fit_rest_edges(current, rest, normals):
     return out
 
 
-@njit(cache=True)
+@njit(cache=True, nogil=True)
 def walk_hinged(root_face, root_pos, root_dir, root_normal, root_len, comp_start, arc_face, arc_parent,
                 arc_cu, arc_cw, arc_cx, parent_cu, parent_cw, arc_euw, arc_eux, arc_ewx, lengths, angles, n_faces):
     """Place every tree face on its own, each child turned from its parent about their shared
@@ -336,3 +336,100 @@ def walk_hinged(root_face, root_pos, root_dir, root_normal, root_len, comp_start
             corners[f, cx, 1] = xy
             corners[f, cx, 2] = xz
     return corners, normals
+
+
+@njit(cache=True)
+def add_face_edges(corners, valid_faces, local, rhs, sums):
+    """Accumulate one placement of the faces into the least-squares fit's right-hand side.
+
+    For each valid face f (valid_faces (k,), rows of corners (F, 3, 3)) and each corner c with
+    its successor c+1: the target edge vector g = corners[f, c+1] - corners[f, c] goes to
+    rhs (nu, 3) as D^T g (+g at the edge's head local[j, c+1], -g at its tail local[j, c]),
+    and the corner itself to sums (nu, 3) (the sum of each vertex's copies). local (k, 3):
+    the face's vertices in the solver's numbering. A single pass instead of gathering the
+    (3k, 3) edge vectors and two sparse products.
+    """
+    for j in range(valid_faces.shape[0]):
+        f = valid_faces[j]
+        for c in range(3):
+            d = c + 1 if c < 2 else 0
+            tail = local[j, c]
+            head = local[j, d]
+            for k in range(3):
+                g = corners[f, d, k] - corners[f, c, k]
+                rhs[head, k] += g
+                rhs[tail, k] -= g
+                sums[tail, k] += corners[f, c, k]
+
+
+@njit(cache=True, nogil=True)
+def face_normals(faces, vertices):
+    """(unit normals (m, 3), doubled areas (m,)) of faces (m, 3) int64 over vertices (n, 3):
+    the right-hand cross product (v1 - v0) x (v2 - v0) and its length; a zero-area face's
+    normal stays zero. One pass, where numpy's gathers, cross product and norm take six."""
+    m = faces.shape[0]
+    normals = np.empty((m, 3))
+    area2 = np.empty(m)
+    for f in range(m):
+        i, j, k = faces[f, 0], faces[f, 1], faces[f, 2]
+        ax = vertices[j, 0] - vertices[i, 0]
+        ay = vertices[j, 1] - vertices[i, 1]
+        az = vertices[j, 2] - vertices[i, 2]
+        bx = vertices[k, 0] - vertices[i, 0]
+        by = vertices[k, 1] - vertices[i, 1]
+        bz = vertices[k, 2] - vertices[i, 2]
+        cx = ay * bz - az * by
+        cy = az * bx - ax * bz
+        cz = ax * by - ay * bx
+        n = np.sqrt(cx * cx + cy * cy + cz * cz)
+        area2[f] = n
+        s = n if n > _EPS else 1.0
+        normals[f, 0] = cx / s
+        normals[f, 1] = cy / s
+        normals[f, 2] = cz / s
+    return normals, area2
+
+
+@njit(cache=True, nogil=True)
+def hinge_angles(normals, arc_face, arc_parent, arc_u, arc_w, pose):
+    """Signed angles (A,) per tree arc: the rotation about the shared edge u -> w (pose (n, 3))
+    that takes the parent face's unit normal to the child's (normals (m, 3)), in (-pi, pi];
+    0 at the root arcs (arc_parent < 0)."""
+    n_arcs = arc_face.shape[0]
+    out = np.zeros(n_arcs)
+    for a in range(n_arcs):
+        p = arc_parent[a]
+        if p < 0:
+            continue
+        f = arc_face[a]
+        ex = pose[arc_w[a], 0] - pose[arc_u[a], 0]
+        ey = pose[arc_w[a], 1] - pose[arc_u[a], 1]
+        ez = pose[arc_w[a], 2] - pose[arc_u[a], 2]
+        d = np.sqrt(ex * ex + ey * ey + ez * ez)
+        if d > _EPS:
+            ex /= d
+            ey /= d
+            ez /= d
+        else:  # a collapsed shared edge: no axis, the angle's sine is 0
+            ex = ey = ez = 0.0
+        px, py, pz = normals[p, 0], normals[p, 1], normals[p, 2]
+        cx, cy, cz = normals[f, 0], normals[f, 1], normals[f, 2]
+        sine = (py * cz - pz * cy) * ex + (pz * cx - px * cz) * ey + (px * cy - py * cx) * ez
+        out[a] = np.arctan2(sine, px * cx + py * cy + pz * cz)
+    return out
+
+
+@njit(cache=True, nogil=True)
+def arc_angles(arcs, normals):
+    """Unsigned angles (a,) between the unit normals (m, 3) of each arc's two faces (arcs (a, 2))."""
+    n_arcs = arcs.shape[0]
+    out = np.empty(n_arcs)
+    for a in range(n_arcs):
+        f, g = arcs[a, 0], arcs[a, 1]
+        ax, ay, az = normals[f, 0], normals[f, 1], normals[f, 2]
+        bx, by, bz = normals[g, 0], normals[g, 1], normals[g, 2]
+        cx = ay * bz - az * by
+        cy = az * bx - ax * bz
+        cz = ax * by - ay * bx
+        out[a] = np.arctan2(np.sqrt(cx * cx + cy * cy + cz * cz), ax * bx + ay * by + az * bz)
+    return out

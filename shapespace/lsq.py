@@ -134,13 +134,11 @@ class LeastSquaresSolver:
         pinned[np.unique(self._piece, return_index=True)[1]] = True
         self._free = np.flatnonzero(~pinned)
         self._piece_size = np.bincount(self._piece, minlength=n_pieces).astype(np.float64)
-        self._dt = self.incidence.T.tocsr()[self._free]
         reduced = lap[self._free][:, self._free].tocsc()
         self._factor = Factor(reduced, backend) if reduced.shape[0] else None
-        count = np.bincount(local.ravel(), minlength=nu).astype(np.float64)
-        flat = local.ravel()
-        self._mean = sp.csr_matrix((1.0 / count[flat], (flat, np.arange(flat.size))), shape=(nu, flat.size))
-        self._local = local
+        self._valid_faces = np.flatnonzero(valid)
+        self._inverse_count = 1.0 / np.bincount(local.ravel(), minlength=nu).astype(np.float64)
+        self._local = np.ascontiguousarray(local)
 
     def solve(self, edge_vectors: np.ndarray, anchor: np.ndarray) -> np.ndarray:
         """Positions (T, nu, 3) of the used vertices from target edge vectors (T, m_valid, 3, 3)
@@ -148,27 +146,30 @@ class LeastSquaresSolver:
         translated so its mean equals the mean of its anchors (T, nu, 3)."""
         n_t = edge_vectors.shape[0]
         g = edge_vectors.reshape(n_t, -1, 3).transpose(1, 0, 2).reshape(-1, 3 * n_t)
-        x = np.zeros((self.used.size, 3 * n_t))
+        rhs = np.asarray(self.incidence.T @ g).reshape(-1, n_t, 3).transpose(1, 0, 2)
+        return np.stack([self._solve_one(rhs[k], anchor[k]) for k in range(n_t)])
+
+    def _solve_one(self, rhs: np.ndarray, anchor: np.ndarray) -> np.ndarray:
+        """Positions (nu, 3) from the normal equations' right-hand side D^T g (nu, 3), each piece
+        translated so its mean equals the mean of anchor (nu, 3)."""
+        x = np.zeros((self.used.size, 3))
         if self._factor is not None:
-            x[self._free] = self._factor.solve(np.asarray(self._dt @ g))
-        x = x.reshape(-1, n_t, 3).transpose(1, 0, 2)
-        shift = np.empty((n_t, self._piece_size.size, 3))
-        for k in range(n_t):
-            for d in range(3):
-                shift[k, :, d] = np.bincount(self._piece, weights=anchor[k, :, d] - x[k, :, d],
-                                             minlength=self._piece_size.size)
-        shift /= self._piece_size[None, :, None]
-        return x + shift[:, self._piece]
+            x[self._free] = self._factor.solve(rhs[self._free])
+        shift = np.stack([np.bincount(self._piece, weights=anchor[:, d] - x[:, d], minlength=self._piece_size.size)
+                          for d in range(3)], axis=1) / self._piece_size[:, None]
+        return x + shift[self._piece]
 
-    def corner_means(self, corners: np.ndarray) -> np.ndarray:
-        """Mean (T, nu, 3) of each used vertex's per-face copies in corners (T, m_valid, 3, 3)."""
-        n_t = corners.shape[0]
-        stacked = corners.reshape(n_t, -1, 3).transpose(1, 0, 2).reshape(-1, 3 * n_t)
-        return np.asarray(self._mean @ stacked).reshape(-1, n_t, 3).transpose(1, 0, 2)
-
-    def fit(self, corners: np.ndarray) -> np.ndarray:
-        """Positions (T, nu, 3) agreeing best with placed faces corners (T, m_valid, 3, 3)."""
-        return self.solve(corners[:, :, _NEXT] - corners, self.corner_means(corners))
+    def fit(self, placements: list[np.ndarray]) -> np.ndarray:
+        """Positions (nu, 3) agreeing best with the mean of one frame's placements, each the
+        corners (m, 3, 3) of every face of the mesh (rows of invalid faces are ignored); the
+        pieces' translations from the mean of each vertex's placed copies."""
+        rhs = np.zeros((self.used.size, 3))
+        sums = np.zeros((self.used.size, 3))
+        for corners in placements:
+            kernels.add_face_edges(np.ascontiguousarray(corners, dtype=np.float64), self._valid_faces, self._local,
+                                   rhs, sums)
+        scale = 1.0 / len(placements)
+        return self._solve_one(rhs * scale, sums * (scale * self._inverse_count[:, None]))
 
     def refine(self, positions: np.ndarray, rest: np.ndarray, normals: np.ndarray, iterations: int) -> np.ndarray:
         """Local/global iterations from positions (T, nu, 3).

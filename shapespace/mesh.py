@@ -29,6 +29,8 @@ graph, non-manifold edges cut. Vertices no valid face holds move linearly.
 
 from __future__ import annotations
 
+from collections.abc import Iterator
+from concurrent.futures import ThreadPoolExecutor
 from dataclasses import dataclass
 from functools import cached_property
 
@@ -225,12 +227,8 @@ class MeshSpace:
         edge u -> w of an (n, 3) pose that takes the parent face's unit normal to the child's,
         in (-pi, pi]; 0 at the root arcs."""
         normals, _ = topology.face_normals(self.faces, pose)
-        child = normals[self.arc_face]
-        parent = normals[np.maximum(self.arc_parent, 0)]
-        axis, _ = normalize(pose[self.arc_w] - pose[self.arc_u])
-        out = np.arctan2(np.einsum("ij,ij->i", np.cross(parent, child), axis), np.einsum("ij,ij->i", parent, child))
-        out[self.arc_parent < 0] = 0.0
-        return out
+        return kernels.hinge_angles(normals, self.arc_face, self.arc_parent, self.arc_u, self.arc_w,
+                                    np.ascontiguousarray(pose, dtype=np.float64))
 
     def place_hinged(self, first_vertices: np.ndarray, first_directions: np.ndarray, root_normals: np.ndarray,
                      lengths: np.ndarray, angles: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
@@ -495,14 +493,38 @@ class MeshMorph:
         return np.mean([space.decode(self.point_at(t, i), self.method, candidates=self.candidates, fallback=linear,
                                      offsets=off) for i, (space, off) in enumerate(zip(self.spaces, offsets))], axis=0)
 
-    def _decode_lsq(self, t: float) -> np.ndarray:
-        """Vertex positions (k, 3) at t by the least-squares reconstruction, one frame at a
-        time (a back-substitution is fastest with the three coordinate columns alone)."""
+    def frames(self, times) -> Iterator[np.ndarray]:
+        """Each frame (n, 3) at `times` in turn, in the caller's vertex order, equal to `self(t)`.
+
+        For 'lsq' the decoding is two stages, the tree walk (a compiled kernel that releases the
+        GIL) and the least-squares solve: the next frame's walk runs on a helper thread while
+        this frame is solved, so a stream of frames uses two cores."""
+        t, _ = validation.times(times)
+        if self.method != "lsq":
+            for tk in t:
+                yield self(float(tk))
+            return
+        with ThreadPoolExecutor(1, thread_name_prefix="shapespace-walk") as walker:
+            ahead = walker.submit(self._place_lsq, float(t[0])) if t.size else None
+            for k in range(t.size):
+                placed = ahead.result()
+                if k + 1 < t.size:
+                    ahead = walker.submit(self._place_lsq, float(t[k + 1]))
+                frame = self._decode_lsq(float(t[k]), placed)[None]
+                yield self.alignment.unalign(frame, t[k:k + 1])[0, self.inverse]
+
+    def _place_lsq(self, t: float) -> list[tuple[MeshPoint, np.ndarray]]:
+        """The walk of every space at scalar t: (point, corners (m, 3, 3)) each (`placed_at`)."""
+        return [self.placed_at(t, i) for i in range(len(self.spaces))]
+
+    def _decode_lsq(self, t: float, placed: list | None = None) -> np.ndarray:
+        """Vertex positions (k, 3) at t by the least-squares reconstruction of the walks `placed`
+        (`_place_lsq(t)`, walked here when None), one frame at a time (a back-substitution is
+        fastest with the three coordinate columns alone)."""
         solver, valid = self.solver, self.space.valid
-        placed = [self.placed_at(t, i) for i in range(len(self.spaces))]
+        placed = self._place_lsq(t) if placed is None else placed
         points = [p for p, _ in placed]
-        corners = np.mean([c[valid] for _, c in placed], axis=0)[None]
-        x = solver.fit(corners)
+        x = solver.fit([c for _, c in placed])[None]
         if self.iterations:
             rest = rest_triangles(self.space.face_edges[valid], points[0].edge_lengths[None])
             x = solver.refine(x, rest, points[0].normals[valid][None], self.iterations)

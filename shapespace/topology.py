@@ -13,13 +13,13 @@ import numpy as np
 from scipy.sparse import coo_matrix
 from scipy.sparse.csgraph import connected_components, depth_first_order, minimum_spanning_tree
 
-from .sphere import normalize
+from . import kernels
 
 
 def face_normals(faces: np.ndarray, vertices: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
     """(unit normals (m, 3), doubled areas (m,)) by the right-hand rule over each face's order."""
-    v0, v1, v2 = (vertices[faces[:, c]] for c in range(3))
-    return normalize(np.cross(v1 - v0, v2 - v0))
+    return kernels.face_normals(np.ascontiguousarray(faces, dtype=np.int64),
+                                np.ascontiguousarray(vertices, dtype=np.float64))
 
 
 def unique_edges(faces: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
@@ -99,11 +99,8 @@ def dual_graph(face_edges: np.ndarray, valid: np.ndarray, n_edges: int) -> DualG
 
 def dihedral_change(arcs: np.ndarray, normals0: np.ndarray, normals1: np.ndarray) -> np.ndarray:
     """|angle(n_f, n_g) in pose0 - the same in pose1| per arc; invariant to each face's winding."""
-    def angle(normals):
-        a, b = normals[arcs[:, 0]], normals[arcs[:, 1]]
-        return np.arctan2(np.linalg.norm(np.cross(a, b), axis=1), np.einsum("ij,ij->i", a, b))
-
-    return np.abs(angle(normals0) - angle(normals1))
+    arcs = np.ascontiguousarray(arcs, dtype=np.int64)
+    return np.abs(kernels.arc_angles(arcs, normals0) - kernels.arc_angles(arcs, normals1))
 
 
 @dataclass(frozen=True)

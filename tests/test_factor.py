@@ -62,10 +62,10 @@ def test_solver_pieces_and_pins_with_either_backend():
     verts = np.concatenate([v, v + [3.0, 0.0, 0.0]])
     faces = np.concatenate([f, f + v.shape[0]])
     valid = np.ones(faces.shape[0], dtype=bool)
-    corners = verts[faces][None]
+    corners = verts[faces]
     for backend in BACKENDS:
         solver = LeastSquaresSolver(faces, valid, verts.shape[0], backend)
-        np.testing.assert_allclose(solver.fit(corners)[0], verts, atol=1e-12)
+        np.testing.assert_allclose(solver.fit([corners]), verts, atol=1e-12)
 
 
 def test_factor_is_built_used_and_freed_on_one_thread():
