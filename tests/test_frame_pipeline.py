@@ -1,0 +1,133 @@
+"""The per-frame fast path: compiled kernels against their formulas written out here, the
+two-stage frame pipeline against one-frame decoding, and a job's reuse of its checked end frames."""
+
+from __future__ import annotations
+
+import numpy as np
+import pytest
+from hypothesis import given, settings
+from hypothesis import strategies as st
+
+from shapespace import kernels
+from shapespace.jobs import mesh_job
+from shapespace.lsq import LeastSquaresSolver
+from shapespace.mesh import MeshMorph
+from shapespace.specs import MeshSpec, Timing
+from tests.shapes import fold, grid_sheet, icosphere
+
+
+def _bumpy_sphere(seed: int) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+    verts, faces = icosphere(2)
+    rng = np.random.default_rng(seed)
+    pose0 = verts * (1.0 + 0.1 * rng.random((verts.shape[0], 1)))
+    pose1 = pose0 @ np.array([[0.0, -1.0, 0.0], [1.0, 0.0, 0.0], [0.0, 0.0, 1.0]]) * 1.2 + 0.05 * rng.random(pose0.shape)
+    return faces, pose0, pose1
+
+
+@settings(max_examples=25, deadline=None)
+@given(st.integers(0, 2**32 - 1))
+def test_face_normals_kernel_is_the_cross_product_rule(seed):
+    rng = np.random.default_rng(seed)
+    verts = rng.normal(size=(30, 3))
+    faces = rng.integers(0, 30, size=(50, 3))
+    faces[0] = [3, 3, 7]  # a repeated index: zero area, zero normal
+    normals, area2 = kernels.face_normals(faces, verts)
+    cross = np.array([np.cross(verts[j] - verts[i], verts[k] - verts[i]) for i, j, k in faces])
+    length = np.sqrt((cross**2).sum(axis=1))
+    np.testing.assert_allclose(area2, length, rtol=1e-14, atol=0)
+    safe = np.where(length > 0, length, 1.0)
+    np.testing.assert_allclose(normals, cross / safe[:, None], rtol=1e-13, atol=1e-15)
+    assert area2[0] == 0 and not normals[0].any()
+
+
+def test_hinge_angles_kernel_matches_the_signed_angle_about_the_shared_edge():
+    verts, faces = grid_sheet(4, 3)
+    for angle in (0.3, -1.2, 2.9):
+        pose = fold(verts, 0.5, angle)
+        morph = MeshMorph(faces, verts, pose, method="lsq", align=False)
+        space = morph.space
+        got = space.dihedrals(pose)
+        n = np.array([np.cross(pose[b] - pose[a], pose[c] - pose[a]) for a, b, c in space.faces])
+        n /= np.linalg.norm(n, axis=1)[:, None]
+        for arc in range(got.size):
+            parent = space.arc_parent[arc]
+            if parent < 0:
+                assert got[arc] == 0.0
+                continue
+            axis = pose[space.arc_w[arc]] - pose[space.arc_u[arc]]
+            axis /= np.linalg.norm(axis)
+            p, c = n[parent], n[space.arc_face[arc]]
+            expected = np.arctan2(np.dot(np.cross(p, c), axis), np.dot(p, c))
+            assert got[arc] == pytest.approx(expected, abs=1e-12)
+        # the fold's own hinge turns by the fold's angle, every other arc stays flat
+        assert np.sort(np.abs(got))[-1] == pytest.approx(abs(angle), abs=1e-12)
+
+
+def test_fit_solves_the_normal_equations_of_the_placed_edges():
+    """The compiled right-hand side against D^T g built densely: the least-squares positions of
+    per-face copies that disagree, with each piece's mean at the mean of its copies."""
+    faces, pose0, _ = _bumpy_sphere(3)
+    rng = np.random.default_rng(5)
+    corners = pose0[faces] + 0.01 * rng.normal(size=(faces.shape[0], 3, 3))
+    valid = np.ones(faces.shape[0], dtype=bool)
+    valid[[4, 9]] = False
+    corners[~valid] = 1e6  # ignored rows
+    solver = LeastSquaresSolver(faces, valid, pose0.shape[0])
+    got = solver.fit([corners])
+    n = pose0.shape[0]
+    rows, rhs = [], []
+    for f in np.flatnonzero(valid):
+        for c in range(3):
+            d = (c + 1) % 3
+            row = np.zeros(n)
+            row[faces[f, d]] += 1.0
+            row[faces[f, c]] -= 1.0
+            rows.append(row)
+            rhs.append(corners[f, d] - corners[f, c])
+    x, *_ = np.linalg.lstsq(np.array(rows), np.array(rhs), rcond=None)
+    copies = np.zeros((n, 3))
+    count = np.zeros(n)
+    for f in np.flatnonzero(valid):
+        for c in range(3):
+            copies[faces[f, c]] += corners[f, c]
+            count[faces[f, c]] += 1
+    x += (copies / count[:, None]).mean(axis=0) - x.mean(axis=0)
+    np.testing.assert_allclose(got, x, atol=1e-10)
+    # two placements are fitted as their mean
+    other = corners + 0.02
+    np.testing.assert_allclose(solver.fit([corners, other]), solver.fit([(corners + other) / 2]), atol=1e-12)
+
+
+@pytest.mark.parametrize("method", ["lsq", "averaging", "linear"])
+def test_frames_pipeline_equals_decoding_each_frame_alone(method):
+    faces, pose0, pose1 = _bumpy_sphere(11)
+    morph = MeshMorph(faces, pose0, pose1, method=method, iterations=1 if method == "lsq" else 0)
+    times = np.linspace(0.0, 1.0, 9)
+    streamed = list(morph.frames(times))
+    assert len(streamed) == times.size
+    for t, frame in zip(times, streamed):
+        np.testing.assert_array_equal(frame, morph(float(t)))
+    assert list(morph.frames(np.array([]))) == []
+
+
+def test_frames_pipeline_can_stop_early():
+    faces, pose0, pose1 = _bumpy_sphere(12)
+    morph = MeshMorph(faces, pose0, pose1, method="lsq")
+    frames = morph.frames(np.linspace(0.0, 1.0, 50))
+    first = next(frames)
+    frames.close()  # the walk running ahead finishes and its thread ends
+    np.testing.assert_array_equal(first, morph(0.0))
+
+
+def test_a_mesh_job_answers_its_checked_end_frames_without_decoding_them_again():
+    faces, pose0, pose1 = _bumpy_sphere(13)
+    job = mesh_job(MeshSpec(faces, pose0, pose1, method="lsq"), Timing(frames=6), "ndjson")
+    assert sorted(job.ends) == [0.0, 1.0]
+    calls = []
+    job.morph.__dict__["_place_lsq"] = lambda t, place=job.morph._place_lsq: calls.append(t) or place(t)
+    batches = list(job.batches())
+    assert [b.start for b in batches] == list(range(6))
+    assert calls == pytest.approx([0.2, 0.4, 0.6, 0.8])  # the ends come from the check
+    fresh = MeshMorph(faces, pose0, pose1, method="lsq")
+    for b in batches:
+        np.testing.assert_array_equal(b.positions[0], fresh(float(b.times[0])))
