@@ -84,8 +84,11 @@ class RigidAlignment:
     def unalign(self, frames: np.ndarray, times: np.ndarray) -> np.ndarray:
         """Map frames (T, n, 3) decoded in pose0's frame back along the interpolated motion:
         the identity at t = 0, the inverse of `apply` at t = 1."""
-        mats, shift = self.motions(times)
-        return np.einsum("tij,tnj->tni", mats, frames - self.center0) + shift[:, None, :]
+        return self.move(frames, *self.motions(times))
+
+    def move(self, frames: np.ndarray, mats: np.ndarray, shift: np.ndarray) -> np.ndarray:
+        """frames (T, n, 3) moved by the motions (mats (T, 3, 3), shift (T, 3)) of `motions`."""
+        return np.matmul(frames - self.center0, mats.transpose(0, 2, 1)) + shift[:, None, :]
 
     def motions(self, times: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
         """The motion at each of the (T,) times as (mats (T, 3, 3), shift (T, 3)):

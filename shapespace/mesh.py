@@ -504,6 +504,7 @@ class MeshMorph:
             for tk in t:
                 yield self(float(tk))
             return
+        mats, shift = self.alignment.motions(t)
         with ThreadPoolExecutor(1, thread_name_prefix="shapespace-walk") as walker:
             ahead = walker.submit(self._place_lsq, float(t[0])) if t.size else None
             for k in range(t.size):
@@ -511,7 +512,7 @@ class MeshMorph:
                 if k + 1 < t.size:
                     ahead = walker.submit(self._place_lsq, float(t[k + 1]))
                 frame = self._decode_lsq(float(t[k]), placed)[None]
-                yield self.alignment.unalign(frame, t[k:k + 1])[0, self.inverse]
+                yield self.alignment.move(frame, mats[k:k + 1], shift[k:k + 1])[0, self.inverse]
 
     def _place_lsq(self, t: float) -> list[tuple[MeshPoint, np.ndarray]]:
         """The walk of every space at scalar t: (point, corners (m, 3, 3)) each (`placed_at`)."""
