@@ -1,47 +1,70 @@
 """Streaming over loopback: time to the first frame and frames per second of a mesh morph sent
-as a JSON body to a real service (one worker), answered as NDJSON, f32 and GLB.
+to a real service (one worker), answered as NDJSON, f32 and GLB.
 
     python -m bench.stream                   # 10,000 vertices x 60 frames, 166,000 x 10
     python -m bench.stream --quick           # the 10,000-vertex mesh only
 
-For each mesh and format two requests: `cold` (connectivity new to the worker: the topology is
-built, the lsq factorisation included) and `cached` (the same faces with other poses: the
-worker's topology cache holds its pose-independent part). Columns:
+For each mesh, format and upload two requests: `cold` (connectivity new to the worker: the
+topology is built, the lsq factorisation included) and `cached` (the same faces with other
+poses: the worker's topology cache holds its pose-independent part). Uploads: `json` (one JSON
+body) and `npy` (multipart with .npy parts: faces int32, poses float32), the binary input for
+large meshes. Columns:
 
-- first frame: seconds from sending the request to the first frame's bytes;
-- first in-between: to the first frame with 0 < t < 1 (the first frame is t = 0, which is pose0
-  and costs no solve);
+- first frame: seconds from sending the request to the first frame's bytes (t = 0);
+- first in-between: to the first frame with 0 < t < 1;
 - parse: the JSON body's parse on the service (`app.translate.parse_json`, measured here in the
-  same process on the same bytes), part of both the above; minus it, what follows the upload
-  being read;
+  same process on the same bytes; for npy the parts' read, `shapespace.io.arrays.read_array`),
+  part of both the above; minus it, what follows the upload being read;
 - frames/s: frames after the first frame over the seconds after it (the stream's rate).
 """
 
 from __future__ import annotations
 
 import argparse
+import io
 import json
 import struct
 import time
 
 import httpx
+import numpy as np
 
 from .cases import tube
 from .load import Server
 
 
-def body(n_around: int, n_along: int, frames: int, fmt: str, scale: float = 1.0) -> bytes:
+def _npy(array: np.ndarray) -> bytes:
+    out = io.BytesIO()
+    np.save(out, array)
+    return out.getvalue()
+
+
+def request(n_around: int, n_along: int, frames: int, fmt: str, upload: str, scale: float = 1.0) -> dict:
+    """The keyword arguments of the morph request: a JSON body, or multipart .npy parts."""
     faces, p0, p1 = tube(n_around, n_along)
-    return json.dumps({"faces": faces.tolist(), "pose0": (p0 * scale).tolist(), "pose1": (p1 * scale).tolist(),
-                       "frames": frames, "format": fmt}).encode()
+    p0, p1 = p0 * scale, p1 * scale
+    if upload == "json":
+        return {"content": json.dumps({"faces": faces.tolist(), "pose0": p0.tolist(), "pose1": p1.tolist(),
+                                       "frames": frames, "format": fmt}).encode(),
+                "headers": {"Content-Type": "application/json"}}
+    return {"files": {"faces": ("faces.npy", _npy(faces.astype(np.int32))),
+                      "pose0": ("pose0.npy", _npy(p0.astype(np.float32))),
+                      "pose1": ("pose1.npy", _npy(p1.astype(np.float32)))},
+            "data": {"frames": str(frames), "format": fmt}}
 
 
-def parse_seconds(payload: bytes) -> float:
+def parse_seconds(kwargs: dict) -> float:
+    """The service's parse of the request's pose data, timed here on the same bytes."""
     from app import schemas
     from app.translate import parse_json
+    from shapespace.io.arrays import read_array
 
     t0 = time.perf_counter()
-    parse_json(schemas.MeshMorphRequest, payload)
+    if "content" in kwargs:
+        parse_json(schemas.MeshMorphRequest, kwargs["content"])
+    else:
+        for name, (filename, data) in kwargs["files"].items():
+            read_array(data, filename=filename, what="faces" if name == "faces" else "points", max_rows=1 << 30)
     return time.perf_counter() - t0
 
 
@@ -89,15 +112,14 @@ class FrameClock:
         self.buffer, self.offset = self.buffer[self.offset:], 0  # keep the buffer small
 
 
-def measure(base: str, payload: bytes, fmt: str, frames: int) -> dict:
+def measure(base: str, kwargs: dict, fmt: str, frames: int) -> dict:
     """Seconds to the first frame and the first in-between frame (streams), to the last byte,
     the stream's frames/s after its first frame, and the header's cache status."""
     t0 = time.perf_counter()
     size = 0
     clock = FrameClock(fmt, t0)
     with httpx.Client(timeout=httpx.Timeout(600.0)) as client:
-        with client.stream("POST", f"{base}/v1/meshes/morph", content=payload,
-                           headers={"Content-Type": "application/json"}) as r:
+        with client.stream("POST", f"{base}/v1/meshes/morph", **kwargs) as r:
             r.raise_for_status()
             cache = r.headers.get("x-shapespace-cache")
             for chunk in r.iter_bytes():
@@ -119,28 +141,30 @@ def measure(base: str, payload: bytes, fmt: str, frames: int) -> dict:
 def main() -> None:
     ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     ap.add_argument("--quick", action="store_true")
-    ap.add_argument("--formats", default="ndjson,f32,glb")
+    ap.add_argument("--formats", default="ndjson:json,f32:json,f32:npy,glb:json",
+                    help="format:upload pairs, comma-separated")
     args = ap.parse_args()
     cases = [("10,000 vertices", (100, 100), 60)]
     if not args.quick:
         cases.append(("166,000 vertices", (400, 415), 10))
-    print("| mesh | frames | format | topology | first frame (s) | first in-between (s) | JSON parse (s) | "
+    print("| mesh | frames | format | upload | topology | first frame (s) | first in-between (s) | parse (s) | "
           "all frames (s) | frames/s after the first | MB |")
-    print("|---|---:|---|---|---:|---:|---:|---:|---:|---:|")
+    print("|---|---:|---|---|---|---:|---:|---:|---:|---:|---:|")
     with Server(workers=1) as server:
-        measure(server.base, body(10, 10, 2, "ndjson"), "ndjson", 2)  # the kernels' compilation
+        measure(server.base, request(10, 10, 2, "ndjson", "json"), "ndjson", 2)  # the kernels' compilation
         for name, shape, frames in cases:
-            for k, fmt in enumerate(args.formats.split(",")):
-                # a connectivity new to the worker for each format: the around count differs by k
+            for k, pair in enumerate(args.formats.split(",")):
+                fmt, upload = pair.split(":")
+                # a connectivity new to the worker for each row pair: the around count differs by k
                 around = (shape[0] + k, shape[1])
                 for topology, scale in (("cold", 1.0), ("cached", 1.5)):
-                    payload = body(*around, frames, fmt, scale)
-                    parse = parse_seconds(payload)
-                    r = measure(server.base, payload, fmt, frames)
+                    kwargs = request(*around, frames, fmt, upload, scale)
+                    parse = parse_seconds(kwargs)
+                    r = measure(server.base, kwargs, fmt, frames)
                     assert r["cache"] == ("miss" if topology == "cold" else "hit"), r
                     first = "whole file" if r["first_frame_s"] is None else f"{r['first_frame_s']:.2f}"
                     between = "whole file" if r["first_between_s"] is None else f"{r['first_between_s']:.2f}"
-                    print(f"| {name} | {frames} | {fmt} | {topology} | {first} | {between} | {parse:.2f} | "
+                    print(f"| {name} | {frames} | {fmt} | {upload} | {topology} | {first} | {between} | {parse:.3f} | "
                           f"{r['total_s']:.2f} | {r['frames_per_s']:.1f} | {r['megabytes']:.1f} |", flush=True)
 
 

@@ -25,6 +25,8 @@ from dataclasses import dataclass
 import numpy as np
 from scipy.spatial.transform import Rotation, Slerp
 
+from . import kernels
+
 MOTIONS = ("pivot", "screw")
 
 
@@ -88,7 +90,8 @@ class RigidAlignment:
 
     def move(self, frames: np.ndarray, mats: np.ndarray, shift: np.ndarray) -> np.ndarray:
         """frames (T, n, 3) moved by the motions (mats (T, 3, 3), shift (T, 3)) of `motions`."""
-        return np.matmul(frames - self.center0, mats.transpose(0, 2, 1)) + shift[:, None, :]
+        return kernels.rigid_move(np.ascontiguousarray(frames, dtype=np.float64), np.ascontiguousarray(mats),
+                                  np.ascontiguousarray(self.center0, dtype=np.float64), np.ascontiguousarray(shift))
 
     def motions(self, times: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
         """The motion at each of the (T,) times as (mats (T, 3, 3), shift (T, 3)):

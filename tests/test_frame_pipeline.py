@@ -131,3 +131,12 @@ def test_a_mesh_job_answers_its_checked_end_frames_without_decoding_them_again()
     fresh = MeshMorph(faces, pose0, pose1, method="lsq")
     for b in batches:
         np.testing.assert_array_equal(b.positions[0], fresh(float(b.times[0])))
+
+
+def test_rigid_move_kernel_is_the_affine_map():
+    rng = np.random.default_rng(7)
+    frames = rng.normal(size=(3, 40, 3))
+    mats = rng.normal(size=(3, 3, 3))
+    center, shift = rng.normal(size=3), rng.normal(size=(3, 3))
+    expected = np.array([[mats[k] @ (x - center) + shift[k] for x in frames[k]] for k in range(3)])
+    np.testing.assert_allclose(kernels.rigid_move(frames, mats, center, shift), expected, rtol=1e-13, atol=1e-14)
