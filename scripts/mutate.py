@@ -43,8 +43,10 @@ MUTATIONS = (
              "options = resolve_options({})", ("tests/test_house.py", "-k", "option")),
     Mutation("work-limit-off", "shapespace/jobs.py", "if work > limits.max_work:", "if work > 10 * limits.max_work:",
              ("tests/test_ops_admission.py", "-k", "work_over_the_budget")),
-    Mutation("last-frame-dropped", "shapespace/jobs.py", "for start in range(0, self.times.size, self.batch):",
-             "for start in range(0, self.times.size - 1, self.batch):", ("tests/test_api_meshes.py",)),
+    Mutation("last-frame-dropped", "shapespace/jobs.py", "for k, t in enumerate(self.times.tolist()):",
+             "for k, t in enumerate(self.times.tolist()[:-1]):", ("tests/test_api_meshes.py",)),
+    Mutation("skeleton-step-frame-dropped", "shapespace/jobs.py", "times = self.times[start:start + self.batch]",
+             "times = self.times[start:start + self.batch - 1]", ("tests/test_api_skeletons.py",)),
     Mutation("obj-indices-off-by-one", "shapespace/io/obj_stream.py", "index * self.count", "index * self.count + 1",
              ("tests/test_obj_stream.py",)),
     Mutation("upload-align-ignored", "app/translate.py", "replace(read_input(\"skeleton\", files, form.model_dump(), "

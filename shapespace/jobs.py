@@ -347,8 +347,8 @@ def _check_not_collapsed(job: MorphJob, pose0: np.ndarray, pose1: np.ndarray | N
     if len(pose0) < 2:
         return
     ends = np.asarray([job.times[0], job.times[-1]], dtype=np.float64)
-    with np.errstate(all="ignore"):
-        frames = np.asarray(job.morph(ends))
+    with np.errstate(all="ignore"):  # a mesh's two ends through its frame pipeline (walk and solve overlap)
+        frames = np.stack(list(job.morph.frames(ends))) if job.kind == "mesh" else np.asarray(job.morph(ends))
     if not np.isfinite(frames).all():
         raise NonFiniteError("the morph of these poses has non-finite coordinates (the coordinates are too large "
                              "or too small for the computation); rescale the input", field="pose0")

@@ -13,7 +13,7 @@ import numpy as np
 import pytest
 
 from app import translate
-from shapespace.jobs import MorphJob
+from shapespace.mesh import MeshMorph
 from tests.shapes import strip
 
 FACES = strip(5).tolist()
@@ -185,14 +185,15 @@ def test_unexpected_failure_is_a_500_without_traceback(client, monkeypatch):
 
 @pytest.mark.parametrize("fmt", ["json", "ndjson", "sse", "f32"])
 def test_failure_after_the_first_byte_ends_with_an_error_record(client, decode_stream, monkeypatch, fmt):
-    real = MorphJob.decode
+    real = MeshMorph.frames
 
-    def failing(self, times, previous=None):
-        if times[0] > 0.4:
-            raise RuntimeError("the decoded frame has non-finite coordinates")
-        return real(self, times, previous)
+    def failing(self, times):  # the stream's in-between frames fail from t = 0.5 (the end frames are checked first)
+        for t, frame in zip(times, real(self, times)):
+            if 0.4 < t < 1.0:
+                raise RuntimeError("the decoded frame has non-finite coordinates")
+            yield frame
 
-    monkeypatch.setattr(MorphJob, "decode", failing)
+    monkeypatch.setattr(MeshMorph, "frames", failing)
     r = client.post("/v1/meshes/morph", json={**MESH, "frames": 5, "format": fmt})
     assert r.status_code == 200
     header, frames, last = decode_stream(r.content, fmt)
