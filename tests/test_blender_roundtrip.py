@@ -99,7 +99,8 @@ def played(tmp_path_factory) -> dict[str, tuple[dict, np.ndarray, dict]]:
     folder = tmp_path_factory.mktemp("blender")
     documents, requests = {}, []
     for name, case in CASES.items():
-        args = [*(str(DATA / f) for f in case.files), *case.flags, "--frames", str(case.frames), "--fps", str(FPS), "--quiet"]
+        args = [*(str(DATA / f) for f in case.files), *case.flags,
+                "--frames", str(case.frames), "--fps", str(FPS), "--quiet"]
         for fmt in ("glb", "json"):
             assert shapespace(["morph", *args, "-o", str(folder / f"{name}.{fmt}")]) == 0
         document = json.loads((folder / f"{name}.json").read_bytes())
@@ -203,7 +204,7 @@ def materials_and_image_sizes(glb: bytes) -> tuple[list[str], list[tuple[int, in
 
 @pytest.mark.parametrize("name", TEXTURED)
 def test_the_characters_materials_and_textures_arrive_in_blender(played, name):
-    header, frames, answer = played[name]
+    header, _, answer = played[name]
     materials, sizes = materials_and_image_sizes((DATA / CASES[name].files[0]).read_bytes())
     assert materials and sizes
     assert answer["materials"] == materials
