@@ -84,7 +84,7 @@ def to_blender(points: np.ndarray) -> np.ndarray:
 def times(case: Case, header: dict) -> list[float]:
     """Seconds to sample: every key, the closing key, and for meshes the half-frame after each key."""
     keys = list(header["key_times"])
-    halves = [(i + 0.5) / FPS for i in range(len(keys) - 1)] if case.kind == "mesh" else []
+    halves = [(i + 0.5) / header["fps"] for i in range(len(keys) - 1)] if case.kind == "mesh" else []
     return keys + [header["duration"]] + halves
 
 
@@ -146,8 +146,9 @@ def test_blender_shows_every_mesh_frame(played, name):
     halves = expected[:-1] if header["interpolation"] == "STEP" else (expected[:-1] + expected[1:]) / 2
     np.testing.assert_allclose(shown[k + 1:], halves, rtol=0, atol=atol)
     assert np.abs(expected[-1] - expected[0]).max() > 100 * atol  # the frames really differ
-    # one shape key per frame after the basis and the input's own targets
-    assert answer["shape_keys"][0] == "Basis" and len(answer["shape_keys"]) >= k + 1
+    # a shape key per morph target (the input's own, then one per frame) after the basis
+    targets = glb_json(Path(answer["path"]).read_bytes())["meshes"][0]["primitives"][0]["targets"]
+    assert len(targets) >= k and answer["shape_keys"][0] == "Basis" and len(answer["shape_keys"]) == len(targets) + 1
 
 
 def test_blender_reads_the_normals_of_a_mesh_file(played):
@@ -181,11 +182,14 @@ def test_blender_moves_every_bone_with_the_skeleton_frames(played, name):
     assert np.abs(expected[-1] - expected[0]).max() > 100 * atol
 
 
+def glb_json(glb: bytes) -> dict:
+    return json.loads(glb[20:20 + struct.unpack_from("<I", glb, 12)[0]])
+
+
 def materials_and_image_sizes(glb: bytes) -> tuple[list[str], list[tuple[int, int]]]:
     """Material names and each image's (width, height) from its own PNG IHDR or JPEG SOF marker."""
-    length = struct.unpack_from("<I", glb, 12)[0]
-    doc = json.loads(glb[20:20 + length])
-    blob = glb[20 + length + 8:]
+    doc = glb_json(glb)
+    blob = glb[20 + struct.unpack_from("<I", glb, 12)[0] + 8:]
     sizes = []
     for image in doc.get("images", []):
         view = doc["bufferViews"][image["bufferView"]]
