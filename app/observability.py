@@ -55,6 +55,7 @@ from app.problems import problem_of
 from app.settings import Settings
 from app.streaming import Stats
 from shapespace.cache import process_cache
+from shapespace.topologies import process_store
 
 ACCESS_LOGGER = "app.access"
 APP_LOGGER = "app"
@@ -245,12 +246,20 @@ class Metrics:
                                       "result: hit, miss; and evict (entries pushed out by the byte bound)",
                                       ["result"], registry=r)
         process_cache().add_listener(self.topology_cache_event)
+        self.topology_store = Counter("shapespace_topology_store", "The worker's store of faces by topology id, by "
+                                      "event: stored (new faces), hit and miss (requests that named an id), evict "
+                                      "(pushed out by topology_store_bytes)", ["event"], registry=r)
+        process_store().add_listener(self.topology_store_event)
         self.slots = Gauge("shapespace_morph_slots", "Morph slots (max_concurrent_morphs, summed over workers)",
                            multiprocess_mode="livesum", registry=r)
 
     # shapespace.cache.TopologyCache listener
     def topology_cache_event(self, name: str) -> None:
         self.topology_cache.labels(result=name).inc()
+
+    # shapespace.topologies.FaceStore listener
+    def topology_store_event(self, name: str) -> None:
+        self.topology_store.labels(event=name).inc()
 
     # app.admission.Observer
     def admission_changed(self, running: int, waiting: int) -> None:

@@ -25,6 +25,7 @@ from shapespace.io.registry import OUTPUTS, parameters
 from shapespace.mesh import WELD_DEFAULT
 from shapespace.methods import DEFAULT_METHOD, METHODS, OPTIONS
 from shapespace.specs import DEFAULT_ANIMATION, INTERPOLATIONS, TIMELINES
+from shapespace.topologies import ID_PATTERN, topology_id
 
 MAX_COORDINATE = 1e15
 """Largest coordinate magnitude accepted: squared lengths and float32 output stay finite."""
@@ -52,6 +53,10 @@ _TIMELINE_HELP = ("where frame i sits on the clip: uniform, at i / fps; times, a
                   "looping player shows every frame")
 _INTERPOLATION_HELP = "STEP or LINEAR between frames in glb/gltf output; default STEP for meshes, LINEAR for skeletons"
 _NAME_HELP = "name of the animation (the clip) in glb/gltf output and in the header of every format"
+TopologyId = Annotated[str, Strict(), Field(pattern=ID_PATTERN, examples=["sha256:" + "0" * 64])]
+_TOPOLOGY_HELP = ("the id of faces stored before (PUT /v1/meshes/topologies, or the faces of an earlier mesh morph or "
+                  "encode): sent instead of `faces`; unknown to the worker (never sent, or evicted): 404, send the "
+                  "faces again. With `faces` too, the two must agree (else 422)")
 WeldTolerance = Annotated[float, Strict(), AllowInfNan(False), Field(gt=0.0, le=MAX_COORDINATE)]
 JointName = Annotated[str, Strict(), Field(min_length=1, max_length=256)]
 QuaternionComponent = Annotated[float, Strict(), AllowInfNan(False), Field(ge=-MAX_COORDINATE, le=MAX_COORDINATE)]
@@ -96,6 +101,7 @@ class _Skeleton(_Strict):
 _ARM0 = [[0, 0, 0], [0, 1, 0], [0, 2, 0], [0.5, 1.5, 0]]
 _ARM1 = [[0, 0, 0], [0, 1, 0], [0.7, 1.7, 0], [-0.4, 1.6, 0.2]]
 _SHEET = [[0, 1, 2], [0, 2, 3]]
+_SHEET_ID = topology_id(_SHEET)
 _FLAT = [[0, 0, 0], [1, 0, 0], [1, 1, 0], [0, 1, 0]]
 _FOLDED = [[0, 0, 0], [1, 0, 0], [1, 1, 0], [0, 0, 1]]
 _ROLL = [[0, 0, 0], [1, 0, 0], [2, 0, 0]]
@@ -147,7 +153,9 @@ _JSONMeshOptions = _options_model("_JSONMeshOptions", _Strict, strict=True)
 
 
 class _Mesh(_Strict):
-    faces: Annotated[list[Triangle], Field(min_length=1)]
+    faces: Annotated[list[Triangle], Field(min_length=1)] | None = Field(
+        None, description="triangles, 0-based vertex indices; or give `topology`")
+    topology: TopologyId | None = Field(None, description=_TOPOLOGY_HELP)
     pose0: Annotated[list[Point], Field(min_length=1)]
     align: bool = True
     weld: bool | WeldTolerance = Field(
@@ -161,6 +169,7 @@ class MeshMorphRequest(_Timing, _Mesh, _JSONMeshOptions):
         {"faces": _SHEET, "pose0": _FLAT, "pose1": _FOLDED, "frames": 5},
         {"faces": _SHEET, "pose0": _FLAT, "pose1": _FOLDED, "times": [0, 0.5, 1], "method": "polygon",
          "format": "ndjson"},
+        {"topology": _SHEET_ID, "pose0": _FLAT, "pose1": _FOLDED, "frames": 5},
     ]})
 
     pose1: Annotated[list[Point], Field(min_length=1)]
@@ -235,6 +244,9 @@ class MeshUploadForm(_FormMeshOptions):
     """The form fields of a multipart mesh morph (besides the files)."""
 
     method: MethodName = DEFAULT_METHOD
+    topology: Annotated[str, Field(pattern=ID_PATTERN)] | None = Field(
+        None, description="with binary array poses (pose0 and pose1 parts): " + _TOPOLOGY_HELP.replace("`faces`",
+                                                                                                        "the faces part"))
     weld: bool | Annotated[float, AllowInfNan(False), Field(gt=0.0, le=MAX_COORDINATE)] = Field(
         WELD_DEFAULT, description="true, false or a tolerance: merge vertices coincident in both poses (UV seams)")
     file_type: str | None = _parameter("mesh", "file_type")
@@ -262,6 +274,20 @@ class SkeletonUploadForm(_Form):
     time1: _FormSeconds | None = _parameter("skeleton", "time1")
     animation: str | None = _parameter("skeleton", "animation")
     file_type: str | None = _parameter("skeleton", "file_type")
+
+
+class TopologyRequest(_Strict):
+    """Faces to store by their topology id (JSON body of PUT /v1/meshes/topologies)."""
+
+    model_config = ConfigDict(json_schema_extra={"examples": [{"faces": _SHEET}]})
+
+    faces: Annotated[list[Triangle], Field(min_length=1)] = Field(description="triangles, 0-based vertex indices")
+
+
+class TopologyUploadForm(BaseModel):
+    """A multipart PUT /v1/meshes/topologies: one file part `faces` (.npy, .i32, .u32 or .i64), no fields."""
+
+    model_config = ConfigDict(extra="forbid")
 
 
 # Responses (documentation and response-schema checks; the routes write bytes themselves).
@@ -359,6 +385,14 @@ class MeshEncoding(BaseModel):
     point1: MeshPointOut | None = None
     alignment: Alignment | None = None
     diagnostics: dict[str, Any]
+
+
+class TopologyStored(BaseModel):
+    """Faces kept by this worker under their content address."""
+
+    id: str = Field(description="sha256: and the hex SHA-256 of the faces as little-endian int64, row-major (m, 3): "
+                    "the same on every replica and computable by the client")
+    face_count: int = Field(description="triangles stored")
 
 
 class Health(BaseModel):

@@ -80,6 +80,10 @@ class Settings(BaseSettings):
     topology_cache_bytes: Annotated[int, Field(ge=0)] = Field(
         256 * MIB, description="bytes of mesh topologies (edges, dual graph, the lsq factorisation) each worker keeps "
         "for reuse by later morphs of the same connectivity, least recently used out (0: no cache)")
+    topology_store_bytes: Annotated[int, Field(ge=0)] = Field(
+        64 * MIB, description="bytes of faces each worker keeps by topology id (`PUT /v1/meshes/topologies`, and "
+        "the faces of every mesh morph or encode), so later requests may send `topology` instead of `faces`; least "
+        "recently used out (an evicted id is a 404: send the faces again; 0: none kept)")
     access_log: bool = Field(True, description="one JSON line per request on stderr")
     metrics_enabled: bool = Field(True, description="`GET /metrics` (Prometheus)")
 

@@ -22,11 +22,12 @@ from app.problems import Problem, field_error, from_validation, invalid
 from app.settings import Settings
 from shapespace import jobs
 from shapespace.cache import process_cache
-from shapespace.errors import ChoiceError
-from shapespace.io.inputs import Upload, read_input
+from shapespace.errors import ChoiceError, LimitExceededError, MissingInputError
+from shapespace.io.inputs import Upload, max_faces, read_faces_file, read_input
 from shapespace.io.registry import DEFAULT_OUTPUT, media_types
 from shapespace.methods import OPTIONS
 from shapespace.specs import MeshSpec, SkeletonSpec, Timing
+from shapespace.topologies import FaceStore, check_faces, process_store, topology_id
 
 # Accept media ranges -> format: every registered media type and alias, then the wildcards.
 MEDIA_TO_FORMAT = media_types() | {"application/*": "json", "model/*": "glb", "*/*": DEFAULT_OUTPUT}
@@ -159,8 +160,87 @@ def skeleton_encoding(body: bytes, settings: Settings) -> dict[str, Any]:
 # -- meshes -----------------------------------------------------------------------------------
 
 
-def _mesh_spec(req: Any, pose1: list | None, method: str, options: dict[str, Any]) -> MeshSpec:
+# Faces by topology id: a request names stored faces instead of sending them (shapespace.topologies).
+
+
+def face_store(settings: Settings) -> FaceStore:
+    """This worker's store of faces, bounded by `topology_store_bytes`."""
+    return process_store(settings.topology_store_bytes)
+
+
+def unknown_topology(topology: str) -> Problem:
+    detail = (f"the topology {topology} is not stored on this worker (never sent here, or evicted: "
+              "topology_store_bytes): send the faces again, with PUT /v1/meshes/topologies or as faces instead of "
+              "topology")
+    return Problem(404, "Unknown topology", detail, slug="unknown-topology", errors=[field_error("topology", detail)])
+
+
+def stored_faces(topology: str, settings: Settings) -> np.ndarray:
+    """The (m, 3) faces stored under `topology`, or the 404 problem that says to send them again."""
+    faces = face_store(settings).get(topology)
+    if faces is None:
+        raise unknown_topology(topology)
+    return faces
+
+
+def faces_key(faces: np.ndarray, topology: str | None) -> str:
+    """The topology id of `faces`; 422 when the request also names a `topology` that is not theirs."""
+    key = topology_id(faces)
+    if topology is not None and topology != key:
+        raise invalid("topology", f"the faces sent have the topology id {key}, not {topology}: send faces or "
+                      "topology, or both for the same faces")
+    return key
+
+
+def _request_faces(req: Any, settings: Settings) -> tuple[np.ndarray, str | None]:
+    """A JSON mesh request's faces (sent, or stored under its topology) and, when they were sent,
+    their id (to store them once the job has checked them)."""
+    if req.faces is None:
+        if req.topology is None:
+            raise ChoiceError("give faces (triangles) or topology (the id of faces sent before)",
+                              fields=("faces", "topology"))
+        return stored_faces(req.topology, settings), None
     faces = np.asarray(req.faces, dtype=np.int64).reshape(-1, 3)
+    return faces, faces_key(faces, req.topology)
+
+
+def _keep(faces: np.ndarray, key: str | None, settings: Settings) -> None:
+    """Store faces a request sent (and its job accepted), so that later requests may name them."""
+    if key is not None:
+        face_store(settings).put(faces, key)
+
+
+def _store_put(faces: np.ndarray, settings: Settings) -> tuple[dict[str, Any], bool]:
+    F = check_faces(faces, max_vertices=settings.max_vertices, max_faces=max_faces(settings.job_limits))
+    store = face_store(settings)
+    key, created = store.put(F)
+    if created is None:
+        raise LimitExceededError(f"the faces take {F.shape[0] * 12:,} bytes, more than this worker keeps "
+                                 f"({store.max_bytes:,}, topology_store_bytes): send the faces with each request",
+                                 field="faces")
+    return {"id": key, "face_count": int(F.shape[0])}, created
+
+
+def put_topology_json(body: bytes, settings: Settings) -> tuple[dict[str, Any], bool]:
+    """Store the faces of a JSON PUT /v1/meshes/topologies: (the answer, whether they are new here)."""
+    req = parse_json(schemas.TopologyRequest, body)
+    return _store_put(np.asarray(req.faces, dtype=np.int64).reshape(-1, 3), settings)
+
+
+def put_topology_upload(fields: dict[str, str], files: dict[str, Upload], settings: Settings
+                        ) -> tuple[dict[str, Any], bool]:
+    """Store the faces of a multipart PUT /v1/meshes/topologies (one binary array part, faces)."""
+    parse_form(schemas.TopologyUploadForm, fields)
+    if "faces" not in files:
+        raise MissingInputError("upload the faces as one binary array part named faces (.npy, .i32, .u32 or .i64)",
+                                field="faces")
+    return _store_put(read_faces_file(files["faces"], settings.job_limits), settings)
+
+
+# -- meshes -----------------------------------------------------------------------------------
+
+
+def _mesh_spec(req: Any, faces: np.ndarray, pose1: list | None, method: str, options: dict[str, Any]) -> MeshSpec:
     return MeshSpec(faces, _points(req.pose0), None if pose1 is None else _points(pose1), method=method,
                     align=req.align, weld=req.weld, options=options)
 
@@ -168,22 +248,33 @@ def _mesh_spec(req: Any, pose1: list | None, method: str, options: dict[str, Any
 def mesh_job_from_json(body: bytes, accept: str | None, settings: Settings, on_decode: OnDecode = None
                        ) -> jobs.MorphJob:
     req = parse_json(schemas.MeshMorphRequest, body)
-    spec = _mesh_spec(req, req.pose1, req.method, _options(req))
-    return jobs.mesh_job(spec, _timing(req), choose_format(req.format, accept), settings.job_limits, on_decode,
-                         process_cache(settings.topology_cache_bytes))
+    fmt = choose_format(req.format, accept)
+    faces, key = _request_faces(req, settings)
+    spec = _mesh_spec(req, faces, req.pose1, req.method, _options(req))
+    job = jobs.mesh_job(spec, _timing(req), fmt, settings.job_limits, on_decode,
+                        process_cache(settings.topology_cache_bytes))
+    _keep(faces, key, settings)
+    return job
 
 
 def mesh_job_from_upload(fields: dict[str, str], files: dict[str, Upload], accept: str | None,
                          settings: Settings, on_decode: OnDecode = None) -> jobs.MorphJob:
     form = parse_form(schemas.MeshUploadForm, fields)
     fmt = choose_format(form.format, accept)
-    spec = replace(read_input("mesh", files, form.model_dump(), settings.job_limits), method=form.method,
-                   align=form.align, weld=form.weld, options=_options(form))
-    return jobs.mesh_job(spec, _timing(form), fmt, settings.job_limits, on_decode,
-                         process_cache(settings.topology_cache_bytes))
+    known = stored_faces(form.topology, settings) if form.topology is not None and "faces" not in files else None
+    spec = replace(read_input("mesh", files, form.model_dump(), settings.job_limits, faces=known),
+                   method=form.method, align=form.align, weld=form.weld, options=_options(form))
+    key = faces_key(spec.faces, form.topology) if "faces" in files else None
+    job = jobs.mesh_job(spec, _timing(form), fmt, settings.job_limits, on_decode,
+                        process_cache(settings.topology_cache_bytes))
+    _keep(spec.faces, key, settings)
+    return job
 
 
 def mesh_encoding(body: bytes, settings: Settings) -> dict[str, Any]:
     """The shape-space point of pose0 (and of the aligned pose1) of a mesh, in caller indices."""
     req = parse_json(schemas.MeshEncodeRequest, body)
-    return jobs.mesh_encoding(_mesh_spec(req, req.pose1, "linear", {}), settings.job_limits)
+    faces, key = _request_faces(req, settings)
+    out = jobs.mesh_encoding(_mesh_spec(req, faces, req.pose1, "linear", {}), settings.job_limits)
+    _keep(faces, key, settings)
+    return out

@@ -49,10 +49,12 @@ RESOURCES_FIELD = "resources"
 MIB = 1 << 20
 # Bytes a legitimate JSON body needs per vertex or joint, generously: numbers of up to ~48
 # characters with their separators and indentation; faces up to 4 per vertex.
-JSON_BYTES_PER_VERTEX = 2 * 3 * 48 + 4 * 3 * 16
+JSON_BYTES_PER_VERTEX_FACES = 4 * 3 * 16
+JSON_BYTES_PER_VERTEX = 2 * 3 * 48 + JSON_BYTES_PER_VERTEX_FACES
 JSON_BYTES_PER_JOINT = 2 * 3 * 48 + 2 * 4 * 48 + 2 * 300 + 64
 # Separators (commas) a legitimate JSON body has per vertex or joint, at most.
-JSON_VALUES_PER_VERTEX = 2 * 3 + 4 * 3
+JSON_VALUES_PER_VERTEX_FACES = 4 * 3
+JSON_VALUES_PER_VERTEX = 2 * 3 + JSON_VALUES_PER_VERTEX_FACES
 JSON_VALUES_PER_JOINT = 2 * 3 + 2 * 4 + 4
 BODY_SLACK = MIB
 
@@ -109,12 +111,14 @@ def body_kind(request: Request, *, multipart: bool) -> str:
 
 
 def body_budget(resource: str, kind: str, settings: Settings) -> int:
-    """The largest body a `resource` ('mesh' or 'skeleton') request of `kind` ('json' or
-    'multipart') can need within the limits: JSON bodies from the vertex or joint limit (plus
-    the times and some slack), uploads (which may carry textures and any number of motion
-    rows) `max_body_bytes`."""
+    """The largest body a `resource` ('mesh', 'skeleton' or 'topology': faces alone) request of
+    `kind` ('json' or 'multipart') can need within the limits: JSON bodies from the vertex or
+    joint limit (plus the times and some slack), uploads (which may carry textures and any number
+    of motion rows) `max_body_bytes`."""
     if kind != "json":
         return settings.max_body_bytes
+    if resource == "topology":
+        return min(settings.max_body_bytes, JSON_BYTES_PER_VERTEX_FACES * settings.max_vertices + BODY_SLACK)
     if resource == "mesh":
         need = JSON_BYTES_PER_VERTEX * settings.max_vertices
     else:
@@ -162,10 +166,11 @@ def check_json_values(resource: str, body: bytes, settings: Settings) -> None:
     """422 when the body's separators already count more values than the limits allow: a body of
     millions of short points is refused before it is parsed into millions of objects."""
     commas = body.count(b",")
-    if resource == "mesh":
-        allowed = JSON_VALUES_PER_VERTEX * settings.max_vertices
+    if resource in ("mesh", "topology"):
+        per_vertex = JSON_VALUES_PER_VERTEX if resource == "mesh" else JSON_VALUES_PER_VERTEX_FACES
+        allowed = per_vertex * settings.max_vertices
         limit = f"max_vertices ({settings.max_vertices:,})"
-        field = "pose0"
+        field = "pose0" if resource == "mesh" else "faces"
     else:
         allowed = JSON_VALUES_PER_JOINT * settings.max_joints
         limit = f"max_joints ({settings.max_joints:,})"
@@ -304,11 +309,32 @@ async def encoding_response(request: Request, settings: SettingsDep, resource: s
     return Response(data, media_type="application/json")
 
 
+async def admitted_body(request: Request, settings: Settings, resource: str, *, multipart: bool,
+                        file_fields: tuple[str, ...] = ()) -> tuple[admission.Ticket, Any]:
+    """Read, check and admit a JSON (or multipart) body as the morph and encode routes do, for
+    routes that build something small in a slot: (the slot's ticket, the body bytes or the
+    multipart (fields, files))."""
+    kind = body_kind(request, multipart=multipart)
+    body = await read_body(request, settings, body_budget(resource, kind, settings))
+    if kind == "json":
+        check_json_values(resource, body, settings)
+    else:
+        check_multipart_end(request, body)
+    ticket = await admission.admit(request, len(body))  # released when the request ends
+    if kind == "json":
+        return ticket, body
+    try:
+        return ticket, await read_form(request, file_fields, max_unpacked=settings.max_body_bytes)
+    except BaseException:
+        ticket.release()
+        raise
+
+
 # -- OpenAPI ----------------------------------------------------------------------------------
 
 OPENAPI_MODELS: list[type[BaseModel]] = [
     schemas.SkeletonMorphRequest, schemas.SkeletonEncodeRequest, schemas.MeshMorphRequest,
-    schemas.MeshEncodeRequest, schemas.MorphDocument, schemas.MorphHeader, schemas.StreamError, schemas.Problem,
+    schemas.MeshEncodeRequest, schemas.TopologyRequest, schemas.MorphDocument, schemas.MorphHeader, schemas.StreamError, schemas.Problem,
 ]
 
 
@@ -327,6 +353,8 @@ RESOURCES_DOC = (f"a file a .gltf upload refers to (an external buffer or image)
                  f"for each file, at most {MAX_RESOURCES} (or send the .gltf and its files as one .zip in model)")
 UPLOAD_SCHEMAS: dict[str, tuple[type[BaseModel], dict[str, str]]] = {
     "MeshMorphUpload": (schemas.MeshUploadForm, {**upload_fields("mesh"), RESOURCES_FIELD: RESOURCES_DOC}),
+    "TopologyUpload": (schemas.TopologyUploadForm, {"faces": "faces (m, 3) integers as a binary array: .npy, or raw "
+                                                    "little-endian .i32/.u32/.i64"}),
     "SkeletonMorphUpload": (schemas.SkeletonUploadForm, {**upload_fields("skeleton"), RESOURCES_FIELD: RESOURCES_DOC}),
 }
 

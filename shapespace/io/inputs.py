@@ -195,15 +195,31 @@ def _same_mesh(a: Upload, v0: np.ndarray, f0: np.ndarray, b: Upload, v1: np.ndar
                                    f"{f1[i].tolist()}", field=b.field, index=i)
 
 
-def read_array_files(files: Mapping[str, Upload], params: Mapping[str, Any], limits: Limits) -> MeshSpec:
-    """Faces and poses as binary arrays (`shapespace.io.arrays`): no text to parse (pose1 absent: one pose)."""
+def max_faces(limits: Limits) -> int:
+    """Most triangles a mesh within `limits` may have (8 per vertex, generously)."""
+    return 8 * limits.max_vertices
+
+
+def _array_file(upload: Upload, what: str, rows: int) -> np.ndarray:
+    _suffix(upload, None, ARRAY_SUFFIXES)
+    return _read(upload, lambda: read_array(upload.data, filename=upload.filename, what=what, max_rows=rows))
+
+
+def read_faces_file(upload: Upload, limits: Limits) -> np.ndarray:
+    """(m, 3) int64 faces from one binary array part (.npy, .i32, .u32, .i64)."""
+    return _array_file(upload, "faces", max_faces(limits))
+
+
+def read_array_files(files: Mapping[str, Upload], params: Mapping[str, Any], limits: Limits,
+                     faces: np.ndarray | None = None) -> MeshSpec:
+    """Faces and poses as binary arrays (`shapespace.io.arrays`): no text to parse (pose1 absent: one pose);
+    `faces` given: known already (a stored topology), no faces part."""
     def read(name: str, what: str, rows: int) -> np.ndarray:
-        upload = files[name]
-        _suffix(upload, None, ARRAY_SUFFIXES)
-        return _read(upload, lambda: read_array(upload.data, filename=upload.filename, what=what, max_rows=rows))
+        return _array_file(files[name], what, rows)
 
     pose0 = read("pose0", "points", limits.max_vertices)
-    faces = read("faces", "faces", 8 * limits.max_vertices)
+    if faces is None:
+        faces = read_faces_file(files["faces"], limits)
     pose1 = read("pose1", "points", limits.max_vertices) if "pose1" in files else None
     if pose1 is not None and pose1.shape != pose0.shape:
         raise MismatchedPosesError(f"pose0 has {len(pose0):,} points but pose1 has {len(pose1):,}; the two arrays "
@@ -324,9 +340,14 @@ def choose_input(kind: str, files: Mapping[str, Upload]) -> Input:
 
 
 def read_input(kind: str, files: Mapping[str, Upload], params: Mapping[str, Any], limits: Limits, *,
-               need_pose1: bool = True) -> MeshSpec | SkeletonSpec:
+               need_pose1: bool = True, faces: np.ndarray | None = None) -> MeshSpec | SkeletonSpec:
     """The spec of the files: the input chosen by `choose_input`, its parameters with their
-    defaults, read by its reader. `need_pose1` False allows one pose (encoding)."""
+    defaults, read by its reader. `need_pose1` False allows one pose (encoding).
+
+    `faces` given (the faces of a stored topology): the files are the binary array poses of
+    ``mesh-arrays`` without its faces part, pose0 (and pose1)."""
+    if faces is not None:
+        return _read_known_faces(kind, files, faces, limits, need_pose1)
     chosen = choose_input(kind, files)
     values = {p.name: params[p.name] if params.get(p.name) is not None else
               p.default if need_pose1 or not p.required else None for p in chosen.parameters}
@@ -337,3 +358,19 @@ def read_input(kind: str, files: Mapping[str, Upload], params: Mapping[str, Any]
             raise MissingInputError(f"{chosen.summary}: give {' and '.join(needed)}; missing: {', '.join(absent)}",
                                     fields=tuple(absent))
     return chosen.read(files, values, limits)
+
+
+def _read_known_faces(kind: str, files: Mapping[str, Upload], faces: np.ndarray, limits: Limits,
+                      need_pose1: bool) -> MeshSpec:
+    arrays = FILE_INPUTS["mesh-arrays"]
+    poses = tuple(name for name in arrays.files if name != "faces")
+    other = sorted(set(files) - set(poses))
+    if kind != arrays.kind or other:
+        raise ChoiceError(f"a topology goes with binary array poses ({' and '.join(poses)}: "
+                          f"{', '.join('.' + s for s in ARRAY_SUFFIXES)}); mesh files and models carry their own "
+                          f"faces (got {', '.join(other) or kind})", fields=("topology", *other))
+    absent = [name for name in (poses if need_pose1 else poses[:1]) if name not in files]
+    if absent:
+        raise MissingInputError(f"with a topology, give the poses as binary arrays: {' and '.join(poses)}; missing: "
+                                f"{', '.join(absent)}", fields=tuple(absent))
+    return read_array_files(files, {}, limits, faces=faces)
