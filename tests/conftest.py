@@ -8,6 +8,7 @@ layout docs/api.md describes rather than with the service's own code.
 
 from __future__ import annotations
 
+import contextlib
 import json
 import os
 import socket
@@ -65,11 +66,12 @@ def _free_port() -> int:
         return s.getsockname()[1]
 
 
-@pytest.fixture(scope="session")
-def server() -> Iterator[str]:
-    """Base URL of a real uvicorn serving app.main:app on loopback."""
+@contextlib.contextmanager
+def serve(settings: dict[str, str] | None = None) -> Iterator[str]:
+    """Run a real uvicorn of app.main:app on a free loopback port, with no SHAPESPACE_* variables
+    inherited but `settings` (``{"SHAPESPACE_MAX_FRAMES": "10"}``); its base URL, once /healthz answers."""
     port = _free_port()
-    env = {k: v for k, v in os.environ.items() if not k.startswith("SHAPESPACE_")}
+    env = {k: v for k, v in os.environ.items() if not k.startswith("SHAPESPACE_")} | dict(settings or {})
     proc = subprocess.Popen(
         [sys.executable, "-m", "uvicorn", "app.main:app", "--host", "127.0.0.1", "--port", str(port),
          "--log-level", "warning"],
@@ -97,6 +99,13 @@ def server() -> Iterator[str]:
         except subprocess.TimeoutExpired:
             proc.kill()
             proc.wait()
+
+
+@pytest.fixture(scope="session")
+def server() -> Iterator[str]:
+    """Base URL of a real uvicorn serving app.main:app on loopback (default settings)."""
+    with serve() as base:
+        yield base
 
 
 def parse_ndjson(data: bytes) -> list[dict]:

@@ -18,7 +18,16 @@ Every failure is a `ShapespaceError`: `APIError` (a problem+json answer), `Trans
 """
 
 from ._async import AsyncClient
-from ._base import DOCUMENT_FORMATS, MESH_OPTIONS, BaseClient, MorphRequest, __version__, count_vertices
+from ._base import (
+    DOCUMENT_FORMATS,
+    MESH_OPTIONS,
+    TOPOLOGY_HEADER,
+    BaseClient,
+    MorphRequest,
+    __version__,
+    count_vertices,
+    topology_id,
+)
 from ._client import Client
 from ._errors import APIError, ShapespaceError, StreamError, TransportError
 from ._streams import AsyncFrameStream, FrameStream
@@ -38,7 +47,9 @@ __all__ = [
     "STREAM_FORMATS",
     "ShapespaceError",
     "StreamError",
+    "TOPOLOGY_HEADER",
     "TransportError",
     "__version__",
     "count_vertices",
+    "topology_id",
 ]

@@ -9,6 +9,7 @@ the two clients send it with `httpx.Client` / `httpx.AsyncClient` and decode the
 from __future__ import annotations
 
 import email.utils
+import hashlib
 import json
 import math
 import os
@@ -16,6 +17,7 @@ import re
 import struct
 import time
 import urllib.parse
+from collections import OrderedDict
 from collections.abc import Mapping, Sequence
 from dataclasses import dataclass, field
 from pathlib import Path
@@ -32,7 +34,7 @@ try:
 except ImportError:  # pragma: no cover - depends on the environment
     _orjson = None
 
-__all__ = ["MESH_OPTIONS", "BaseClient", "MorphRequest"]
+__all__ = ["MESH_OPTIONS", "TOPOLOGY_HEADER", "BaseClient", "MorphRequest", "topology_id"]
 
 __version__ = "0.1.0"
 
@@ -52,6 +54,15 @@ MESH_OPTIONS: tuple[str, ...] = ("candidates", "budget", "iterations", "first_ed
 """The integer options of the mesh methods, as the service names them (its ``/v1/info``
 ``method_options``): every one is a keyword argument of ``morph_mesh`` and ``morph_mesh_files``,
 sent only when given, so the service's default applies otherwise."""
+
+TOPOLOGY_HEADER = "X-Shapespace-Topology"
+"""Sent with every mesh request whose topology id the client knows (it computes it from the
+faces): a load balancer may route by it so that repeat requests of one mesh reach a worker that
+has its faces and its precomputation (deploy/k8s/ingress.yaml hashes on it)."""
+
+MAX_TOPOLOGY_MISSES = 3
+"""After this many 404s for one id (a service that does not keep faces, or keeps too few), the
+client sends that mesh's faces every time instead of trying its id first."""
 
 FileSource = str | os.PathLike | tuple[str, bytes]
 """An upload: a path, or ``(filename, data)`` for bytes in memory (the name tells the format)."""
@@ -95,6 +106,25 @@ def _indices(name: str, value: Any, width: int | None) -> np.ndarray:
     if width is None and array.ndim != 1:
         raise ValueError(f"{name} must be a 1-D integer array, got shape {array.shape}")
     return np.ascontiguousarray(array)
+
+
+def topology_id(faces: Any) -> str:
+    """The service's content address of `faces` (m, 3) integers: ``"sha256:"`` and the hex SHA-256
+    of their little-endian int64 bytes, row-major; the same on every replica (docs/api.md)."""
+    array = _indices("faces", faces, 3)
+    return "sha256:" + hashlib.sha256(array.astype("<i8", copy=False).tobytes()).hexdigest()
+
+
+def _clip(timeline: str | None, interpolation: str | None, name: str | None) -> dict[str, Any]:
+    """The clip fields that were given (None: the service's default): where frames sit on the
+    clip (``uniform`` or ``times``), ``STEP`` or ``LINEAR`` in glTF output, the animation name."""
+    out: dict[str, Any] = {}
+    for key, value in (("timeline", timeline), ("interpolation", interpolation), ("name", name)):
+        if value is not None:
+            if not isinstance(value, str):
+                raise TypeError(f"{key} must be a string, got {type(value).__name__}")
+            out[key] = value
+    return out
 
 
 def _timing(frames: int | None, times: Sequence[float] | None) -> dict[str, Any]:
@@ -259,14 +289,23 @@ class MorphRequest:
     json: dict[str, Any] | None = None
     fields: dict[str, str] = field(default_factory=dict)
     files: list[tuple[str, tuple[str, bytes]]] = field(default_factory=list)
+    topology: str | None = None
+    """The topology id of the JSON body's faces (mesh requests), sent in `TOPOLOGY_HEADER`."""
 
-    def http_arguments(self, fmt: str) -> dict[str, Any]:
-        """Keyword arguments of ``httpx.Client.build_request`` asking for output format `fmt`."""
-        headers = {"Accept": MEDIA_TYPES[fmt]}
+    def http_arguments(self, fmt: str | None, *, by_id: bool = False) -> dict[str, Any]:
+        """Keyword arguments of ``httpx.Client.build_request`` asking for output format `fmt`
+        (None: no format, JSON back, as encode answers); `by_id`: the body names its faces by
+        `topology` instead of carrying them."""
+        headers = {"Accept": MEDIA_TYPES[fmt or "json"]}
+        if self.topology is not None:
+            headers[TOPOLOGY_HEADER] = self.topology
         if self.json is not None:
             headers["Content-Type"] = "application/json"
-            return {"method": "POST", "url": self.path, "content": _dumps({**self.json, "format": fmt}),
-                    "headers": headers}
+            body = dict(self.json) if fmt is None else {**self.json, "format": fmt}
+            if by_id and self.topology is not None:
+                del body["faces"]
+                body["topology"] = self.topology
+            return {"method": "POST", "url": self.path, "content": _dumps(body), "headers": headers}
         return {"method": "POST", "url": self.path, "data": {**self.fields, "format": fmt},
                 "files": self.files, "headers": headers}
 
@@ -302,6 +341,13 @@ class BaseClient:
         Extra headers for every request.
     transport : httpx transport, optional
         Passed to httpx (a custom transport, proxies or mounts are configured there).
+    reuse_topologies : bool
+        Send a mesh's faces once: the client computes their topology id (`topology_id`), and
+        once a request with those faces has succeeded (the service then keeps them), later
+        mesh morphs and encodes with the same faces send the id instead. A 404 for the id (the
+        worker never had it, or evicted it) is answered by sending the same request once more
+        with the faces; after `MAX_TOPOLOGY_MISSES` such 404s for one mesh its faces are always
+        sent. False: always send the faces. The id goes in `TOPOLOGY_HEADER` either way.
     """
 
     F32_THRESHOLD = 5000
@@ -309,7 +355,7 @@ class BaseClient:
 
     def __init__(self, base_url: str, api_key: str | None = None, *, timeout: float = 60.0,
                  connect_timeout: float = 10.0, retries: int = 3, backoff: float = 0.25, max_backoff: float = 10.0,
-                 headers: dict[str, str] | None = None, transport: Any = None):
+                 headers: dict[str, str] | None = None, transport: Any = None, reuse_topologies: bool = True):
         if retries < 0:
             raise ValueError("retries must be >= 0")
         self.base_url = str(base_url).rstrip("/")
@@ -323,6 +369,9 @@ class BaseClient:
         if api_key:
             self._headers["Authorization"] = f"Bearer {api_key}"
         self._transport = transport
+        self.reuse_topologies = bool(reuse_topologies)
+        self._topologies: OrderedDict[str, None] = OrderedDict()  # ids of faces the service has taken
+        self._topology_misses: dict[str, int] = {}  # 404s so far, by id
 
     def __repr__(self) -> str:
         return f"{type(self).__name__}({self.base_url!r})"
@@ -363,13 +412,50 @@ class BaseClient:
         return APIError.from_response(response.status_code, response.reason_phrase,
                                       response.headers.get("content-type", ""), body, str(response.request.url))
 
+    # -- topologies --------------------------------------------------------------------------
+
+    MAX_TOPOLOGIES = 1024
+    """Topology ids remembered per client (least recently used forgotten first)."""
+
+    def _by_id(self, topology: str | None) -> bool:
+        """Whether to name the faces by `topology`: reuse is on, a request with them succeeded,
+        and they have not been missed too often."""
+        if not self.reuse_topologies or topology is None or topology not in self._topologies:
+            return False
+        self._topologies.move_to_end(topology)
+        return self._topology_misses.get(topology, 0) < MAX_TOPOLOGY_MISSES
+
+    def _remember(self, topology: str | None) -> None:
+        if topology is None:
+            return
+        self._topologies[topology] = None
+        self._topologies.move_to_end(topology)
+        while len(self._topologies) > self.MAX_TOPOLOGIES:
+            old, _ = self._topologies.popitem(last=False)
+            self._topology_misses.pop(old, None)
+
+    def _missed(self, topology: str) -> None:
+        self._topology_misses[topology] = self._topology_misses.get(topology, 0) + 1
+
+    @staticmethod
+    def _unknown_topology(exc: APIError) -> bool:
+        return exc.status == 404 and exc.slug == "unknown-topology"
+
+    @staticmethod
+    def _put_topology_arguments(faces: Any) -> tuple[str, dict[str, Any]]:
+        """(the id, the ``PUT /v1/meshes/topologies`` request of `faces`)."""
+        array = _indices("faces", faces, 3)
+        key = topology_id(array)
+        return key, {"method": "PUT", "url": "/v1/meshes/topologies", "content": _dumps({"faces": array}),
+                     "headers": {"Content-Type": "application/json", TOPOLOGY_HEADER: key}}
+
     # -- request building --------------------------------------------------------------------
 
     def _skeleton_request(self, parents, pose0, pose1, *, frames, times, names, align, fps, rotations0,
-                          rotations1, format) -> MorphRequest:
+                          rotations1, format, clip: Mapping[str, Any] | None = None) -> MorphRequest:
         body: dict[str, Any] = {"parents": _indices("parents", parents, None), "pose0": _points("pose0", pose0),
                                 "pose1": _points("pose1", pose1), **_timing(frames, times), "align": bool(align),
-                                "fps": float(fps)}
+                                "fps": float(fps), **_clip(**(clip or {}))}
         if names is not None:
             body["names"] = [str(n) for n in names]
         for key, value in (("rotations0", rotations0), ("rotations1", rotations1)):
@@ -379,18 +465,22 @@ class BaseClient:
                             json=body)
 
     def _mesh_request(self, faces, pose0, pose1, *, frames, times, method, align, weld, fps, format,
-                      options: Mapping[str, Any] | None = None) -> MorphRequest:
+                      options: Mapping[str, Any] | None = None, clip: Mapping[str, Any] | None = None
+                      ) -> MorphRequest:
         pose0 = _points("pose0", pose0)
-        body: dict[str, Any] = {"faces": _indices("faces", faces, 3), "pose0": pose0, "pose1": _points("pose1", pose1),
+        faces = _indices("faces", faces, 3)
+        body: dict[str, Any] = {"faces": faces, "pose0": pose0, "pose1": _points("pose1", pose1),
                                 **_timing(frames, times), "method": method, "align": bool(align),
                                 "weld": weld if isinstance(weld, bool) else float(weld), "fps": float(fps),
-                                **_mesh_options(options)}
+                                **_mesh_options(options), **_clip(**(clip or {}))}
         return MorphRequest("mesh", "/v1/meshes/morph", _stream_format(format, len(pose0), self.F32_THRESHOLD),
-                            json=body)
+                            json=body, topology=topology_id(faces))
 
     def _mesh_files_request(self, path0, path1, *, target, file_type, frames, times, method, align, weld, fps,
-                            format, options: Mapping[str, Any] | None = None) -> MorphRequest:
+                            format, options: Mapping[str, Any] | None = None,
+                            clip: Mapping[str, Any] | None = None) -> MorphRequest:
         fields = {k: _form_value(v) for k, v in _timing(frames, times).items()}
+        fields.update(_clip(**(clip or {})))
         fields.update(method=method, align=_form_value(bool(align)), weld=_form_value(weld), fps=_form_value(fps))
         fields.update({name: str(value) for name, value in _mesh_options(options).items()})
         if file_type is not None:
@@ -411,8 +501,9 @@ class BaseClient:
                             fields=fields, files=files)
 
     def _skeleton_file_request(self, path, *, frame0, frame1, time0, time1, animation, frames, times, align, fps,
-                               format) -> MorphRequest:
+                               format, clip: Mapping[str, Any] | None = None) -> MorphRequest:
         fields = {k: _form_value(v) for k, v in _timing(frames, times).items()}
+        fields.update(_clip(**(clip or {})))
         fields.update(align=_form_value(bool(align)), fps=_form_value(fps))
         upload = read_upload(path)
         if _suffix(upload[0]) == "bvh":
@@ -443,12 +534,13 @@ class BaseClient:
         return _dumps(body)
 
     @staticmethod
-    def _encode_mesh_body(faces, pose0, pose1, align, weld) -> bytes:
-        body: dict[str, Any] = {"faces": _indices("faces", faces, 3), "pose0": _points("pose0", pose0),
+    def _encode_mesh_request(faces, pose0, pose1, align, weld) -> MorphRequest:
+        faces = _indices("faces", faces, 3)
+        body: dict[str, Any] = {"faces": faces, "pose0": _points("pose0", pose0),
                                 "align": bool(align), "weld": weld if isinstance(weld, bool) else float(weld)}
         if pose1 is not None:
             body["pose1"] = _points("pose1", pose1)
-        return _dumps(body)
+        return MorphRequest("mesh", "/v1/meshes/encode", "json", json=body, topology=topology_id(faces))
 
 
 def document_format(path: str | os.PathLike, fmt: str | None) -> str:

@@ -9,7 +9,7 @@ from typing import Any
 import httpx
 
 from ._base import BaseClient, FileSource, MorphRequest
-from ._errors import TransportError
+from ._errors import APIError, TransportError
 from ._streams import FrameStream
 from ._wire import loads
 
@@ -95,10 +95,29 @@ class Client(BaseClient):
                                  "headers": {"Content-Type": "application/json"}}).content)
 
     def _document(self, request: MorphRequest, fmt: str, timeout: float | None = None) -> bytes:
-        arguments = request.http_arguments(fmt)
-        if timeout is not None:
-            arguments["timeout"] = self._timeout(timeout)
-        return self._send(arguments).content
+        return self._send_request(request, fmt, timeout=timeout).content
+
+    def _send_request(self, request: MorphRequest, fmt: str | None, *, stream: bool = False,
+                            timeout: float | None = None) -> httpx.Response:
+        """Send a prepared request (`_send`), a mesh's faces named by their topology id when the
+        service has taken them before; a 404 for the id is answered by sending the faces once
+        more (see `reuse_topologies`)."""
+        def arguments(by_id: bool) -> dict[str, Any]:
+            out = request.http_arguments(fmt, by_id=by_id)
+            if timeout is not None:
+                out["timeout"] = self._timeout(timeout)
+            return out
+
+        by_id = self._by_id(request.topology)
+        try:
+            response = self._send(arguments(by_id), stream=stream)
+        except APIError as exc:
+            if not (by_id and self._unknown_topology(exc)):
+                raise
+            self._missed(request.topology)
+            response = self._send(arguments(False), stream=stream)
+        self._remember(request.topology)
+        return response
 
     # -- endpoints ---------------------------------------------------------------------------
 
@@ -114,10 +133,20 @@ class Client(BaseClient):
         """``GET /v1/stats``: counters of the worker process that answers."""
         return self._get_json("/v1/stats")
 
+    def put_topology(self, faces: Any) -> dict[str, Any]:
+        """``PUT /v1/meshes/topologies``: store `faces` (m, 3) on the worker that answers, ahead of
+        the morphs that will name them; ``{"id": ..., "face_count": m}``. Optional: mesh calls
+        send the faces once by themselves (see `reuse_topologies`); the id is `topology_id(faces)`."""
+        key, arguments = self._put_topology_arguments(faces)
+        answer = loads((self._send(arguments)).content)
+        self._remember(key)
+        return answer
+
     def morph_skeleton(self, parents: Sequence[int], pose0: Any, pose1: Any, *, frames: int | None = None,
                        times: Sequence[float] | None = None, names: Sequence[str] | None = None, align: bool = True,
                        fps: float = 30.0, rotations0: Any = None, rotations1: Any = None,
-                       format: str | None = None) -> FrameStream:
+                       format: str | None = None, timeline: str | None = None,
+                   interpolation: str | None = None, name: str | None = None) -> FrameStream:
         """Morph a skeleton between two poses: a stream of `Frame` (joint positions).
 
         Parameters
@@ -139,6 +168,15 @@ class Client(BaseClient):
             support refuses them (422, `APIError.field` ``"rotations0"``).
         format : {None, "auto", "ndjson", "f32", "sse", "json"}
             Stream format; auto (None) is NDJSON for skeletons.
+        timeline : {None, "uniform", "times"}
+            Where frame i sits on the clip: ``uniform`` at i / fps, ``times`` at
+            ``times[i] * (k - 1) / fps``; None: the service's default (uniform).
+        interpolation : {None, "STEP", "LINEAR"}
+            Between frames in glTF output; None: STEP for meshes, LINEAR for skeletons.
+        name : str, optional
+            The animation's name in glTF output and in every header (default ``shapespace-morph``).
+
+            These three are sent only when given.
 
         Returns
         -------
@@ -148,13 +186,15 @@ class Client(BaseClient):
         """
         return FrameStream(self, self._skeleton_request(
             parents, pose0, pose1, frames=frames, times=times, names=names, align=align, fps=fps,
-            rotations0=rotations0, rotations1=rotations1, format=format))
+            rotations0=rotations0, rotations1=rotations1, format=format,
+            clip=dict(timeline=timeline, interpolation=interpolation, name=name)))
 
     def morph_mesh(self, faces: Any, pose0: Any, pose1: Any, *, frames: int | None = None,
                    times: Sequence[float] | None = None, method: str = "auto", align: bool = True,
                    weld: bool | float = True, candidates: int | None = None,
                    iterations: int | None = None, first_edges: int | None = None, budget: int | None = None,
-                   fps: float = 30.0, format: str | None = None) -> FrameStream:
+                   fps: float = 30.0, format: str | None = None, timeline: str | None = None,
+                   interpolation: str | None = None, name: str | None = None) -> FrameStream:
         """Morph a triangle mesh between two poses: a stream of `Frame` (vertex positions).
 
         Parameters
@@ -194,6 +234,15 @@ class Client(BaseClient):
         format : {None, "auto", "ndjson", "f32", "sse", "json"}
             Stream format; auto (None) is f32 above `F32_THRESHOLD` (5,000) vertices (float32
             positions, about 7 digits), NDJSON (exact float64) otherwise.
+        timeline : {None, "uniform", "times"}
+            Where frame i sits on the clip: ``uniform`` at i / fps, ``times`` at
+            ``times[i] * (k - 1) / fps``; None: the service's default (uniform).
+        interpolation : {None, "STEP", "LINEAR"}
+            Between frames in glTF output; None: STEP for meshes, LINEAR for skeletons.
+        name : str, optional
+            The animation's name in glTF output and in every header (default ``shapespace-morph``).
+
+            These three are sent only when given.
 
         Returns
         -------
@@ -202,14 +251,16 @@ class Client(BaseClient):
         return FrameStream(self, self._mesh_request(
             faces, pose0, pose1, frames=frames, times=times, method=method, align=align, weld=weld,
             fps=fps, format=format, options=dict(candidates=candidates, iterations=iterations,
-                                                 first_edges=first_edges, budget=budget)))
+                                                 first_edges=first_edges, budget=budget),
+            clip=dict(timeline=timeline, interpolation=interpolation, name=name)))
 
     def morph_mesh_files(self, path0: FileSource, path1: FileSource | None = None, *, frames: int | None = None,
                          times: Sequence[float] | None = None, method: str = "auto", align: bool = True,
                          weld: bool | float = True, candidates: int | None = None,
                          iterations: int | None = None, first_edges: int | None = None, budget: int | None = None,
                          fps: float = 30.0, target: str | int | None = None, file_type: str | None = None,
-                         format: str | None = None) -> FrameStream:
+                         format: str | None = None, timeline: str | None = None,
+                   interpolation: str | None = None, name: str | None = None) -> FrameStream:
         """Morph a mesh given as files: two poses (OBJ, PLY, OFF, STL, GLB, glTF), or one
         glTF/GLB with morph targets.
 
@@ -258,6 +309,15 @@ class Client(BaseClient):
         format : {None, "auto", "ndjson", "f32", "sse", "json"}
             Stream format; auto counts the vertices in the file's header (f32 above
             `F32_THRESHOLD`, else NDJSON).
+        timeline : {None, "uniform", "times"}
+            Where frame i sits on the clip: ``uniform`` at i / fps, ``times`` at
+            ``times[i] * (k - 1) / fps``; None: the service's default (uniform).
+        interpolation : {None, "STEP", "LINEAR"}
+            Between frames in glTF output; None: STEP for meshes, LINEAR for skeletons.
+        name : str, optional
+            The animation's name in glTF output and in every header (default ``shapespace-morph``).
+
+            These three are sent only when given.
 
         Returns
         -------
@@ -266,21 +326,24 @@ class Client(BaseClient):
         return FrameStream(self, self._mesh_files_request(
             path0, path1, target=target, file_type=file_type, frames=frames, times=times, method=method,
             align=align, weld=weld, fps=fps, format=format,
-            options=dict(candidates=candidates, iterations=iterations, first_edges=first_edges, budget=budget)))
+            options=dict(candidates=candidates, iterations=iterations, first_edges=first_edges, budget=budget),
+            clip=dict(timeline=timeline, interpolation=interpolation, name=name)))
 
     def morph_skeleton_file(self, path: FileSource, *, frame0: int | None = None, frame1: int | None = None,
                             time0: float | None = None, time1: float | None = None,
                             animation: str | int | None = None, frames: int | None = None,
                             times: Sequence[float] | None = None, align: bool = True, fps: float = 30.0,
-                            format: str | None = None) -> FrameStream:
+                            format: str | None = None, timeline: str | None = None,
+                   interpolation: str | None = None, name: str | None = None) -> FrameStream:
         """Morph a skeleton given as a file: a BVH clip between its 0-based frames ``frame0``
         and ``frame1``, or a skinned glTF/GLB between the times ``time0`` and ``time1``
-        (seconds) of ``animation`` (name or index, default 0). Other parameters as in
-        `morph_skeleton`.
+        (seconds) of ``animation`` (name or index, default 0). Other parameters (``timeline``,
+        ``interpolation``, ``name`` among them) as in `morph_skeleton`.
         """
         return FrameStream(self, self._skeleton_file_request(
             path, frame0=frame0, frame1=frame1, time0=time0, time1=time1, animation=animation, frames=frames,
-            times=times, align=align, fps=fps, format=format))
+            times=times, align=align, fps=fps, format=format,
+            clip=dict(timeline=timeline, interpolation=interpolation, name=name)))
 
     def encode_skeleton(self, parents: Sequence[int], pose0: Any, pose1: Any = None, *,
                         names: Sequence[str] | None = None, align: bool = True) -> dict[str, Any]:
@@ -294,4 +357,5 @@ class Client(BaseClient):
         """``POST /v1/meshes/encode``: the shape-space point of pose0 (and of pose1 aligned onto
         it), as the service's JSON: ``edges``, ``first_edges``, ``point0``/``point1``
         (edge lengths, normals, first vertices and directions), ``alignment``, ``diagnostics``."""
-        return self._post_json("/v1/meshes/encode", self._encode_mesh_body(faces, pose0, pose1, align, weld))
+        request = self._encode_mesh_request(faces, pose0, pose1, align, weld)
+        return loads(self._send_request(request, None).content)

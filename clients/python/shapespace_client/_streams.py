@@ -130,7 +130,7 @@ class FrameStream(_StreamBase):
             raise StreamError("the stream is closed", frames=self.frames_read)
         if self._response is not None:
             return self
-        response = self._client._send(self._request.http_arguments(self.format), stream=True)
+        response = self._client._send_request(self._request, self.format, stream=True)
         self._response = response
         self._reader = StreamReader(self.format)
         try:
@@ -240,7 +240,7 @@ class AsyncFrameStream(_StreamBase):
             raise StreamError("the stream is closed", frames=self.frames_read)
         if self._response is not None:
             return self
-        response = await self._client._send(self._request.http_arguments(self.format), stream=True)
+        response = await self._client._send_request(self._request, self.format, stream=True)
         self._response = response
         self._reader = StreamReader(self.format)
         try:
