@@ -417,7 +417,8 @@ def _client_module():
 def _client_call(client: Any, inputs: Inputs, args: argparse.Namespace, transport: str):
     """The client's morph stream for the inputs (the same files, flags and defaults as locally)."""
     timing: dict[str, Any] = {"frames": _frame_count(args)} if args.times is None else {"times": args.times}
-    common = {"align": bool(args.align), "fps": float(args.fps), "format": transport, **timing}
+    clip = {"timeline": args.timeline, "interpolation": args.interpolation, "name": args.name}
+    common = {"align": bool(args.align), "fps": float(args.fps), "format": transport, **timing, **clip}
     p = inputs.params
     if inputs.kind == "mesh":
         weld = WELD_DEFAULT if args.weld is None else args.weld
@@ -492,9 +493,6 @@ def _morph_local(args, inputs: Inputs, fmt: str, progress: Progress) -> None:
 
 
 def _morph_remote(args, inputs: Inputs, fmt: str, progress: Progress) -> None:
-    if (args.timeline, args.interpolation, args.name) != ("uniform", None, DEFAULT_ANIMATION):
-        raise CLIError("--timeline, --interpolation and --name are not sent by the Python client yet; run without "
-                       "--server (or send them in the request body yourself)")
     client_module = _client_module()
     with client_module.Client(args.server, args.api_key, timeout=args.timeout) as client:
         stream = _client_call(client, inputs, args, args.transport)

@@ -262,3 +262,21 @@ def test_progress_bar_draws_on_a_terminal_only():
         bar.close()
     assert "4/4" in tty.getvalue() and tty.getvalue().endswith("\r\033[K")
     assert pipe.getvalue() == ""
+
+
+def test_timeline_interpolation_and_name_go_to_the_server_too(server, tmp_path):
+    clip = ("--times", "0,0.1,1", "--timeline", "times", "--interpolation", "LINEAR", "--name", "hand-wave",
+            "--fps", 10)
+    local = ok("morph", HAND0, HAND10, *clip)
+    remote = ok("morph", HAND0, HAND10, *clip, "--server", server)
+    assert same_records(local, remote)
+    header, _, _ = records(remote)
+    assert (header["name"], header["timeline"], header["interpolation"]) == ("hand-wave", "times", "LINEAR")
+    np.testing.assert_allclose(header["key_times"], [0.0, 0.1 * 2 / 10, 1.0 * 2 / 10])
+    plain, _, _ = records(ok("morph", HAND0, HAND10, "--times", "0,0.1,1", "--fps", 10, "--server", server))
+    assert (plain["name"], plain["timeline"], plain["interpolation"]) == ("shapespace-morph", "uniform", "STEP")
+    ok("morph", HAND0, HAND10, *clip, "-o", tmp_path / "wave.glb", "--server", server)
+    data = (tmp_path / "wave.glb").read_bytes()
+    (length,) = np.frombuffer(data[12:16], dtype="<u4")
+    (animation,) = json.loads(data[20:20 + int(length)])["animations"]
+    assert animation["name"] == "hand-wave" and {s["interpolation"] for s in animation["samplers"]} == {"LINEAR"}
