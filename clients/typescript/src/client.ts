@@ -25,6 +25,7 @@ import type {
   SkeletonMorphRequest,
   Stats,
   StreamFormat,
+  TopologyStored,
 } from "./types.js";
 
 /** A `fetch` implementation (the global one by default). */
@@ -63,6 +64,61 @@ export const MESH_OPTIONS = ["candidates", "budget", "iterations", "first_edges"
 type SameKeys<A, B> = [A] extends [B] ? ([B] extends [A] ? true : false) : false;
 const meshOptionsComplete: SameKeys<(typeof MESH_OPTIONS)[number], keyof MeshOptions> = true;
 void meshOptionsComplete;
+
+/**
+ * Sent with every mesh request whose topology id the client knows (given as `topology`, or
+ * computed from the faces where Web Crypto is available): a load balancer may route by it so that
+ * repeat requests of one mesh reach a worker that has its faces and its precomputation
+ * (deploy/k8s/ingress.yaml hashes on it).
+ */
+export const TOPOLOGY_HEADER = "X-Shapespace-Topology";
+
+/**
+ * The service's content address of faces: "sha256:" and the hex SHA-256 of the indices as
+ * little-endian int64, row-major (m, 3). The same id on every replica; needs Web Crypto
+ * (`crypto.subtle`: node >= 19, or a browser page in a secure context).
+ */
+export async function topologyId(value: Faces): Promise<string> {
+  const subtle = globalThis.crypto?.subtle;
+  if (subtle === undefined) {
+    throw new ShapespaceError("topologyId needs Web Crypto (crypto.subtle): node >= 19, or a secure browser context");
+  }
+  const rows = faces(value) as ArrayLike<ArrayLike<unknown>>;
+  const bytes = new DataView(new ArrayBuffer(24 * rows.length));
+  for (let i = 0; i < rows.length; i++) {
+    const row = rows[i]!;
+    if (row.length !== 3) throw new TypeError(`faces[${i}] must have 3 indices, got ${row.length}`);
+    for (let j = 0; j < 3; j++) {
+      const index = row[j];
+      if (typeof index !== "number" || !Number.isInteger(index) || index < 0 || index > 0xffffffff) {
+        throw new TypeError(`faces[${i}][${j}] must be a non-negative integer index, got ${String(index)}`);
+      }
+      bytes.setUint32(8 * (3 * i + j), index, true); // low word; the high word stays 0
+    }
+  }
+  const digest = new Uint8Array(await subtle.digest("SHA-256", bytes.buffer));
+  return "sha256:" + Array.from(digest, (b) => b.toString(16).padStart(2, "0")).join("");
+}
+
+/** The id to send in TOPOLOGY_HEADER: the request's `topology`, else computed from its faces when possible. */
+async function knownTopology(request: { faces?: Faces | undefined; topology?: string | undefined }
+): Promise<string | undefined> {
+  if (request.topology !== undefined) return request.topology;
+  if (request.faces === undefined || globalThis.crypto?.subtle === undefined) return undefined;
+  return topologyId(request.faces);
+}
+
+function topologyHeaders(id: string | undefined): Record<string, string> {
+  return id === undefined ? {} : { [TOPOLOGY_HEADER]: id };
+}
+
+/** The faces fields of a mesh body: `faces`, `topology` or both; TypeError when neither. */
+function meshFaces(request: { faces?: Faces | undefined; topology?: string | undefined }): object {
+  if (request.faces === undefined && request.topology === undefined) {
+    throw new TypeError("give faces (triangles) or topology (the id of faces stored before)");
+  }
+  return { faces: request.faces === undefined ? undefined : faces(request.faces), topology: request.topology };
+}
 
 type Kind = "mesh" | "skeleton";
 const MORPH_PATHS: Record<Kind, string> = { mesh: "/v1/meshes/morph", skeleton: "/v1/skeletons/morph" };
@@ -115,15 +171,25 @@ export class Client {
   }
 
   /** POST /v1/meshes/encode: the shape-space point of a mesh pose (and of pose1, aligned). */
-  encodeMesh(request: MeshEncodeRequest, options?: CallOptions): Promise<MeshEncoding> {
+  async encodeMesh(request: MeshEncodeRequest, options?: CallOptions): Promise<MeshEncoding> {
     const body = {
-      faces: faces(request.faces),
+      ...meshFaces(request),
       pose0: points(request.pose0, "pose0"),
       pose1: request.pose1 === undefined ? undefined : points(request.pose1, "pose1"),
       align: request.align,
       weld: request.weld,
     };
-    return this.json<MeshEncoding>("POST", "/v1/meshes/encode", body, options);
+    return this.json<MeshEncoding>("POST", "/v1/meshes/encode", body, options,
+      topologyHeaders(await knownTopology(request)));
+  }
+
+  /**
+   * PUT /v1/meshes/topologies: store faces on the worker that answers, so that later mesh
+   * requests may send `topology: id` instead of `faces` (201 new, 200 already stored).
+   */
+  async putTopology(value: Faces, options?: CallOptions): Promise<TopologyStored> {
+    return this.json<TopologyStored>("PUT", "/v1/meshes/topologies", { faces: faces(value) }, options,
+      topologyHeaders(await knownTopology({ faces: value })));
   }
 
   /**
@@ -151,8 +217,8 @@ export class Client {
       throw new TypeError(`morphMesh streams ndjson or f32, not ${String(format)}: use download() for glb/gltf`);
     }
     const body = this.meshBody(request, format);
-    return new MorphStream<MeshHeader>((signal) => this.send("POST", MORPH_PATHS.mesh, body, MEDIA_TYPES[format],
-      signal), format, options?.signal);
+    return new MorphStream<MeshHeader>(async (signal) => this.send("POST", MORPH_PATHS.mesh, body,
+      MEDIA_TYPES[format], signal, topologyHeaders(await knownTopology(request))), format, options?.signal);
   }
 
   /** A mesh morph as one GLB file (morph targets played by a STEP weights animation). */
@@ -175,7 +241,8 @@ export class Client {
     const body = kind === "mesh" ? this.meshBody(request as MeshDocumentRequest, format)
       : this.skeletonBody(request as SkeletonDocumentRequest, format);
     const signal = options?.signal;
-    const response = await this.send("POST", MORPH_PATHS[kind], body, MEDIA_TYPES[format], signal);
+    const extra = kind === "mesh" ? topologyHeaders(await knownTopology(request as MeshDocumentRequest)) : {};
+    const response = await this.send("POST", MORPH_PATHS[kind], body, MEDIA_TYPES[format], signal, extra);
     try {
       return await response.arrayBuffer();
     } catch (cause) {
@@ -192,13 +259,14 @@ export class Client {
       times: request.times,
       align: request.align,
       fps: request.fps,
+      ...clip(request),
       format,
     });
   }
 
   private meshBody(request: MeshMorphRequest | MeshDocumentRequest, format: string): string {
     return JSON.stringify({
-      faces: faces(request.faces),
+      ...meshFaces(request),
       pose0: points(request.pose0, "pose0"),
       pose1: points(request.pose1, "pose1"),
       frames: request.frames,
@@ -208,14 +276,16 @@ export class Client {
       weld: request.weld,
       ...meshOptions(request),
       fps: request.fps,
+      ...clip(request),
       format,
     });
   }
 
-  private async json<T>(method: string, path: string, body: unknown, options?: CallOptions): Promise<T> {
+  private async json<T>(method: string, path: string, body: unknown, options?: CallOptions,
+                        extra: Record<string, string> = {}): Promise<T> {
     const signal = options?.signal;
     const response = await this.send(method, path, body === undefined ? undefined : JSON.stringify(body),
-      MEDIA_TYPES.json, signal);
+      MEDIA_TYPES.json, signal, extra);
     let text: string;
     try {
       text = await response.text();
@@ -231,8 +301,8 @@ export class Client {
 
   /** One request: the response if its status is 2xx, else an APIError; a TransportError if there is none. */
   private async send(method: string, path: string, body: string | undefined, accept: string,
-                     signal: AbortSignal | undefined): Promise<Response> {
-    const headers: Record<string, string> = { ...this.headers, Accept: accept };
+                     signal: AbortSignal | undefined, extra: Record<string, string> = {}): Promise<Response> {
+    const headers: Record<string, string> = { ...this.headers, ...extra, Accept: accept };
     if (body !== undefined) headers["Content-Type"] = "application/json";
     if (this.apiKey !== undefined) headers["X-API-Key"] = this.apiKey;
     const url = this.baseUrl + path;
@@ -280,6 +350,11 @@ function transportFailure(message: string, signal: AbortSignal | undefined, caus
 function topology(request: SkeletonEncodeRequest | SkeletonMorphRequest | SkeletonDocumentRequest): object {
   if (request.joints !== undefined) return { joints: request.joints };
   return { parents: request.parents === undefined ? undefined : Array.from(request.parents), names: request.names };
+}
+
+/** The clip fields given in `request` (undefined ones are left out of the JSON, so the service's defaults apply). */
+function clip(request: { timeline?: string; interpolation?: string; name?: string }): object {
+  return { timeline: request.timeline, interpolation: request.interpolation, name: request.name };
 }
 
 /** The mesh options given in `request` (integers; undefined ones left out, so the service's defaults apply). */

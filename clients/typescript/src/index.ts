@@ -4,7 +4,7 @@
  * No runtime dependencies: fetch, ReadableStream, AbortController, TextDecoder.
  */
 
-export { Client, F32_THRESHOLD, MEDIA_TYPES, MESH_OPTIONS } from "./client.js";
+export { Client, F32_THRESHOLD, MEDIA_TYPES, MESH_OPTIONS, TOPOLOGY_HEADER, topologyId } from "./client.js";
 export type { ClientOptions, FetchLike } from "./client.js";
 export { MorphStream } from "./stream.js";
 export { APIError, ShapespaceError, StreamError, TransportError } from "./errors.js";

@@ -40,6 +40,29 @@ interface CommonMorph {
   align?: boolean;
   /** glTF output only: frame i plays at i / fps seconds (default 30). */
   fps?: number;
+  /** Where frame i sits on the clip: "uniform" (default) at i / fps, "times" at times[i] * (k - 1) / fps. */
+  timeline?: "uniform" | "times";
+  /** Between frames in glTF output: "STEP" (default for meshes) or "LINEAR" (default for skeletons). */
+  interpolation?: "STEP" | "LINEAR";
+  /** The animation's name in glTF output and in every header (default "shapespace-morph"). */
+  name?: string;
+}
+
+/**
+ * A mesh's faces: the triangles, or the topology id of faces the service has stored
+ * (`Client.putTopology`, or an earlier request with the faces). Both may be given if they agree.
+ * An id the worker does not have is an `APIError` 404 whose `type` ends in "unknown-topology":
+ * send the faces again.
+ */
+export type MeshFaces =
+  | { faces: Faces; topology?: string }
+  | { topology: string; faces?: undefined };
+
+/** The answer of `Client.putTopology`. */
+export interface TopologyStored {
+  /** "sha256:" and the hex SHA-256 of the faces as little-endian int64, row-major. */
+  id: string;
+  face_count: number;
 }
 
 /** Options of every call. */
@@ -70,8 +93,7 @@ export interface MeshOptions {
   budget?: number;
 }
 
-export type MeshMorphRequest = Timing & CommonMorph & MeshOptions & {
-  faces: Faces;
+export type MeshMorphRequest = Timing & CommonMorph & MeshOptions & MeshFaces & {
   /** "auto" (default), "polygon", "lsq", "averaging", "exponential", "linear" (see `info().methods`). */
   method?: string;
   /** Merge vertices that coincide in both poses (UV seams); a number is the tolerance; default true (the service's). */
@@ -89,13 +111,12 @@ export type SkeletonEncodeRequest = SkeletonTopology & {
   align?: boolean;
 };
 
-export interface MeshEncodeRequest {
-  faces: Faces;
+export type MeshEncodeRequest = MeshFaces & {
   pose0: Points;
   pose1?: Points;
   align?: boolean;
   weld?: boolean | number;
-}
+};
 
 /** The first record of every morph stream. */
 export interface MorphHeaderBase {
@@ -106,6 +127,14 @@ export interface MorphHeaderBase {
   frames: number;
   times: number[];
   fps: number;
+  /** The animation's name. */
+  name: string;
+  timeline: "uniform" | "times";
+  interpolation: "STEP" | "LINEAR";
+  /** Seconds of each frame on the clip. */
+  key_times: number[];
+  /** The clip's length, frames / fps. */
+  duration: number;
   diagnostics: Record<string, unknown>;
 }
 
