@@ -245,8 +245,8 @@ class MeshUploadForm(_FormMeshOptions):
 
     method: MethodName = DEFAULT_METHOD
     topology: Annotated[str, Field(pattern=ID_PATTERN)] | None = Field(
-        None, description="with binary array poses (pose0 and pose1 parts): " + _TOPOLOGY_HELP.replace("`faces`",
-                                                                                                        "the faces part"))
+        None, description="with binary array poses (pose0 and pose1 parts): "
+        + _TOPOLOGY_HELP.replace("`faces`", "the faces part"))
     weld: bool | Annotated[float, AllowInfNan(False), Field(gt=0.0, le=MAX_COORDINATE)] = Field(
         WELD_DEFAULT, description="true, false or a tolerance: merge vertices coincident in both poses (UV seams)")
     file_type: str | None = _parameter("mesh", "file_type")

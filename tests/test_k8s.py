@@ -41,12 +41,16 @@ MANIFESTS = sorted(p for p in K8S.glob("*.yaml") if not p.name.startswith("."))
 
 
 def load_all() -> dict[str, dict]:
+    """Every object by kind, and by ``kind/name`` when its name is not the app's (the second
+    Service and Ingress, of the mesh routes)."""
     docs: dict[str, dict] = {}
     for path in MANIFESTS:
         for doc in yaml.safe_load_all(path.read_text()):
             assert doc, f"{path.name}: an empty document"
-            assert doc["kind"] not in docs, f"two {doc['kind']} objects"
-            docs[doc["kind"]] = doc
+            own = doc["metadata"]["name"]
+            name = doc["kind"] if own == "shapespace" else f"{doc['kind']}/{own}"
+            assert name not in docs, f"two {name} objects"
+            docs[name] = doc
     return docs
 
 
@@ -71,7 +75,8 @@ def env_of(c: dict) -> dict[str, dict]:
 
 
 def test_the_objects_are_there():
-    assert set(DOCS) == {"Deployment", "Service", "HorizontalPodAutoscaler", "PodDisruptionBudget", "Ingress"}
+    assert set(DOCS) == {"Deployment", "Service", "HorizontalPodAutoscaler", "PodDisruptionBudget", "Ingress",
+                         "Service/shapespace-meshes", "Ingress/shapespace-meshes"}
     assert {p.name for p in MANIFESTS} == {"deployment.yaml", "service.yaml", "hpa.yaml", "pdb.yaml", "ingress.yaml"}
 
 
@@ -124,13 +129,39 @@ def test_the_objects_name_each_other():
     assert ports == {"http": int(IMAGE_ENV["SHAPESPACE_PORT"])}
     (service_port,) = service["spec"]["ports"]
     assert service_port["targetPort"] in ports
-    for rule in DOCS["Ingress"]["spec"]["rules"]:
-        for path in rule["http"]["paths"]:
-            backend = path["backend"]["service"]
-            assert backend["name"] == service["metadata"]["name"]
-            assert backend["port"].get("name") == service_port["name"] or \
-                backend["port"].get("number") == service_port["port"]
-            assert path["path"] == "/v1", "only the API goes outside: not /metrics, /healthz, /readyz"
+    meshes = DOCS["Service/shapespace-meshes"]
+    assert meshes["spec"]["selector"] == service["spec"]["selector"]
+    assert meshes["spec"]["ports"] == service["spec"]["ports"]
+    for ingress, target, prefix in ((DOCS["Ingress"], service, "/v1"),
+                                    (DOCS["Ingress/shapespace-meshes"], meshes, "/v1/meshes")):
+        assert ingress["spec"]["tls"] == DOCS["Ingress"]["spec"]["tls"]
+        for rule in ingress["spec"]["rules"]:
+            assert rule["host"] == DOCS["Ingress"]["spec"]["rules"][0]["host"]
+            for path in rule["http"]["paths"]:
+                backend = path["backend"]["service"]
+                assert backend["name"] == target["metadata"]["name"]
+                assert backend["port"].get("name") == service_port["name"] or \
+                    backend["port"].get("number") == service_port["port"]
+                assert path["path"] == prefix, "only the API goes outside: not /metrics, /healthz, /readyz"
+
+
+def test_mesh_routes_are_hashed_by_the_topology_header_the_clients_send():
+    from app.routes import meshes
+
+    sys.path.insert(0, str(ROOT / "clients" / "python"))
+    from shapespace_client import TOPOLOGY_HEADER
+
+    ts = (ROOT / "clients" / "typescript" / "src" / "client.ts").read_text()
+    assert f'export const TOPOLOGY_HEADER = "{TOPOLOGY_HEADER}";' in ts
+    variable = "$http_" + TOPOLOGY_HEADER.lower().replace("-", "_")  # nginx's name of the request header
+    hashed = DOCS["Ingress/shapespace-meshes"]["metadata"]["annotations"]
+    assert hashed["nginx.ingress.kubernetes.io/upstream-hash-by"] == variable
+    assert "nginx.ingress.kubernetes.io/upstream-hash-by" not in DOCS["Ingress"]["metadata"]["annotations"]
+    plain = {k: v for k, v in hashed.items() if k != "nginx.ingress.kubernetes.io/upstream-hash-by"}
+    assert plain == DOCS["Ingress"]["metadata"]["annotations"], "the same body size and timeouts on both"
+    # the hashed prefix is the router of every route that takes faces or a topology
+    (rule,) = DOCS["Ingress/shapespace-meshes"]["spec"]["rules"]
+    assert [p["path"] for p in rule["http"]["paths"]] == ["/v1" + meshes.router.prefix]
 
 
 def test_probes_readiness_on_readyz_and_liveness_on_healthz():

@@ -119,7 +119,8 @@ def test_put_json_then_morph_and_encode_by_id_equal_the_faces(client):
     assert e1.status_code == 200 and e1.json() == e2.json()
 
 
-@pytest.mark.parametrize("part", [("faces.npy", npy(FACES.astype(np.int32))), ("faces.i64", FACES.astype("<i8").tobytes()),
+@pytest.mark.parametrize("part", [("faces.npy", npy(FACES.astype(np.int32))),
+                                  ("faces.i64", FACES.astype("<i8").tobytes()),
                                   ("faces.u32", FACES.astype("<u4").tobytes())])
 def test_put_binary_parts_give_the_same_id(client, part):
     r = client.put(TOPOLOGIES, files={"faces": part})

@@ -334,7 +334,8 @@ async def admitted_body(request: Request, settings: Settings, resource: str, *, 
 
 OPENAPI_MODELS: list[type[BaseModel]] = [
     schemas.SkeletonMorphRequest, schemas.SkeletonEncodeRequest, schemas.MeshMorphRequest,
-    schemas.MeshEncodeRequest, schemas.TopologyRequest, schemas.MorphDocument, schemas.MorphHeader, schemas.StreamError, schemas.Problem,
+    schemas.MeshEncodeRequest, schemas.TopologyRequest, schemas.MorphDocument, schemas.MorphHeader,
+    schemas.StreamError, schemas.Problem,
 ]
 
 
