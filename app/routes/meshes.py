@@ -22,6 +22,7 @@ from app.problems import PROBLEM_MEDIA_TYPE
 from app.routes import (
     AUTH_RESPONSES,
     ENCODE_RESPONSES,
+    ERROR_RESPONSES,
     MORPH_RESPONSES,
     StatsDep,
     admitted_body,
@@ -81,7 +82,8 @@ async def put_topology(request: Request, settings: SettingsDep) -> Response:
 
 
 @router.get(TOPOLOGIES + "/{topology}", summary="Whether this worker stores a topology",
-            response_model=schemas.TopologyStored, responses={**AUTH_RESPONSES, **_UNKNOWN})
+            response_model=schemas.TopologyStored,
+            responses={**AUTH_RESPONSES, 422: ERROR_RESPONSES[422], **_UNKNOWN})
 async def get_topology(topology: Annotated[str, Path(pattern=ID_PATTERN)], settings: SettingsDep) -> Response:
     count = translate.face_store(settings).peek(topology)
     if count is None:
