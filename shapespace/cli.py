@@ -478,7 +478,7 @@ def _morph_local(args, inputs: Inputs, fmt: str, progress: Progress) -> None:
     timing = Timing(_frame_count(args), None, float(args.fps), *clip) if args.times is None else \
         Timing(None, tuple(args.times), float(args.fps), *clip)
     build = mesh_job if inputs.kind == "mesh" else skeleton_job
-    job = build(spec, timing, fmt if fmt in DOCUMENTS else "ndjson", LIMITS)
+    job = build(spec, timing, fmt, LIMITS)
     frames = (FrameData(batch.start + i, float(t), batch.positions[i],
                         None if batch.rotations is None else batch.rotations[i])
               for batch in job.batches() for i, t in enumerate(batch.times))

@@ -69,9 +69,10 @@ class MorphJob:
     source_document: Any = None
     """the input glTF when the spec had one (`SourceDocument`): document outputs add the morph to it"""
     source_bvh: Any = None
-    uvs: np.ndarray | None = None
-    """(n, 2) texture coordinates of the input mesh's vertices (`MeshSpec.uvs`): TEXCOORD_0 of glb/gltf"""
     """the input BVH clip when the skeleton came from one (`BVHClip`): the bvh output keeps its hierarchy"""
+    corner_uvs: np.ndarray | None = None
+    """(m, 3, 2) texture coordinates of the input mesh's face corners (`MeshSpec.corner_uvs`): TEXCOORD_0 of
+    glb/gltf (seam vertices split, `shapespace.io.texcoords`), ``vt`` of obj"""
 
     @property
     def interpolation(self) -> str:
@@ -123,6 +124,9 @@ class MorphJob:
             head["method"] = self.morph.method
             head["faces"] = self.morph.faces
             head["cache"] = self.morph.cache_status or "off"
+            entry = output(self.format)
+            if self.corner_uvs is not None and entry.header is not None:
+                head.update(entry.header(self.corner_uvs))
         else:
             head["method"] = None
             head["names"] = self.names
@@ -283,10 +287,11 @@ def mesh_job(spec: MeshSpec, timing: Timing, fmt: str, limits: Limits = Limits()
     timing.check()
     check_key_times(fmt, timing, times)
     check_output(fmt, "mesh", n, times.size, int(spec.faces.shape[0]), limits, orientations=False,
-                 extra=_document_bytes(spec, times.size))
+                 extra=_document_bytes(spec, times.size) + (_seam_bytes(spec, times.size) if output(fmt).document
+                                                            else 0))
     check_work(times.size, n, limits, what="vertices")
     job = MorphJob("mesh", build_mesh(spec, cache=cache), times, timing.fps, fmt, spec.name, None, on_decode,
-                   spec.diagnostics or None, timing, spec.document, uvs=spec.uvs)
+                   spec.diagnostics or None, timing, spec.document, corner_uvs=spec.corner_uvs)
     _check_not_collapsed(job, spec.pose0, spec.pose1)
     return job
 
@@ -319,6 +324,17 @@ def _document_bytes(spec: MeshSpec | SkeletonSpec, k: int) -> int:
     if document is None:
         return 0
     return int(document.size) + (k * 24 * int(spec.pose0.shape[0]) if isinstance(spec, MeshSpec) else 0)
+
+
+def _seam_bytes(spec: MeshSpec, k: int) -> int:
+    """What the vertices a document output adds at UV seams cost (`shapespace.io.texcoords.split_seams`):
+    a position, normal and UV, and per frame a POSITION and a NORMAL delta, each."""
+    if spec.corner_uvs is None or spec.document is not None:
+        return 0
+    from .io.texcoords import split_seams
+
+    added = split_seams(spec.faces, spec.corner_uvs, int(spec.pose0.shape[0])).added
+    return added * (32 + 24 * k)
 
 
 def _extent(points: np.ndarray) -> float:

@@ -127,9 +127,10 @@ class MeshSpec:
     document: Any = None
     """the input glTF (`shapespace.io.gltf.SourceDocument`) when the mesh came from one: the glb/gltf output is
     then that document with the morph added"""
-    uvs: np.ndarray | None = None
-    """(n, 2) float64 texture coordinates of the vertices when the mesh file has them (OBJ ``vt``), else None:
-    TEXCOORD_0 of the glb/gltf output"""
+    corner_uvs: np.ndarray | None = None
+    """(m, 3, 2) float64 texture coordinates of every face corner when the mesh file has them (OBJ ``vt``, PLY
+    ``s``/``t``; `shapespace.io.texcoords`), else None: TEXCOORD_0 of the glb/gltf output (seam vertices split)
+    and the ``vt`` of the obj output"""
 
 
 @dataclass(frozen=True, eq=False)

@@ -14,7 +14,7 @@ import numpy as np
 import pytest
 
 from shapespace.io.inputs import Upload, read_input
-from shapespace.io.meshes import read_mesh, read_mesh_uvs
+from shapespace.io.meshes import read_mesh, read_textured_mesh
 from shapespace.jobs import mesh_job
 from shapespace.normals import vertex_normals
 from shapespace.specs import Limits, Timing
@@ -56,16 +56,17 @@ def accessor(doc: dict, blob: bytes, index: int) -> np.ndarray:
     return np.frombuffer(blob, dtype="<f4", count=acc["count"] * width, offset=start).reshape(-1, width)
 
 
-def test_read_mesh_uvs_reads_vt_and_refuses_seams():
+def test_read_textured_mesh_reads_each_corners_vt():
     data = grid_obj(0.5)
-    v, _ = read_mesh(data, filename="g.obj")
-    uvs = read_mesh_uvs(data, filename="g.obj")
-    assert uvs.shape == (len(v), 2) and uvs.dtype == np.float64
-    np.testing.assert_array_equal(uvs, v[:, :2] / 2)
-    assert read_mesh_uvs(grid_obj(0.5, seam=True), filename="g.obj") is None
-    assert read_mesh_uvs(b"v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 3\n", filename="t.obj") is None
+    v, f, uvs = read_textured_mesh(data, filename="g.obj")
+    assert uvs.shape == (len(f), 3, 2) and uvs.dtype == np.float64
+    np.testing.assert_array_equal(uvs, v[f][..., :2] / 2)  # the grid's vt are its x, y halved
+    _, _, seam = read_textured_mesh(grid_obj(0.5, seam=True), filename="g.obj")
+    np.testing.assert_array_equal(seam[:-1], uvs[:-1])
+    assert seam[-1].tolist() == [[0.9, 0.9], [1.0, 1.0], [0.5, 1.0]]  # vertex 5 with its second vt, 9 and 8
+    assert read_textured_mesh(b"v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 3\n", filename="t.obj")[2] is None
     off = (DATA / "meshes" / "hand" / "10.off")
-    assert read_mesh_uvs(off.read_bytes(), filename=off.name) is None
+    assert read_textured_mesh(off.read_bytes(), filename=off.name)[2] is None
 
 
 def test_vertex_normals_are_area_weighted_and_unit():
@@ -92,11 +93,12 @@ def morph_glb(pose0: bytes, pose1: bytes, fmt: str = "glb", frames: int = 4):
 
 def test_glb_carries_normals_per_frame_and_uvs():
     spec, job, positions, data = morph_glb(grid_obj(0.2), grid_obj(1.5))
-    assert spec.uvs is not None
+    assert spec.corner_uvs is not None
     doc, blob = glb_json_and_bin(data)
     primitive = doc["meshes"][0]["primitives"][0]
     base = accessor(doc, blob, primitive["attributes"]["NORMAL"])
-    np.testing.assert_allclose(accessor(doc, blob, primitive["attributes"]["TEXCOORD_0"]), spec.uvs, atol=1e-7)
+    np.testing.assert_allclose(accessor(doc, blob, primitive["attributes"]["TEXCOORD_0"]), spec.pose0[:, :2] / 2,
+                               atol=1e-7)
     faces = np.asarray(job.morph.faces)
     np.testing.assert_allclose(base, vertex_normals(faces, spec.pose0), atol=1e-6)
     assert len(primitive["targets"]) == positions.shape[0]
@@ -111,7 +113,7 @@ def test_no_uvs_no_texcoord():
     hand = (DATA / "meshes" / "hand" / "10.off").read_bytes()
     files = {"pose0": Upload("pose0", "10.off", hand), "pose1": Upload("pose1", "10.off", hand)}
     spec = read_input("mesh", files, {}, Limits())
-    assert spec.uvs is None
+    assert spec.corner_uvs is None
     job = mesh_job(spec, Timing(frames=2), "glb")
     doc, _ = glb_json_and_bin(job.render())
     attributes = doc["meshes"][0]["primitives"][0]["attributes"]

@@ -50,7 +50,7 @@ def _writer(binary: bool):
             return write_roundtrip(job, frames, rotations, binary=binary)
         if job.kind == "mesh":
             return mesh_animation(job.morph.faces, job.morph.pose0, frames, fps=job.fps, binary=binary,
-                                  name=job.name, normals=True, uvs=getattr(job, "uvs", None), **clip(job))
+                                  name=job.name, normals=True, corner_uvs=job.corner_uvs, **clip(job))
         return skeleton_animation(job.morph.topology.parents, job.names, frames, frames_rotations=rotations,
                                   fps=job.fps, binary=binary, name=job.name, **clip(job))
     return write

@@ -35,6 +35,9 @@ class Output:
     write: Callable[..., bytes] | None = None
     aliases: tuple[str, ...] = ()
     suffixes: tuple[str, ...] = ()
+    header: Callable[..., dict] | None = None
+    """for an encoder that draws a mesh's UVs: corner UVs (m, 3, 2) -> what the header record it gets adds
+    (`MorphJob.header`; the encoder keeps it out of the bytes of its header)"""
 
     @property
     def document(self) -> bool:

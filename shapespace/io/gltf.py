@@ -1323,17 +1323,30 @@ class SourceDocument:
     weight_outputs: dict[tuple[int, int], np.ndarray] = dataclasses.field(default_factory=dict)
 
 
+class _FirstMorphed:
+    def __repr__(self) -> str:
+        return "FIRST_MORPHED"
+
+
+FIRST_MORPHED = _FirstMorphed()
+"""`read_source`'s ``mesh`` for the mesh `read_morph_targets` takes when given none (its ``mesh=None``)."""
+
+
 @guard
 def read_source(
     data: bytes,
     *,
     filename: str | None = None,
     skin: int | None = None,
-    mesh: int | None = None,
+    mesh: int | str | _FirstMorphed | None = None,
     base_dir: str | Path | None = None,
 ) -> SourceDocument:
     """The document of an upload whose skin ``skin`` or mesh ``mesh`` (give one) is morphed, with
-    what writing it back needs (see `SourceDocument`); the same checks as the pose readers."""
+    what writing it back needs (see `SourceDocument`); the same checks as the pose readers.
+
+    ``mesh`` is chosen as `read_morph_targets` chooses it: a 0-based index, a name or a string of
+    digits, or `FIRST_MORPHED` for the first mesh that has morph targets (its ``mesh=None``), so the
+    morph is written into the mesh its poses came from."""
     import copy
 
     doc = _Document(data, filename, base_dir)
@@ -1361,7 +1374,7 @@ def read_source(
         return SourceDocument(raw, buffers, images, "skin", size, filename, skin=skin_index, joints=tuple(joints))
     if mesh is None:
         raise ValueError("give skin or mesh")
-    mesh_index, mesh_obj = doc.mesh(mesh)
+    mesh_index, mesh_obj = doc.mesh(_choose_mesh(doc, None if mesh is FIRST_MORPHED else mesh))
     counts, normals, tangents = [], [], []
     for p in range(len(mesh_obj.primitives)):
         vertices, _ = doc.primitive_geometry(mesh_index, p)

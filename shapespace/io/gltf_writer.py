@@ -41,6 +41,7 @@ from gltflib import (
 )
 
 from ..kinematics import bone_octahedra, continuous_quaternions, inverse_bind_matrices, world_to_local
+from .texcoords import split_seams
 
 __all__ = ["clip_keys", "mesh_animation", "skeleton_animation"]
 
@@ -56,7 +57,8 @@ _COMPONENTS = {"SCALAR": 1, "VEC2": 2, "VEC3": 3, "VEC4": 4, "MAT4": 16}
 
 
 def mesh_animation(faces, base, frames, *, fps=30.0, times=None, binary=True, name="shapespace", duration=None,
-                   interpolation="STEP", animation_name=None, extras=None, normals=False, uvs=None) -> bytes:
+                   interpolation="STEP", animation_name=None, extras=None, normals=False, uvs=None,
+                   corner_uvs=None) -> bytes:
     """Encode a vertex animation of a triangle mesh as morph targets.
 
     faces (m,3) int, base (n,3) = pose0 vertex positions, frames (k,n,3) = positions per frame.
@@ -73,7 +75,10 @@ def mesh_animation(faces, base, frames, *, fps=30.0, times=None, binary=True, na
 
     `normals` True adds smooth area-weighted vertex normals (`shapespace.normals`): NORMAL on the
     base and, in every target, the NORMAL delta to frame i's normals (the service's and the CLI's glb/gltf
-    of a mesh file do, `shapespace.io.documents`); `uvs` (n, 2) adds TEXCOORD_0.
+    of a mesh file do, `shapespace.io.documents`). `uvs` (n, 2) adds TEXCOORD_0; `corner_uvs` (m, 3, 2),
+    one UV per face corner, does too, with the vertices of UV seams split (`shapespace.io.texcoords`): the
+    written mesh has one vertex per distinct (vertex, UV) pair, the first n the given vertices, each copy
+    drawn with the positions and the normals of its vertex (no shading crease along the seam).
     """
     name = str(name)
     base = _float_array("base", base, (None, 3))
@@ -86,21 +91,34 @@ def mesh_animation(faces, base, frames, *, fps=30.0, times=None, binary=True, na
         raise ValueError("frames must have at least one frame")
     indices = _indices("faces", faces, n)
     key_times = clip_keys(k, fps, times, duration)
+    if uvs is not None and corner_uvs is not None:
+        raise ValueError("give uvs (per vertex) or corner_uvs (per face corner), not both")
+    source = None
+    if corner_uvs is not None:
+        split = split_seams(indices.reshape(-1, 3), _float_array("corner_uvs", corner_uvs, (len(indices) // 3, 3, 2)),
+                            n)
+        if split.added:
+            source = split.source
+            indices = _indices("faces", split.faces, len(source))
+        uvs = split.uvs
+    written = slice(None) if source is None else source
 
     doc = _Document()
-    position = doc.add_accessor(_float32("base", base), "VEC3", BufferTarget.ARRAY_BUFFER)
+    position = doc.add_accessor(_float32("base", base[written]), "VEC3", BufferTarget.ARRAY_BUFFER)
     index_accessor = doc.add_accessor(indices, "SCALAR", BufferTarget.ELEMENT_ARRAY_BUFFER)
-    displacements = _float32("frames - base", frames - base[None])
+    displacements = _float32("frames - base", frames[:, written] - base[None, written])
     base_normal = normal_accessor = None
     if normals:
         from ..normals import vertex_normals
         base_normal = vertex_normals(np.asarray(faces), base)
-        frame_normals = vertex_normals(np.asarray(faces), frames, fallback=base_normal)
+        frame_normals = vertex_normals(np.asarray(faces), frames, fallback=base_normal)[:, written]
+        base_normal = base_normal[written]
         normal_accessor = doc.add_accessor(_float32("base normals", base_normal), "VEC3", BufferTarget.ARRAY_BUFFER)
         normal_deltas = _float32("normal deltas", frame_normals) - _float32("base normals", base_normal)[None]
     uv_accessor = None
     if uvs is not None:
-        uv_accessor = doc.add_accessor(_float32("uvs", _float_array("uvs", uvs, (n, 2))), "VEC2",
+        count = n if source is None else len(source)
+        uv_accessor = doc.add_accessor(_float32("uvs", _float_array("uvs", uvs, (count, 2))), "VEC2",
                                        BufferTarget.ARRAY_BUFFER)
     targets = [
         Attributes(POSITION=doc.add_accessor(displacements[i], "VEC3", BufferTarget.ARRAY_BUFFER),

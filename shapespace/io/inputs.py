@@ -27,8 +27,8 @@ from .bvh import bvh_poses, read_bvh
 from .entries import Input, Parameter
 from .errors import FileFormatError, UnsupportedFormatError
 from .arrays import ARRAY_SUFFIXES, read_array
-from .gltf import read_morph_targets, read_skin_poses, read_source, resource_name
-from .meshes import MESH_FORMATS, mesh_format, read_mesh, read_mesh_uvs
+from .gltf import FIRST_MORPHED, read_morph_targets, read_skin_poses, read_source, resource_name
+from .meshes import MESH_FORMATS, mesh_format, read_mesh, read_textured_mesh
 
 GLTF_SUFFIXES = ("glb", "gltf")
 
@@ -169,13 +169,15 @@ def _suffix(upload: Upload, file_type: str | None, allowed: tuple[str, ...]) -> 
     return fmt
 
 
-def _mesh_file(upload: Upload, file_type: str | None, limits: Limits) -> tuple[np.ndarray, np.ndarray]:
+def _mesh_file(upload: Upload, file_type: str | None,
+               limits: Limits) -> tuple[np.ndarray, np.ndarray, np.ndarray | None]:
+    """Vertices, triangles and corner UVs (or None) of a mesh file (`read_textured_mesh`)."""
     try:
         mesh_format(upload.filename, file_type)
     except FileFormatError as exc:
         raise UnsupportedFormatError(exc.problem, filename=upload.filename, field=upload.field) from None
-    return _read(upload, lambda: read_mesh(upload.data, filename=upload.filename, file_type=file_type,
-                                           base_dir=upload.origin, max_vertices=limits.max_vertices))
+    return _read(upload, lambda: read_textured_mesh(upload.data, filename=upload.filename, file_type=file_type,
+                                                    base_dir=upload.origin, max_vertices=limits.max_vertices))
 
 
 def _same_mesh(a: Upload, v0: np.ndarray, f0: np.ndarray, b: Upload, v1: np.ndarray, f1: np.ndarray) -> None:
@@ -214,17 +216,16 @@ def read_array_files(files: Mapping[str, Upload], params: Mapping[str, Any], lim
 def read_mesh_files(files: Mapping[str, Upload], params: Mapping[str, Any], limits: Limits) -> MeshSpec:
     """Two mesh files of one connectivity (pose1 absent: one pose, for encoding)."""
     first = files["pose0"]
-    v0, f0 = _mesh_file(first, params.get("file_type"), limits)
+    v0, f0, uvs = _mesh_file(first, params.get("file_type"), limits)
     check_count(first.field, "vertices", len(v0), limits.max_vertices, "max_vertices")
     pose1 = None
     if "pose1" in files:
         second = files["pose1"]
-        v1, f1 = _mesh_file(second, params.get("file_type"), limits)
+        v1, f1, _ = _mesh_file(second, params.get("file_type"), limits)
         _same_mesh(first, v0, f0, second, v1, f1)
         pose1 = v1
-    uvs = read_mesh_uvs(first.data, filename=first.filename, file_type=params.get("file_type"))
     return MeshSpec(f0, v0, pose1, name=output_name(first.filename, "mesh-morph"), source=first.field,
-                    uvs=uvs if uvs is not None and len(uvs) == len(v0) else None)
+                    corner_uvs=uvs)
 
 
 def read_targets_file(files: Mapping[str, Upload], params: Mapping[str, Any], limits: Limits) -> MeshSpec:
@@ -237,12 +238,14 @@ def read_targets_file(files: Mapping[str, Upload], params: Mapping[str, Any], li
                                                 base_dir=model.origin, max_vertices=limits.max_vertices))
         check_count(model.field, "vertices", len(v0), limits.max_vertices, "max_vertices")
         return MeshSpec(f0, v0, None, name=name, source=model.field)
+    mesh = _mesh_choice(params)
     faces, pose0, pose1, _ = _read(model, lambda: read_morph_targets(model.data, filename=model.filename,
-                                                                      target=params["target"], mesh=_mesh_choice(params),
+                                                                      target=params["target"], mesh=mesh,
                                                                       base_dir=model.origin,
                                                                       max_vertices=limits.max_vertices))
     check_count(model.field, "vertices", len(pose0), limits.max_vertices, "max_vertices")
-    document = _read(model, lambda: read_source(model.data, filename=model.filename, mesh=0, base_dir=model.origin))
+    document = _read(model, lambda: read_source(model.data, filename=model.filename,
+                                                mesh=FIRST_MORPHED if mesh is None else mesh, base_dir=model.origin))
     return MeshSpec(faces, pose0, pose1, name=name, source=model.field, document=document)
 
 

@@ -37,11 +37,15 @@ import numpy as np
 from ..errors import LimitExceededError
 from .errors import FileFormatError, guard
 from .gltf import read_scene_mesh
+from .texcoords import corner_uvs
+
+Read = tuple[np.ndarray, np.ndarray, "np.ndarray | None"]
+"""What a reader returns: vertices (n, 3), triangles (m, 3) and corner UVs (m, 3, 2) or None."""
 
 FACES_PER_VERTEX = 8
 """Triangles a mesh file may have per allowed vertex (closed meshes have about 2)."""
 
-__all__ = ["MESH_FORMATS", "read_mesh", "read_mesh_uvs", "mesh_format"]
+__all__ = ["MESH_FORMATS", "read_mesh", "read_textured_mesh", "mesh_format"]
 
 _EXTENSION_ALIASES = {"stla": "stl", "stlb": "stl"}
 
@@ -90,58 +94,46 @@ def read_mesh(
     missing vertices; ``LimitExceededError`` as soon as the file shows more than
     ``max_vertices`` vertices (or more than `FACES_PER_VERTEX` triangles per allowed vertex).
     """
+    vertices, faces, _ = read_textured_mesh(data, filename=filename, file_type=file_type, base_dir=base_dir,
+                                            max_vertices=max_vertices)
+    return vertices, faces
+
+
+@guard
+def read_textured_mesh(
+    data: bytes,
+    *,
+    filename: str | None = None,
+    file_type: str | None = None,
+    base_dir: str | Path | None = None,
+    max_vertices: int | None = None,
+) -> tuple[np.ndarray, np.ndarray, np.ndarray | None]:
+    """`read_mesh`'s vertices and triangles, and the texture coordinates of every triangle corner
+    (m, 3, 2) float64 (`shapespace.io.texcoords`), or None when the file has none.
+
+    OBJ: each face corner's ``vt`` (``f v/vt ...``), polygons fanned as their vertices are; a vertex
+    may have several (a UV seam). None when the file has no ``vt`` or some corner names none. PLY: the
+    vertex properties ``s``/``t``, ``u``/``v`` or ``texture_u``/``texture_v`` (ASCII and binary), or a
+    face ``texcoord`` list of six values per triangle. Other formats: None.
+
+    >>> _, _, uvs = read_textured_mesh(b"v 0 0 0\\nv 1 0 0\\nv 0 1 0\\nvt 0 0\\nvt 1 0\\nvt 0 1\\nf 1/1 2/2 3/3\\n",
+    ...                                filename="t.obj")
+    >>> uvs.tolist()
+    [[[0.0, 0.0], [1.0, 0.0], [0.0, 1.0]]]
+    """
     fmt = mesh_format(filename, file_type)
     data = bytes(data)
     if not data.strip():
         raise FileFormatError("the file is empty", filename=filename)
-    vertices, faces = MESH_READERS[fmt](data, filename, base_dir, max_vertices)
-    return _validated(vertices, faces, filename)
-
-
-def read_mesh_uvs(data: bytes, *, filename: str | None = None, file_type: str | None = None) -> np.ndarray | None:
-    """Texture coordinates (n, 2) float64 of the vertices `read_mesh` returns, or None when the file has none.
-
-    OBJ: the ``vt`` of each face corner ``v/vt``; a vertex no face uses gets (0, 0). None when the file has no
-    ``vt``, when a corner has none, or when a vertex has different ``vt`` values in different faces (a UV
-    seam, which a per-vertex attribute cannot hold without splitting the vertex). Other formats: None.
-
-    >>> read_mesh_uvs(b"v 0 0 0\\nv 1 0 0\\nv 0 1 0\\nvt 0 0\\nvt 1 0\\nvt 0 1\\nf 1/1 2/2 3/3\\n", filename="t.obj").tolist()
-    [[0.0, 0.0], [1.0, 0.0], [0.0, 1.0]]
-    """
-    if mesh_format(filename, file_type) != "obj":
-        return None
-    data = bytes(data)
-    if b"\nvt" not in data and not data.startswith(b"vt"):
-        return None
-    texcoords: list[tuple[float, float]] = []
-    count = 0
-    chosen: dict[int, tuple[float, float]] = {}
-    for _, raw in _numbered_lines(data):
-        parts = raw.split()
-        if not parts:
-            continue
-        if parts[0] == b"v":
-            count += 1
-        elif parts[0] == b"vt" and len(parts) >= 3:
-            texcoords.append((float(parts[1]), float(parts[2])))
-        elif parts[0] == b"f":
-            for token in parts[1:]:
-                fields = token.split(b"/")
-                if len(fields) < 2 or not fields[1]:
-                    return None
-                v, t = int(fields[0]), int(fields[1])
-                v = v - 1 if v > 0 else count + v
-                t = t - 1 if t > 0 else len(texcoords) + t
-                if not 0 <= t < len(texcoords):
-                    return None
-                uv = texcoords[t]
-                if chosen.setdefault(v, uv) != uv:
-                    return None
-    uvs = np.zeros((count, 2))
-    for v, uv in chosen.items():
-        if 0 <= v < count:
-            uvs[v] = uv
-    return uvs if chosen else None
+    vertices, faces, corners = MESH_READERS[fmt](data, filename, base_dir, max_vertices)
+    vertices, faces = _validated(vertices, faces, filename)
+    if corners is not None:
+        corners = np.ascontiguousarray(corners, dtype=np.float64).reshape(-1, 3, 2)
+        if not np.isfinite(corners).all():
+            bad = int(np.flatnonzero(~np.isfinite(corners).all(axis=(1, 2)))[0])
+            raise FileFormatError(f"triangle {bad} has non-finite texture coordinates {corners[bad].tolist()}",
+                                  filename=filename)
+    return vertices, faces, corners
 
 
 def _check_counts(filename: str | None, vertices: int, faces: int | None, max_vertices: int | None) -> None:
@@ -158,30 +150,77 @@ def _check_counts(filename: str | None, vertices: int, faces: int | None, max_ve
 
 
 def _read_gltf(data: bytes, filename: str | None, base_dir: str | Path | None,
-               max_vertices: int | None = None) -> tuple[np.ndarray, np.ndarray]:
-    return read_scene_mesh(data, filename=filename, base_dir=base_dir, max_vertices=max_vertices)
+               max_vertices: int | None = None) -> Read:
+    return (*read_scene_mesh(data, filename=filename, base_dir=base_dir, max_vertices=max_vertices), None)
 
 
 def _read_ply(data: bytes, filename: str | None, base_dir: str | Path | None,
-              max_vertices: int | None = None) -> tuple[np.ndarray, np.ndarray]:
+              max_vertices: int | None = None) -> Read:
+    """trimesh's PLY parser (ASCII and binary), without the texture visual it would build (which needs
+    Pillow and, by default, splits the vertices at UV seams): the vertex and face elements as read, and
+    the UVs from the raw element data."""
     declared = _check_ply_header(data, filename, max_vertices)
-    vertices, faces = _read_with_trimesh(data, "ply", filename)
+    import trimesh
+    from trimesh.exchange.ply import load_ply
+
+    try:
+        loaded = load_ply(io.BytesIO(data), fix_texture=False, skip_materials=True)
+        raw = loaded["metadata"]["_ply_raw"]
+        mesh = trimesh.Trimesh(vertices=loaded["vertices"], faces=loaded.get("faces"), process=False)
+        vertices, faces = np.asarray(mesh.vertices), np.asarray(mesh.faces)
+    except Exception as exc:  # noqa: BLE001 - trimesh raises anything from ValueError to KeyError
+        detail = str(exc).strip() or type(exc).__name__
+        raise FileFormatError(f"not a readable PLY file ({detail[:300]})", filename=filename) from exc
     if declared is not None and len(vertices) != declared:
         raise FileFormatError(f"the header declares {declared} vertices but {len(vertices)} were read",
                               filename=filename)
-    return vertices, faces
+    return vertices, faces, _ply_uvs(raw, vertices, faces)
+
+
+PLY_UV_NAMES = (("s", "t"), ("u", "v"), ("texture_u", "texture_v"))
+"""Vertex property pairs PLY writers use for texture coordinates, in the order they are looked for."""
+
+
+def _ply_uvs(raw: dict, vertices: np.ndarray, faces: np.ndarray) -> np.ndarray | None:
+    """Corner UVs (m, 3, 2) of a PLY's elements: a vertex property pair (`PLY_UV_NAMES`), else a face
+    ``texcoord`` list of six values per triangle (all triangles); None when neither is there."""
+    data = raw.get("vertex", {}).get("data")
+    names = set(data.dtype.names or ()) if isinstance(data, np.ndarray) else set(data or ())
+    for u, v in PLY_UV_NAMES:
+        if u in names and v in names:
+            uvs = np.column_stack([np.asarray(data[u], dtype=np.float64).reshape(-1),
+                                   np.asarray(data[v], dtype=np.float64).reshape(-1)])
+            if len(uvs) == len(vertices):
+                return corner_uvs(uvs, faces)
+    face = raw.get("face", {}).get("data")
+    texcoord = None
+    if isinstance(face, dict):
+        texcoord = face.get("texcoord")
+    elif isinstance(face, np.ndarray) and face.dtype.names and "texcoord" in face.dtype.names:
+        texcoord = face["texcoord"]
+        if texcoord.dtype.names:  # a binary list: (count, values)
+            texcoord = texcoord[texcoord.dtype.names[-1]]
+    if texcoord is None:
+        return None
+    try:
+        texcoord = np.asarray(texcoord, dtype=np.float64)
+    except (TypeError, ValueError):  # lists of different lengths: polygons
+        return None
+    if texcoord.shape != (len(faces), 6):
+        return None
+    return texcoord.reshape(-1, 3, 2)
 
 
 def _read_stl(data: bytes, filename: str | None, base_dir: str | Path | None,
-              max_vertices: int | None = None) -> tuple[np.ndarray, np.ndarray]:
+              max_vertices: int | None = None) -> Read:
     binary = _check_stl_size(data, filename)
     triangles = int.from_bytes(data[80:84], "little") if binary else data.count(b"vertex") // 3
     _check_counts(filename, 3 * triangles, triangles, max_vertices)
-    return _read_with_trimesh(data, "stl", filename)
+    return (*_read_with_trimesh(data, "stl", filename), None)
 
 
 def _read_off(data: bytes, filename: str | None, base_dir: str | Path | None,
-              max_vertices: int | None = None) -> tuple[np.ndarray, np.ndarray]:
+              max_vertices: int | None = None) -> Read:
     """ASCII OFF (``OFF``, ``COFF``, ``NOFF`` ... headers; extra values on a line, such as
     colours, are ignored): the declared counts are checked before anything is read, and every
     face's corner count against its line and the vertex count."""
@@ -256,7 +295,7 @@ def _read_off(data: bytes, filename: str | None, base_dir: str | Path | None,
         if limit is not None and (len(triangles) + len(polygons)) // 3 > limit:
             _check_counts(filename, n_vertices, (len(triangles) + len(polygons)) // 3, max_vertices)
     faces = np.concatenate([np.frombuffer(triangles, dtype=np.int64), np.frombuffer(polygons, dtype=np.int64)])
-    return vertices, faces.reshape(-1, 3)
+    return vertices, faces.reshape(-1, 3), None
 
 
 def _numbered_lines(data: bytes):
@@ -309,8 +348,9 @@ def _validated(vertices: np.ndarray, faces: np.ndarray, filename: str | None) ->
     return np.ascontiguousarray(vertices), np.ascontiguousarray(faces)
 
 
-def _read_obj(data: bytes, filename: str | None, max_vertices: int | None = None) -> tuple[np.ndarray, np.ndarray]:
-    """Wavefront OBJ: ``v`` lines in order, ``f`` polygons as triangle fans, the rest ignored.
+def _read_obj(data: bytes, filename: str | None, max_vertices: int | None = None) -> Read:
+    """Wavefront OBJ: ``v`` lines in order, ``f`` polygons as triangle fans, ``vt`` and the corners'
+    texture coordinate indices when the file has any, the rest ignored.
 
     The ``v`` lines are counted first (a byte count, no parsing) and refused over
     ``max_vertices``; then the lines are read one at a time, coordinates straight into an array.
@@ -323,6 +363,9 @@ def _read_obj(data: bytes, filename: str | None, max_vertices: int | None = None
     vertices = np.empty((capacity, 3))
     count = 0
     faces = array("q")
+    textured = b"\nvt" in data or b"\rvt" in data or data.startswith(b"vt")
+    texcoords = array("d")
+    corner_texcoords = array("q")  # per triangle corner, -1 where the face names no vt
     face_limit = None if max_vertices is None else FACES_PER_VERTEX * max_vertices
     for lineno, raw in _numbered_lines(data):
 
@@ -349,13 +392,23 @@ def _read_obj(data: bytes, filename: str | None, max_vertices: int | None = None
                 vertices = np.resize(vertices, (capacity, 3))
             vertices[count] = xyz
             count += 1
+        elif key == b"vt" and textured:
+            try:
+                uv = (float(parts[1]), float(parts[2]) if len(parts) > 2 else 0.0)
+            except (ValueError, IndexError) as exc:
+                raise error(f"texture coordinates are not numbers: {_text(line[:80])!r}") from exc
+            if not all(np.isfinite(uv)):
+                raise error(f"texture coordinate {len(texcoords) // 2 + 1} is not finite {uv}")
+            texcoords.extend(uv)
         elif key == b"f":
             if len(parts) < 4:
                 raise error(f"face has {len(parts) - 1} corners, need at least 3")
             corners = []
+            uvs = []
             for token in parts[1:]:
+                fields = token.split(b"/", 2)
                 try:
-                    index = int(token.split(b"/", 1)[0])
+                    index = int(fields[0])
                 except ValueError as exc:
                     raise error(f"face corner {_text(token[:40])!r} is not a vertex index") from exc
                 resolved = index - 1 if index > 0 else count + index
@@ -363,16 +416,40 @@ def _read_obj(data: bytes, filename: str | None, max_vertices: int | None = None
                     raise error(f"face corner {_text(token[:40])!r} refers to a vertex not defined yet "
                                 f"({count} so far)")
                 corners.append(resolved)
+                if textured:
+                    uvs.append(_texcoord_index(fields, len(texcoords) // 2, token, error))
             first = corners[0]
             for a, b in zip(corners[1:-1], corners[2:]):
                 faces.extend((first, a, b))
+            for a, b in zip(uvs[1:-1], uvs[2:]):
+                corner_texcoords.extend((uvs[0], a, b))
             if face_limit is not None and len(faces) > 3 * face_limit:
                 _check_counts(filename, count, len(faces) // 3, max_vertices)
         elif not re.fullmatch(rb"[A-Za-z_][A-Za-z0-9_]*", key):
             raise error(f"not an OBJ statement: {_text(line[:80])!r}")
     if not count:
         raise FileFormatError("no vertex ('v') lines: not an OBJ mesh", filename=filename)
-    return vertices[:count].copy(), np.frombuffer(faces, dtype=np.int64).reshape(-1, 3).copy()
+    corners = None
+    indices = np.frombuffer(corner_texcoords, dtype=np.int64)
+    if len(texcoords) and indices.size and (indices >= 0).all():
+        corners = np.frombuffer(texcoords, dtype=np.float64).reshape(-1, 2)[indices].reshape(-1, 3, 2)
+    return vertices[:count].copy(), np.frombuffer(faces, dtype=np.int64).reshape(-1, 3).copy(), corners
+
+
+def _texcoord_index(fields: list[bytes], defined: int, token: bytes, error) -> int:
+    """The 0-based ``vt`` of a face corner's fields (``v/vt/vn``), -1 when it names none."""
+    if len(fields) < 2 or not fields[1]:
+        return -1
+    try:
+        index = int(fields[1])
+    except ValueError as exc:
+        raise error(f"face corner {_text(token[:40])!r} has a texture coordinate index that is not a number") \
+            from exc
+    resolved = index - 1 if index > 0 else defined + index
+    if index == 0 or not 0 <= resolved < defined:
+        raise error(f"face corner {_text(token[:40])!r} refers to a texture coordinate not defined yet "
+                    f"({defined} so far)")
+    return resolved
 
 
 def _text(data: bytes) -> str:
@@ -431,12 +508,12 @@ def _check_ply_header(data: bytes, filename: str | None, max_vertices: int | Non
 
 
 def _read_obj_file(data: bytes, filename: str | None, base_dir: str | Path | None,
-                   max_vertices: int | None = None) -> tuple[np.ndarray, np.ndarray]:
+                   max_vertices: int | None = None) -> Read:
     return _read_obj(data, filename, max_vertices)
 
 
 MESH_READERS = {"obj": _read_obj_file, "ply": _read_ply, "off": _read_off, "stl": _read_stl, "glb": _read_gltf,
                 "gltf": _read_gltf}
-"""Mesh file suffix -> reader of (bytes, file name, base folder, max vertices) -> (vertices, faces): one
-entry a format."""
+"""Mesh file suffix -> reader of (bytes, file name, base folder, max vertices) -> (vertices, faces, corner
+UVs or None): one entry a format."""
 MESH_FORMATS = tuple(MESH_READERS)
