@@ -11,8 +11,10 @@
 // Also prints the names of the loaded materials (sorted), the number of images whose bytes are
 // really a PNG or JPEG (the input's textures arrived) and the number of animation clips.
 //
-// Prints {"frames": [...], "materials": [...], "images": n, "clips": n}. Exit status 2 on a
-// usage error, when the loader rejects the file or when CLIP is missing.
+// mesh also prints that mesh's TEXCOORD_0 as three.js holds it (geometry.attributes.uv), or null.
+//
+// Prints {"frames": [...], "uvs": [...] | null, "materials": [...], "images": n, "clips": n}. Exit
+// status 2 on a usage error, when the loader rejects the file or when CLIP is missing.
 import { readFileSync } from "node:fs";
 import { AnimationMixer, LoopRepeat, Texture, Vector3 } from "three";
 import { GLTFLoader } from "three/examples/jsm/loaders/GLTFLoader.js";
@@ -103,4 +105,6 @@ for (const image of json.images ?? []) {
   const magic = MAGIC[image.mimeType];
   if (magic && magic.every((b, i) => view[i] === b)) images += 1;
 }
-process.stdout.write(JSON.stringify({ frames, materials, images, clips: gltf.animations.length }) + "\n");
+const uv = kind === "mesh" ? mesh.geometry.attributes.uv : undefined;
+const uvs = uv ? Array.from({ length: uv.count }, (_, i) => [uv.getX(i), uv.getY(i)]) : null;
+process.stdout.write(JSON.stringify({ frames, uvs, materials, images, clips: gltf.animations.length }) + "\n");
