@@ -503,7 +503,24 @@ def _morph_remote(args, inputs: Inputs, fmt: str, progress: Progress) -> None:
             return
         with stream:
             frames = (FrameData(f.index, f.t, f.positions, f.orientations) for f in stream)
-            _write_frames(fmt, args.output, stream.header, _counted(frames, progress))
+            _write_frames(fmt, args.output, _with_uvs(fmt, inputs, args, stream.header), _counted(frames, progress))
+
+
+def _with_uvs(fmt: str, inputs: Inputs, args, header: dict) -> dict:
+    """The server's header with what the output adds for the UVs of the pose0 mesh file (the obj
+    output's ``vt``: `Output.header`), read here from the file as a local run reads it."""
+    entry = OUTPUTS[fmt]
+    if entry.header is None or inputs.kind != "mesh" or set(inputs.paths) - {"pose0", "pose1"}:
+        return header
+    from shapespace.io.meshes import read_textured_mesh
+
+    path = inputs.paths["pose0"]
+    try:
+        _, _, uvs = read_textured_mesh(path.read_bytes(), filename=path.name, file_type=args.file_type,
+                                       base_dir=path.parent)
+    except (OSError, ShapeSpaceError, ValueError) as exc:
+        raise CLIError(f"{path}: {exc}") from None
+    return header if uvs is None else {**header, **entry.header(uvs)}
 
 
 def _counted(frames: Iterator[FrameData], progress: Progress) -> Iterator[FrameData]:

@@ -10,6 +10,7 @@ the CLI and the service are both run.
 from __future__ import annotations
 
 import json
+import re
 import shutil
 import struct
 import subprocess
@@ -178,7 +179,7 @@ def cli(*args) -> None:
 
 
 @needs_node
-def test_the_command_line_writes_the_split_glb_and_the_textured_obj(tmp_path):
+def test_the_command_line_writes_the_split_glb_and_the_textured_obj(tmp_path, server):
     (tmp_path / "a.obj").write_bytes(seam_obj(0.0))
     (tmp_path / "b.obj").write_bytes(seam_obj(0.8))
     cli(tmp_path / "a.obj", tmp_path / "b.obj", "--frames", 3, "--format", "glb", "-o", tmp_path / "out.glb")
@@ -192,6 +193,10 @@ def test_the_command_line_writes_the_split_glb_and_the_textured_obj(tmp_path):
     report = gltf_validator.validate(data, name="out.glb")
     assert report["issues"]["numErrors"] == 0, gltf_validator.summary(report)
     assert_textured_obj((tmp_path / "out.obj").read_text(), frames)
+    cli(tmp_path / "a.obj", tmp_path / "b.obj", "--frames", 3, "-o", tmp_path / "served.obj", "--server", server)
+    uncached = re.compile(r'"cache":"[a-z]+"')  # the server's topology cache may be warm or cold
+    assert uncached.sub("", (tmp_path / "served.obj").read_text()) == uncached.sub("", (tmp_path / "out.obj")
+                                                                                   .read_text())
     for i, path in enumerate(sorted((tmp_path / "frames").glob("*.obj"))):  # each file stands alone
         text = path.read_text()
         assert text.count("\nvt ") + text.startswith("vt ") == len(TEXCOORDS) and "f 1/1/1 " in text

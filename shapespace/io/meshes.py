@@ -3,17 +3,20 @@
 Morphing needs two poses of the *same* mesh, so the one thing this reader must not do is change
 the vertex order or count: vertex ``i`` of one upload corresponds to vertex ``i`` of the other.
 
-* PLY and STL go through ``trimesh.load(..., process=False, maintain_order=True,
-  force='mesh')``, which neither merges nor drops vertices.  Polygons become triangle fans
-  ``(0, i, i + 1)``; trimesh puts the triangles of a mixed triangle/polygon file first, so only
-  the vertex order is guaranteed there.  STL has no shared vertices: every face keeps its own
-  three, in file order.  Truncated ASCII PLY files, which trimesh reads short, are caught by
-  comparing with the header's counts.
+* STL goes through ``trimesh.load(..., process=False, maintain_order=True, force='mesh')``, which
+  neither merges nor drops vertices; STL has no shared vertices: every face keeps its own three, in
+  file order. PLY goes through trimesh's PLY parser (``trimesh.exchange.ply.load_ply``, ASCII and
+  binary) without the texture visual ``trimesh.load`` would build (it needs Pillow and splits the
+  vertices at UV seams), so the file's vertices stay as they are and the UVs are read from the raw
+  elements. Polygons become triangle fans ``(0, i, i + 1)``; trimesh puts the triangles of a mixed
+  triangle/polygon file first, so only the vertex order is guaranteed there. Truncated ASCII PLY
+  files, which trimesh reads short, are caught by comparing with the header's counts.
 * OBJ and OFF are parsed here, a line at a time, vertices straight into a float64 array: trimesh
   5.2 copies the whole OBJ vertex list once per ``usemtl``/``g`` group and needs Pillow as soon
   as the file has texture coordinates, and takes an OFF face line of any declared corner count.
   Vertex lines are kept in order (unused ones included), polygons fan-triangulated as trimesh
-  does (for OFF, triangles first, as trimesh orders them).
+  does (for OFF, triangles first, as trimesh orders them); an OBJ's ``vt`` are kept per face
+  corner (`read_textured_mesh`), seams included.
 
 Sizes are bounded as early as the bytes show them (``max_vertices``, given by the inputs from
 the job limits): the vertex count a header declares (PLY, OFF, binary STL) or the ``v`` lines
