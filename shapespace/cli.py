@@ -479,7 +479,7 @@ def _morph_local(args, inputs: Inputs, fmt: str, progress: Progress) -> None:
     timing = Timing(_frame_count(args), None, float(args.fps), *clip) if args.times is None else \
         Timing(None, tuple(args.times), float(args.fps), *clip)
     build = mesh_job if inputs.kind == "mesh" else skeleton_job
-    job = build(spec, timing, fmt if fmt in DOCUMENTS else "ndjson", LIMITS)
+    job = build(spec, timing, fmt, LIMITS)
     frames = (FrameData(batch.start + i, float(t), batch.positions[i],
                         None if batch.rotations is None else batch.rotations[i])
               for batch in job.batches() for i, t in enumerate(batch.times))
@@ -501,7 +501,24 @@ def _morph_remote(args, inputs: Inputs, fmt: str, progress: Progress) -> None:
             return
         with stream:
             frames = (FrameData(f.index, f.t, f.positions, f.orientations) for f in stream)
-            _write_frames(fmt, args.output, stream.header, _counted(frames, progress))
+            _write_frames(fmt, args.output, _with_uvs(fmt, inputs, args, stream.header), _counted(frames, progress))
+
+
+def _with_uvs(fmt: str, inputs: Inputs, args, header: dict) -> dict:
+    """The server's header with what the output adds for the UVs of the pose0 mesh file (the obj
+    output's ``vt``: `Output.header`), read here from the file as a local run reads it."""
+    entry = OUTPUTS[fmt]
+    if entry.header is None or inputs.kind != "mesh" or set(inputs.paths) - {"pose0", "pose1"}:
+        return header
+    from shapespace.io.meshes import read_textured_mesh
+
+    path = inputs.paths["pose0"]
+    try:
+        _, _, uvs = read_textured_mesh(path.read_bytes(), filename=path.name, file_type=args.file_type,
+                                       base_dir=path.parent)
+    except (OSError, ShapeSpaceError, ValueError) as exc:
+        raise CLIError(f"{path}: {exc}") from None
+    return header if uvs is None else {**header, **entry.header(uvs)}
 
 
 def _counted(frames: Iterator[FrameData], progress: Progress) -> Iterator[FrameData]:
