@@ -450,3 +450,63 @@ def rigid_move(frames, mats, center, shift):
             for r in range(3):
                 out[k, i, r] = m[r, 0] * x + m[r, 1] * y + m[r, 2] * z + shift[k, r]
     return out
+
+
+@njit(cache=True, nogil=True)
+def edge_square_sum(faces, vertices):
+    """Sum over faces (m, 3) and their three edges of the squared edge length in vertices (n, 3)
+    (each shared edge counted once per face)."""
+    total = 0.0
+    for f in range(faces.shape[0]):
+        for c in range(3):
+            a = faces[f, c]
+            b = faces[f, c + 1 if c < 2 else 0]
+            for k in range(3):
+                d = vertices[b, k] - vertices[a, k]
+                total += d * d
+    return total
+
+
+@njit(cache=True, nogil=True)
+def walk_schedule(faces, face_edges, order, parent):
+    """Per tree arc in depth-first `order` (root faces have parent -1): the corner slots
+    (cu, cw, cx) in the child face of the shared vertices u, w and of the placed vertex x (a
+    root face places corner 2 from the edge of corners 0, 1), and the slots (pu, pw) of u and w
+    in the parent face (a root: in itself). The shared edge is the child's first edge that the
+    parent also has; u follows x in the child's corner order."""
+    n_arcs = order.shape[0]
+    slots = np.empty((n_arcs, 5), dtype=np.int64)
+    for a in range(n_arcs):
+        f = order[a]
+        p = parent[f]
+        cx = 2
+        if p >= 0:
+            cx = 0
+            found = False
+            for c in range(3):
+                for d in range(3):
+                    if face_edges[f, c] == face_edges[p, d]:
+                        cx = c
+                        found = True
+                        break
+                if found:
+                    break
+        cu = (cx + 1) % 3
+        cw = (cx + 2) % 3
+        q = p if p >= 0 else f
+        pu = 0
+        pw = 0
+        for d in range(3):
+            if faces[q, d] == faces[f, cu]:
+                pu = d
+                break
+        for d in range(3):
+            if faces[q, d] == faces[f, cw]:
+                pw = d
+                break
+        slots[a, 0] = cu
+        slots[a, 1] = cw
+        slots[a, 2] = cx
+        slots[a, 3] = pu
+        slots[a, 4] = pw
+    return slots

@@ -148,23 +148,17 @@ class MeshSpace:
         f = self.faces
         order, parent = self.forest.order, self.forest.parent
         p = parent[order]
-        is_root = p < 0
-        fe_child = self.face_edges[order]
-        fe_parent = self.face_edges[np.where(is_root, order, p)]
-        match = (fe_child[:, :, None] == fe_parent[:, None, :]).any(axis=2)
-        cx = np.where(is_root, 2, np.argmax(match, axis=1))
-        cu = (cx + 1) % 3
-        cw = (cx + 2) % 3
+        slots = kernels.walk_schedule(np.ascontiguousarray(f, dtype=np.int64),
+                                      np.ascontiguousarray(self.face_edges, dtype=np.int64), order, parent)
+        cu, cw, cx = slots[:, 0], slots[:, 1], slots[:, 2]
         rows = np.arange(order.size)
         child = f[order]
         u, w, x = child[rows, cu], child[rows, cw], child[rows, cx]
-        par = f[np.where(is_root, order, p)]
         self.arc_face = order
-        self.arc_parent = np.where(is_root, -1, p)
+        self.arc_parent = np.where(p < 0, -1, p)
         self.arc_u, self.arc_w, self.arc_x = u, w, x
         self.arc_cu, self.arc_cw, self.arc_cx = cu, cw, cx
-        self.parent_cu = np.argmax(par == u[:, None], axis=1)
-        self.parent_cw = np.argmax(par == w[:, None], axis=1)
+        self.parent_cu, self.parent_cw = slots[:, 3], slots[:, 4]
         self.arc_euw = self.face_edges[order, cx]
         self.arc_eux = self.face_edges[order, cw]
         self.arc_ewx = self.face_edges[order, cu]

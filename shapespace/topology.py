@@ -63,8 +63,8 @@ def repair_faces(faces: np.ndarray, poses: tuple[np.ndarray, ...], rel_area: flo
     degenerate = repeated.copy()
     for pose in poses:
         _, area2 = face_normals(faces, pose)
-        edge = pose[faces[:, [1, 2, 0]]] - pose[faces]
-        scale = np.einsum("mcd,mcd->", edge, edge) / max(edge.shape[0] * 3, 1)
+        scale = kernels.edge_square_sum(np.ascontiguousarray(faces, dtype=np.int64),
+                                        np.ascontiguousarray(pose, dtype=np.float64)) / max(faces.shape[0] * 3, 1)
         degenerate |= area2 <= rel_area * max(scale, 1e-300)
     return Repair(duplicate, degenerate & ~duplicate)
 
