@@ -169,6 +169,9 @@ def test_a_fresh_worker_is_ready_only_after_compiling_and_no_request_pays_for_it
                                           f"the compile against the second ({cold_second:.3f} s)")
 
     fresh_cache_env["NUMBA_CACHE_DIR"] = str(tmp_path / "numba-cache-server")  # empty again
+    # no topology cache: the second morph must do the first one's work (a cache hit skips the
+    # factorisation, which is not what this test compares)
+    fresh_cache_env["SHAPESPACE_TOPOLOGY_CACHE_BYTES"] = "0"
     port = free_port()
     log = open(tmp_path / "server.log", "wb")
     proc = subprocess.Popen([sys.executable, "-m", "uvicorn", "app.main:app", "--host", "127.0.0.1",
