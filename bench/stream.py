@@ -69,47 +69,52 @@ def parse_seconds(kwargs: dict) -> float:
 
 
 class FrameClock:
-    """Arrival time of each frame of an NDJSON or f32 stream, from its bytes as they come."""
+    """Arrival time of each frame of an NDJSON or f32 stream, from its bytes as they come.
+
+    Linear in the stream's bytes (a growing bytearray, each byte scanned once), so the clock does
+    not slow the stream it measures: a 166,000-vertex NDJSON frame is an 11 MB line."""
 
     def __init__(self, fmt: str, t0: float):
         self.fmt, self.t0 = fmt, t0
-        self.buffer = b""
-        self.offset = 0
+        self.buffer = bytearray()
+        self.scanned = 0  # NDJSON: bytes of the buffer already searched for a newline
         self.times: list[tuple[float, float]] = []  # (t of the frame, seconds since t0)
-        self.header: dict | None = None
+        self.header = False  # seen (not parsed: a 166,000-vertex header lists 332,000 faces, 7 MB of JSON)
 
     def feed(self, chunk: bytes) -> None:
         now = time.perf_counter() - self.t0
         self.buffer += chunk
+        start = 0
         if self.fmt == "ndjson":
-            while (end := self.buffer.find(b"\n", self.offset)) >= 0:
-                line = self.buffer[self.offset:end]
-                self.offset = end + 1
-                if self.header is None:
-                    self.header = json.loads(line)
-                elif line.startswith(b'{"type":"frame"'):
-                    t = float(line[line.index(b'"t":') + 4:line.index(b',"positions"')])
-                    self.times.append((t, now))
-            self.buffer, self.offset = self.buffer[self.offset:], 0  # keep the buffer small
+            while (end := self.buffer.find(b"\n", self.scanned)) >= 0:
+                if not self.header:
+                    self.header = True
+                else:
+                    head = bytes(self.buffer[start:min(end, start + 200)])
+                    if head.startswith(b'{"type":"frame"'):
+                        self.times.append((float(head[head.index(b'"t":') + 4:head.index(b',"positions"')]), now))
+                start = self.scanned = end + 1
+            del self.buffer[:start]
+            self.scanned = len(self.buffer)
             return
         # f32: "SSF1", header length, header, then (kind, length, payload) records
-        if self.header is None:
+        if not self.header:
             if len(self.buffer) < 8:
                 return
             (n,) = struct.unpack_from("<I", self.buffer, 4)
             if len(self.buffer) < 8 + n:
                 return
-            self.header = json.loads(self.buffer[8:8 + n])
-            self.offset = 8 + n
-        while len(self.buffer) >= self.offset + 8:
-            kind, length = struct.unpack_from("<II", self.buffer, self.offset)
-            if len(self.buffer) < self.offset + 8 + length:
+            self.header = True
+            start = 8 + n
+        while len(self.buffer) >= start + 8:
+            kind, length = struct.unpack_from("<II", self.buffer, start)
+            if len(self.buffer) < start + 8 + length:
                 break
             if kind == 1:
-                (t,) = struct.unpack_from("<d", self.buffer, self.offset + 16)
+                (t,) = struct.unpack_from("<d", self.buffer, start + 16)
                 self.times.append((t, now))
-            self.offset += 8 + length
-        self.buffer, self.offset = self.buffer[self.offset:], 0  # keep the buffer small
+            start += 8 + length
+        del self.buffer[:start]
 
 
 def measure(base: str, kwargs: dict, fmt: str, frames: int) -> dict:

@@ -338,7 +338,7 @@ def walk_hinged(root_face, root_pos, root_dir, root_normal, root_len, comp_start
     return corners, normals
 
 
-@njit(cache=True)
+@njit(cache=True, nogil=True)
 def add_face_edges(corners, valid_faces, local, rhs, sums):
     """Accumulate one placement of the faces into the least-squares fit's right-hand side.
 
