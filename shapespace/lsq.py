@@ -163,13 +163,22 @@ class LeastSquaresSolver:
         """Positions (nu, 3) agreeing best with the mean of one frame's placements, each the
         corners (m, 3, 3) of every face of the mesh (rows of invalid faces are ignored); the
         pieces' translations from the mean of each vertex's placed copies."""
+        return self.solve_prepared(self.prepare(placements))
+
+    def prepare(self, placements: list[np.ndarray]) -> tuple[np.ndarray, np.ndarray]:
+        """The part of `fit` before the solve, (right-hand side D^T g (nu, 3), anchors (nu, 3)):
+        compiled and free of the GIL, so a frame can be prepared while another is solved."""
         rhs = np.zeros((self.used.size, 3))
         sums = np.zeros((self.used.size, 3))
         for corners in placements:
             kernels.add_face_edges(np.ascontiguousarray(corners, dtype=np.float64), self._valid_faces, self._local,
                                    rhs, sums)
         scale = 1.0 / len(placements)
-        return self._solve_one(rhs * scale, sums * (scale * self._inverse_count[:, None]))
+        return rhs * scale, sums * (scale * self._inverse_count[:, None])
+
+    def solve_prepared(self, prepared: tuple[np.ndarray, np.ndarray]) -> np.ndarray:
+        """Positions (nu, 3) from `prepare`'s (right-hand side, anchors)."""
+        return self._solve_one(*prepared)
 
     def refine(self, positions: np.ndarray, rest: np.ndarray, normals: np.ndarray, iterations: int) -> np.ndarray:
         """Local/global iterations from positions (T, nu, 3).

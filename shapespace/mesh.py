@@ -490,9 +490,10 @@ class MeshMorph:
     def frames(self, times) -> Iterator[np.ndarray]:
         """Each frame (n, 3) at `times` in turn, in the caller's vertex order, equal to `self(t)`.
 
-        For 'lsq' the decoding is two stages, the tree walk (a compiled kernel that releases the
-        GIL) and the least-squares solve: the next frame's walk runs on a helper thread while
-        this frame is solved, so a stream of frames uses two cores."""
+        For 'lsq' the decoding is two stages: the tree walk and the fit's right-hand side
+        (compiled kernels that release the GIL), then the least-squares solve. The next frame's
+        first stage runs on a helper thread while this frame is solved, so a stream of frames
+        uses two cores."""
         t, _ = validation.times(times)
         if self.method != "lsq":
             for tk in t:
@@ -508,18 +509,19 @@ class MeshMorph:
                 frame = self._decode_lsq(float(t[k]), placed)[None]
                 yield self.alignment.move(frame, mats[k:k + 1], shift[k:k + 1])[0, self.inverse]
 
-    def _place_lsq(self, t: float) -> list[tuple[MeshPoint, np.ndarray]]:
-        """The walk of every space at scalar t: (point, corners (m, 3, 3)) each (`placed_at`)."""
-        return [self.placed_at(t, i) for i in range(len(self.spaces))]
+    def _place_lsq(self, t: float) -> tuple[list[MeshPoint], tuple[np.ndarray, np.ndarray]]:
+        """The walk of every space at scalar t: its points (`placed_at`) and the fit's prepared
+        right-hand side of their placed corners (`LeastSquaresSolver.prepare`)."""
+        placed = [self.placed_at(t, i) for i in range(len(self.spaces))]
+        return [p for p, _ in placed], self.solver.prepare([c for _, c in placed])
 
-    def _decode_lsq(self, t: float, placed: list | None = None) -> np.ndarray:
+    def _decode_lsq(self, t: float, placed: tuple | None = None) -> np.ndarray:
         """Vertex positions (k, 3) at t by the least-squares reconstruction of the walks `placed`
         (`_place_lsq(t)`, walked here when None), one frame at a time (a back-substitution is
         fastest with the three coordinate columns alone)."""
         solver, valid = self.solver, self.space.valid
-        placed = self._place_lsq(t) if placed is None else placed
-        points = [p for p, _ in placed]
-        x = solver.fit([c for _, c in placed])[None]
+        points, prepared = self._place_lsq(t) if placed is None else placed
+        x = solver.solve_prepared(prepared)[None]
         if self.iterations:
             rest = rest_triangles(self.space.face_edges[valid], points[0].edge_lengths[None])
             x = solver.refine(x, rest, points[0].normals[valid][None], self.iterations)
