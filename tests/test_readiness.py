@@ -169,9 +169,8 @@ def test_a_fresh_worker_is_ready_only_after_compiling_and_no_request_pays_for_it
                                           f"the compile against the second ({cold_second:.3f} s)")
 
     fresh_cache_env["NUMBA_CACHE_DIR"] = str(tmp_path / "numba-cache-server")  # empty again
-    # no topology cache: the second morph must do the first one's work (a cache hit skips the
-    # factorisation, which is not what this test compares)
-    fresh_cache_env["SHAPESPACE_TOPOLOGY_CACHE_BYTES"] = "0"
+    # numba says in the log whenever it compiles a kernel into the cache (unbuffered, so at once)
+    fresh_cache_env.update(NUMBA_DEBUG_CACHE="1", PYTHONUNBUFFERED="1")
     port = free_port()
     log = open(tmp_path / "server.log", "wb")
     proc = subprocess.Popen([sys.executable, "-m", "uvicorn", "app.main:app", "--host", "127.0.0.1",
@@ -203,6 +202,11 @@ def test_a_fresh_worker_is_ready_only_after_compiling_and_no_request_pays_for_it
         assert metric(text, "shapespace_warmup_seconds") == pytest.approx(warmup_seconds, abs=1e-3)
         assert warmup_seconds > 0.5, "an empty cache cannot compile every kernel this fast"
 
+        def compiled() -> int:
+            return (tmp_path / "server.log").read_text().count("[cache] data saved to")
+
+        before = compiled()
+        assert before > 0, "the warm-up compiled nothing into the empty cache"
         took = []
         with httpx.Client(base_url=base, timeout=120) as client:
             for _ in range(2):
@@ -214,8 +218,9 @@ def test_a_fresh_worker_is_ready_only_after_compiling_and_no_request_pays_for_it
         first, second = took
         print(f"warm-up {warmup_seconds:.2f} s; served first morph {first * 1000:.0f} ms, second "
               f"{second * 1000:.0f} ms; control without warm-up {cold_first * 1000:.0f} / {cold_second * 1000:.0f} ms")
-        assert first <= 2 * second, (f"the first morph of a ready worker took {first:.3f} s against "
-                                     f"{second:.3f} s for the second: it paid a compile")
+        assert compiled() == before, "a morph after /readyz compiled a kernel the warm-up left out"
+        assert first < cold_first / 2, (f"the first morph of a ready worker took {first:.3f} s, as long as one "
+                                        f"that compiles ({cold_first:.3f} s)")
     finally:
         proc.terminate()
         try:
