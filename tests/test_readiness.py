@@ -7,9 +7,9 @@ fails leaves the worker live and never ready.
 
 Against a real uvicorn with an empty NUMBA_CACHE_DIR (so the kernels really compile, as in a
 container whose cache was lost): /healthz answers while /readyz is still 503; after /readyz is
-200, the first morph of that worker takes at most twice the second. A control run in a fresh
-process without the warm-up shows the same morph's first run is more than twice the second
-there, so the comparison can tell a compile.
+200, no morph makes numba compile a kernel (numba's cache debug lines in the worker's log: the
+warm-up's compiles are there, none after), and the first morph takes less than half of what it
+takes in a control process without the warm-up, where its first run pays the compile.
 """
 
 from __future__ import annotations
