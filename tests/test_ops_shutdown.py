@@ -38,12 +38,13 @@ def test_sigterm_lets_a_running_stream_finish():
             first = json.loads(next(lines))
             server.signal(signal.SIGTERM)
             sent = time.monotonic()
-            # the listening socket closes at once: new connections are refused
+            # the listening socket closes at once: new connections are refused (or, for one the
+            # kernel queued just before the close, reset unanswered)
             deadline = time.monotonic() + 5
             while True:
                 try:
                     httpx.get(server.base + "/healthz", timeout=1)
-                except httpx.ConnectError:
+                except (httpx.ConnectError, httpx.ReadError, httpx.RemoteProtocolError):
                     break
                 assert time.monotonic() < deadline, "still accepting connections after SIGTERM"
                 time.sleep(0.05)
