@@ -505,8 +505,13 @@ def test_image_cmd_serves_healthz_and_passes_its_healthcheck(tmp_path):
             time.sleep(0.5)
         assert result.returncode == 0, (f"HEALTHCHECK still failing after --start-period ({result.returncode}): "
                                         f"{result.stderr}")
-        ready = httpx.get(f"http://127.0.0.1:{port}/readyz", timeout=2)
-        assert ready.status_code == 200 and ready.json()["status"] == "ready", ready.text
+        # SHAPESPACE_WORKERS workers share the port and each warms up on its own: the check passed on
+        # one of them, the next connection may reach another still compiling (a 503), so wait for a 200
+        answered_by = time.monotonic() + seconds(check.options["start-period"])
+        while (ready := httpx.get(f"http://127.0.0.1:{port}/readyz", timeout=2)).status_code != 200:
+            assert ready.status_code == 503 and time.monotonic() < answered_by, ready.text
+            time.sleep(0.2)
+        assert ready.json()["status"] == "ready", ready.text
 
         # app.main's __main__ took the worker count from SHAPESPACE_WORKERS
         while time.monotonic() < deadline and log_path.read_text().count("Started server process") < workers:
