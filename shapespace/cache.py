@@ -20,9 +20,9 @@ least recently used first out; an entry larger than the whole bound is not kept.
 
 Threads. A factor may have to be freed on the thread that built it: scipy's SuperLU (the
 `colamd` backend) tracks its memory per thread and leaks a factor freed elsewhere, while
-cholespy's CHOLMOD factor (the default `cholmod` backend) does not (measured: 60 factors of a
-10,000-vertex mesh built on one thread and freed on another: resident memory flat at +14 MB with
-cholmod, growing by 12.4 MB per factor with colamd). A cache outlives requests and is shared by
+CHOLMOD's factor (the default `cholmod` backend, sksparse-minimal) does not (measured: 60
+factors of a 10,000-vertex mesh built on one thread and freed on another: resident memory flat
+with cholmod, growing by 12.4 MB per factor with colamd). A cache outlives requests and is shared by
 every admission slot of a worker, so for a thread-bound backend it has one owning thread: every
 such topology is built there (`build`), and an evicted one goes to a graveyard that the owning
 thread empties once nothing else (a morph still streaming) refers to the factor. For cholmod,
@@ -69,17 +69,22 @@ def _nbytes(value: Any) -> int:
     return 0
 
 
+CHOLMOD_BYTES_PER_NONZERO = 128
+"""Resident bytes of a CHOLMOD factor per nonzero of the matrix it factorises (see `solver_bytes`)."""
+
+
 def solver_bytes(solver: lsq.LeastSquaresSolver) -> int:
     """An estimate of a solver's memory: its arrays and sparse matrices, plus its factor
-    (SuperLU: the nonzeros of L and U; CHOLMOD: measured at about 22 bytes per nonzero of the
-    reduced Laplacian at 166,000 vertices, rounded up to 32)."""
+    (SuperLU: the nonzeros of L and U; CHOLMOD: the resident memory its simplicial factor adds,
+    measured at 109 to 127 bytes per nonzero of the reduced Laplacian from 10,000 to 360,000
+    vertices, rounded up to 128; tests/test_factor.py checks it)."""
     total = sum(_nbytes(v) for v in vars(solver).values())
     factor = solver._factor
     if factor is not None:
         if factor.backend == "colamd":
             total += 12 * int(factor._impl.L.nnz + factor._impl.U.nnz)
         else:
-            total += 32 * int(factor.nnz)
+            total += CHOLMOD_BYTES_PER_NONZERO * int(factor.nnz)
     return total
 
 

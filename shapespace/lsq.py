@@ -14,13 +14,18 @@ null space is one translation per connected piece: one vertex per piece is pinne
 solving, which leaves a symmetric positive definite system, then each piece is translated so
 that its mean matches the mean of its vertices' placed copies.
 
-The factor (`factorize`) is CHOLMOD's supernodal Cholesky with its fill-reducing ordering
-(PyPI `cholespy`, which ships its own SuiteSparse), or, where that is not installed, scipy's
-SuperLU with the COLAMD ordering. SuperLU's minimum-degree orderings are not an option:
-MMD_AT_PLUS_A takes minutes at 150k vertices where CHOLMOD and COLAMD take about 2 s. A
-factor is built and freed by the thread that owns its morph (scipy's SuperLU frees memory
-only on the thread that allocated it; see app/admission.py); cholespy's CHOLMOD factor has no
-such restriction (measured; a cached factor outlives its request, see shapespace/cache.py).
+The factor (`Factor`) is CHOLMOD's Cholesky (PyPI `sksparse-minimal`, which ships its own
+SuiteSparse): factorised supernodally with CHOLMOD's default choice of fill-reducing ordering,
+then turned into its simplicial form for the per-frame solves. At 166,000 vertices
+(bench.cases.tube(400, 415), one run on the 2-core machine) that is 0.69 s for the factor and
+0.04 s per 3-column solve; cholespy, the first choice, factorises only simplicially after a
+nested-dissection ordering, 1.8 s for the same matrix, and a solve of the supernodal factor
+itself takes 0.07 s. Where it is not installed, scipy's SuperLU with the COLAMD ordering;
+SuperLU's minimum-degree orderings are not an option (MMD_AT_PLUS_A takes minutes at 150k
+vertices). A factor is built and freed by the thread that owns its morph (scipy's SuperLU
+frees memory only on the thread that allocated it; see app/admission.py); the CHOLMOD factor
+has no such restriction (measured; a cached factor outlives its request, see
+shapespace/cache.py).
 
 Optional refinement (local/global, as-rigid-as-possible): fit each face's in-plane rotation
 of its target triangle to the current positions, rebuild the target edge vectors, re-solve.
@@ -36,18 +41,18 @@ from scipy.sparse.linalg import splu
 
 from . import kernels
 
-try:
-    import cholespy
+try:  # the binding itself: its change_factor and solve are what sksparse_minimal.SparseCholesky wraps
+    from sksparse_minimal._cholespy_core import CholeskySolver as Cholmod
 except ImportError:  # the tested fallback: SuperLU with COLAMD
-    cholespy = None
+    Cholmod = None
 
 _NEXT = np.array([1, 2, 0])
 BACKENDS = ("cholmod", "colamd")
 
 
 def default_backend() -> str:
-    """'cholmod' when cholespy is installed, else 'colamd'."""
-    return "cholmod" if cholespy is not None else "colamd"
+    """'cholmod' when sksparse-minimal is installed, else 'colamd'."""
+    return "cholmod" if Cholmod is not None else "colamd"
 
 
 class Factor:
@@ -56,7 +61,7 @@ class Factor:
     Parameters
     ----------
     matrix : (k, k) scipy sparse, symmetric positive definite
-    backend : 'cholmod' (cholespy's supernodal Cholesky, its own fill-reducing ordering) or
+    backend : 'cholmod' (CHOLMOD's Cholesky, factorised supernodally, solved simplicially) or
         'colamd' (scipy SuperLU with COLAMD); the default is `default_backend()`.
     """
 
@@ -64,8 +69,8 @@ class Factor:
         backend = default_backend() if backend is None else backend
         if backend not in BACKENDS:
             raise ValueError(f"backend must be one of {BACKENDS}, got {backend!r}")
-        if backend == "cholmod" and cholespy is None:
-            raise ImportError("backend 'cholmod' needs the cholespy package")
+        if backend == "cholmod" and Cholmod is None:
+            raise ImportError("backend 'cholmod' needs the sksparse-minimal package")
         self.backend = backend
         self.shape = matrix.shape
         csc = sp.csc_matrix(matrix)
@@ -73,16 +78,16 @@ class Factor:
         csc.sort_indices()
         self.nnz = int(csc.nnz)
         if backend == "cholmod":
-            self._impl = cholespy.CholeskySolverD(csc.shape[0], csc.indptr.astype(np.int32),
-                                                  csc.indices.astype(np.int32), csc.data.astype(np.float64),
-                                                  cholespy.MatrixType.CSC)
+            self._impl = Cholmod(csc.shape[0], csc.indptr.astype(np.int32), csc.indices.astype(np.int32),
+                                 csc.data.astype(np.float64))
+            self._impl.change_factor(True, False)  # simplicial LL^T: the same factor, solved 1.8x faster
         else:
             self._impl = splu(csc, permc_spec="COLAMD")
 
     @staticmethod
     def backend_thread_bound(backend: str) -> bool:
         """Whether a factor of `backend` must be freed on the thread that built it: SuperLU
-        ('colamd') yes (scipy issue #15921), CHOLMOD ('cholmod', cholespy) no (measured, see
+        ('colamd') yes (scipy issue #15921), CHOLMOD ('cholmod') no (measured, see
         shapespace/cache.py)."""
         return backend == "colamd"
 
@@ -96,7 +101,7 @@ class Factor:
         if self.backend == "colamd":
             return self._impl.solve(rhs)
         out = np.zeros_like(rhs)
-        self._impl.solve(rhs, out)
+        self._impl.solve(rhs, out, 0)  # CHOLMOD_A: solve with the matrix itself
         return out
 
 

@@ -1,7 +1,13 @@
-"""The least-squares factor: CHOLMOD (cholespy) by default, SuperLU with COLAMD as the tested
-fallback; both solve the pinned system, and the morph is the same with either."""
+"""The least-squares factor: CHOLMOD (sksparse-minimal) by default, SuperLU with COLAMD as the
+tested fallback; both solve the pinned system, the morph is the same with either, and the topology
+cache's estimate of a CHOLMOD factor's memory holds."""
 
+import json
+import os
+import subprocess
+import sys
 import threading
+from pathlib import Path
 
 import numpy as np
 import pytest
@@ -36,9 +42,9 @@ def test_each_backend_solves_spd_systems(backend):
 
 def test_default_is_cholmod_when_installed_and_colamd_without(monkeypatch):
     assert lsq.default_backend() == "cholmod"
-    monkeypatch.setattr(lsq, "cholespy", None)
+    monkeypatch.setattr(lsq, "Cholmod", None)
     assert lsq.default_backend() == "colamd"
-    with pytest.raises(ImportError, match="cholespy"):
+    with pytest.raises(ImportError, match="sksparse-minimal"):
         Factor(spd_matrix(10, 0), "cholmod")
     with pytest.raises(ValueError, match="backend"):
         Factor(spd_matrix(10, 0), "mmd")
@@ -51,7 +57,7 @@ def test_fallback_morph_matches_the_default(monkeypatch):
     default = MeshMorph(faces, verts, other, method="lsq", iterations=1)
     assert default.solver._factor.backend == "cholmod"
     expected = default(times)
-    monkeypatch.setattr(lsq, "cholespy", None)
+    monkeypatch.setattr(lsq, "Cholmod", None)
     fallback = MeshMorph(faces, verts, other, method="lsq", iterations=1)
     assert fallback.solver._factor.backend == "colamd"
     np.testing.assert_allclose(fallback(times), expected, atol=1e-9)
@@ -85,3 +91,42 @@ def test_factor_is_built_used_and_freed_on_one_thread():
     t.join()
     assert out["thread"] != threading.get_ident()
     np.testing.assert_allclose(a @ out["x"], rhs, atol=1e-9)
+
+
+RSS_OF_A_FACTOR = """
+import ctypes, gc, json, os, sys
+import numpy as np
+from bench.cases import tube
+from shapespace import lsq
+from shapespace.cache import CHOLMOD_BYTES_PER_NONZERO
+
+def rss():
+    return int(open("/proc/self/statm").read().split()[1]) * os.sysconf("SC_PAGE_SIZE")
+
+faces, pose, _ = tube(250, 250)
+solver = lsq.LeastSquaresSolver(faces, np.ones(len(faces), bool), pose.shape[0], "cholmod")
+laplacian = (solver.incidence.T @ solver.incidence).tocsr()
+matrix = laplacian[solver._free][:, solver._free].tocsc()
+libc = ctypes.CDLL("libc.so.6")
+gc.collect(); libc.malloc_trim(0)
+before = rss()
+factor = lsq.Factor(matrix, "cholmod")
+gc.collect(); libc.malloc_trim(0)
+print(json.dumps({"measured": rss() - before, "estimated": CHOLMOD_BYTES_PER_NONZERO * factor.nnz}))
+"""
+
+
+@pytest.mark.skipif(not Path("/proc/self/statm").exists() or lsq.Cholmod is None,
+                    reason="needs Linux's /proc and the cholmod backend")
+def test_the_cache_estimate_of_a_cholmod_factor_is_its_resident_memory():
+    """`shapespace.cache.solver_bytes` counts a CHOLMOD factor at a fixed number of bytes per
+    nonzero of its matrix: measured in a fresh process on a 62,500-vertex tube, the factor's
+    resident memory lies within a factor 1.5 of that figure, so the cache's byte bound means
+    what it says."""
+    root = Path(__file__).resolve().parents[1]
+    env = {**os.environ, "PYTHONPATH": os.pathsep.join([str(root), os.environ.get("PYTHONPATH", "")])}
+    out = subprocess.run([sys.executable, "-c", RSS_OF_A_FACTOR], cwd=root, env=env, capture_output=True,
+                         text=True, timeout=120)
+    assert out.returncode == 0, out.stderr
+    figures = json.loads(out.stdout.strip().splitlines()[-1])
+    assert figures["estimated"] / 1.5 <= figures["measured"] <= figures["estimated"] * 1.5, figures
