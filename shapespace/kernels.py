@@ -469,13 +469,15 @@ def edge_square_sum(faces, vertices):
 
 @njit(cache=True, nogil=True)
 def walk_schedule(faces, face_edges, order, parent):
-    """Per tree arc in depth-first `order` (root faces have parent -1): the corner slots
-    (cu, cw, cx) in the child face of the shared vertices u, w and of the placed vertex x (a
-    root face places corner 2 from the edge of corners 0, 1), and the slots (pu, pw) of u and w
-    in the parent face (a root: in itself). The shared edge is the child's first edge that the
-    parent also has; u follows x in the child's corner order."""
+    """Per tree arc in depth-first `order` (root faces have parent -1), as (A,) int64 arrays:
+    the parent face (-1 at a root); the corner slots (cu, cw, cx) in the child face of the
+    shared vertices u, w and of the placed vertex x (a root face places corner 2 from the edge
+    of corners 0, 1); the slots (pu, pw) of u and w in the parent face (a root: in itself); the
+    vertices u, w, x; and the edges u-w, u-x, w-x (the child's edges opposite x, w and u). The
+    shared edge is the child's first edge that the parent also has; u follows x in the child's
+    corner order. Returns (parent, cu, cw, cx, pu, pw, u, w, x, e_uw, e_ux, e_wx)."""
     n_arcs = order.shape[0]
-    slots = np.empty((n_arcs, 5), dtype=np.int64)
+    out = np.empty((12, n_arcs), dtype=np.int64)
     for a in range(n_arcs):
         f = order[a]
         p = parent[f]
@@ -504,9 +506,141 @@ def walk_schedule(faces, face_edges, order, parent):
             if faces[q, d] == faces[f, cw]:
                 pw = d
                 break
-        slots[a, 0] = cu
-        slots[a, 1] = cw
-        slots[a, 2] = cx
-        slots[a, 3] = pu
-        slots[a, 4] = pw
-    return slots
+        out[0, a] = p if p >= 0 else -1
+        out[1, a] = cu
+        out[2, a] = cw
+        out[3, a] = cx
+        out[4, a] = pu
+        out[5, a] = pw
+        out[6, a] = faces[f, cu]
+        out[7, a] = faces[f, cw]
+        out[8, a] = faces[f, cx]
+        out[9, a] = face_edges[f, cx]
+        out[10, a] = face_edges[f, cw]
+        out[11, a] = face_edges[f, cu]
+    return out
+
+
+@njit(cache=True, nogil=True)
+def place_pieces(solved, free, piece, piece_size, anchor):
+    """Positions (nu, 3) of the least-squares fit: `solved` (k, 3) at the free vertices `free`
+    (k,), 0 at each piece's pinned vertex, then every connected piece (`piece` (nu,) its label,
+    `piece_size` (P,) float counts) translated so that its mean equals the mean of `anchor`
+    (nu, 3). Sums run in vertex order, as numpy's bincount does, so the result is bit for bit
+    the same as the numpy expression in `shapespace.lsq`'s tests."""
+    nu = piece.shape[0]
+    x = np.zeros((nu, 3))
+    for i in range(free.shape[0]):
+        for d in range(3):
+            x[free[i], d] = solved[i, d]
+    shift = np.zeros((piece_size.shape[0], 3))
+    for v in range(nu):
+        for d in range(3):
+            shift[piece[v], d] += anchor[v, d] - x[v, d]
+    for p in range(piece_size.shape[0]):
+        for d in range(3):
+            shift[p, d] /= piece_size[p]
+    for v in range(nu):
+        for d in range(3):
+            x[v, d] += shift[piece[v], d]
+    return x
+
+
+@njit(cache=True, nogil=True)
+def edge_lengths(edges, vertices):
+    """Lengths (E,) of (E, 2) edges in (n, 3) vertices: sqrt((dx^2 + dy^2) + dz^2), the sum in
+    the order numpy's norm over the last axis takes, so the figures are the same to the bit."""
+    out = np.empty(edges.shape[0])
+    for e in range(edges.shape[0]):
+        a = edges[e, 0]
+        b = edges[e, 1]
+        dx = vertices[b, 0] - vertices[a, 0]
+        dy = vertices[b, 1] - vertices[a, 1]
+        dz = vertices[b, 2] - vertices[a, 2]
+        out[e] = np.sqrt(dx * dx + dy * dy + dz * dz)
+    return out
+
+
+@njit(cache=True, nogil=True)
+def grid_key(pose, tolerance, key, column):
+    """Write round((pose - pose.min(axis=0)) / tolerance) of an (n, 3) pose into columns
+    column..column + 2 of the (n, k) int64 `key`: the pose snapped to a grid anchored at its
+    minimum (numpy's round, half to even)."""
+    n = pose.shape[0]
+    for d in range(3):
+        low = np.inf
+        for v in range(n):
+            if pose[v, d] < low:
+                low = pose[v, d]
+        for v in range(n):
+            key[v, column + d] = np.int64(np.rint((pose[v, d] - low) / tolerance))
+
+
+@njit(cache=True, nogil=True)
+def row_hashes(key):
+    """A 64-bit mix (splitmix64 steps) of each row of the (n, k) int64 `key`: equal rows have
+    equal hashes, so sorting by it brings equal rows together."""
+    n = key.shape[0]
+    out = np.empty(n, dtype=np.uint64)
+    for v in range(n):
+        h = np.uint64(0x9E3779B97F4A7C15)
+        for c in range(key.shape[1]):
+            h ^= np.uint64(key[v, c]) + np.uint64(0x9E3779B97F4A7C15) + (h << np.uint64(6)) + (h >> np.uint64(2))
+            h ^= h >> np.uint64(30)
+            h *= np.uint64(0xBF58476D1CE4E5B9)
+            h ^= h >> np.uint64(27)
+            h *= np.uint64(0x94D049BB133111EB)
+            h ^= h >> np.uint64(31)
+        out[v] = h
+    return out
+
+
+@njit(cache=True, inline="always")
+def _rows_equal(key, a, b):
+    for c in range(key.shape[1]):
+        if key[a, c] != key[b, c]:
+            return False
+    return True
+
+
+@njit(cache=True, nogil=True)
+def first_of_equal_rows(key, hashes, order):
+    """For each row of the (n, k) int64 `key`, the smallest index of a row equal to it.
+
+    `order` (n,) sorts the rows' `hashes` (n,) stably, so equal rows are in one run of equal
+    hashes with ascending indices. A short run is grouped by comparing its rows directly; a
+    long one (rows that collide in the hash, or many copies of one vertex) by stable sorts on
+    the key's columns, so no input costs more than n log n."""
+    n = order.shape[0]
+    rep = np.empty(n, dtype=np.int64)
+    start = 0
+    while start < n:
+        end = start + 1
+        while end < n and hashes[order[end]] == hashes[order[start]]:
+            end += 1
+        if end - start <= 16:
+            for i in range(start, end):
+                vi = order[i]
+                rep[vi] = vi
+                for j in range(start, i):
+                    vj = order[j]
+                    if rep[vj] == vj and _rows_equal(key, vi, vj):
+                        rep[vi] = vj
+                        break
+        else:
+            run = order[start:end].copy()
+            values = np.empty(run.shape[0], dtype=np.int64)
+            for c in range(key.shape[1] - 1, -1, -1):
+                for i in range(run.shape[0]):
+                    values[i] = key[run[i], c]
+                run = run[np.argsort(values, kind="mergesort")]
+            i = 0
+            while i < run.shape[0]:
+                j = i + 1
+                while j < run.shape[0] and _rows_equal(key, run[i], run[j]):
+                    j += 1
+                for g in range(i, j):
+                    rep[run[g]] = run[i]
+                i = j
+        start = end
+    return rep

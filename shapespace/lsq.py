@@ -157,12 +157,9 @@ class LeastSquaresSolver:
     def _solve_one(self, rhs: np.ndarray, anchor: np.ndarray) -> np.ndarray:
         """Positions (nu, 3) from the normal equations' right-hand side D^T g (nu, 3), each piece
         translated so its mean equals the mean of anchor (nu, 3)."""
-        x = np.zeros((self.used.size, 3))
-        if self._factor is not None:
-            x[self._free] = self._factor.solve(rhs[self._free])
-        shift = np.stack([np.bincount(self._piece, weights=anchor[:, d] - x[:, d], minlength=self._piece_size.size)
-                          for d in range(3)], axis=1) / self._piece_size[:, None]
-        return x + shift[self._piece]
+        solved = self._factor.solve(rhs[self._free]) if self._factor is not None else np.zeros((0, 3))
+        return kernels.place_pieces(np.ascontiguousarray(solved, dtype=np.float64), self._free, self._piece,
+                                    self._piece_size, np.ascontiguousarray(anchor, dtype=np.float64))
 
     def fit(self, placements: list[np.ndarray]) -> np.ndarray:
         """Positions (nu, 3) agreeing best with the mean of one frame's placements, each the

@@ -146,22 +146,12 @@ class MeshSpace:
         """Per tree arc (root faces included): the face, its shared vertices u, w, the placed
         vertex x, their corner slots, the parent's slots of u and w, and the three edge ids."""
         f = self.faces
-        order, parent = self.forest.order, self.forest.parent
-        p = parent[order]
-        slots = kernels.walk_schedule(np.ascontiguousarray(f, dtype=np.int64),
-                                      np.ascontiguousarray(self.face_edges, dtype=np.int64), order, parent)
-        cu, cw, cx = slots[:, 0], slots[:, 1], slots[:, 2]
-        rows = np.arange(order.size)
-        child = f[order]
-        u, w, x = child[rows, cu], child[rows, cw], child[rows, cx]
+        order = self.forest.order
+        (self.arc_parent, self.arc_cu, self.arc_cw, self.arc_cx, self.parent_cu, self.parent_cw,
+         self.arc_u, self.arc_w, self.arc_x, self.arc_euw, self.arc_eux, self.arc_ewx) = kernels.walk_schedule(
+            np.ascontiguousarray(f, dtype=np.int64), np.ascontiguousarray(self.face_edges, dtype=np.int64),
+            order, self.forest.parent)
         self.arc_face = order
-        self.arc_parent = np.where(p < 0, -1, p)
-        self.arc_u, self.arc_w, self.arc_x = u, w, x
-        self.arc_cu, self.arc_cw, self.arc_cx = cu, cw, cx
-        self.parent_cu, self.parent_cw = slots[:, 3], slots[:, 4]
-        self.arc_euw = self.face_edges[order, cx]
-        self.arc_eux = self.face_edges[order, cw]
-        self.arc_ewx = self.face_edges[order, cu]
         roots = self.forest.roots
         self.root_u = f[roots, 0]
         self.root_w = f[roots, 1]
@@ -187,7 +177,8 @@ class MeshSpace:
 
     def encode(self, pose: np.ndarray) -> MeshPoint:
         """The shape-space point of an (n, 3) pose."""
-        lengths = np.linalg.norm(pose[self.edges[:, 1]] - pose[self.edges[:, 0]], axis=1)
+        lengths = kernels.edge_lengths(np.ascontiguousarray(self.edges, dtype=np.int64),
+                                       np.ascontiguousarray(pose, dtype=np.float64))
         normals, _ = topology.face_normals(self.faces, pose)
         normals[~self.valid] = 0.0
         first = pose[self.root_u]

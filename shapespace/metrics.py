@@ -9,13 +9,15 @@ from __future__ import annotations
 
 import numpy as np
 
+from . import kernels
 from .sphere import normalize
 from .topology import face_normals
 
 
 def edge_lengths(vertices: np.ndarray, edges: np.ndarray) -> np.ndarray:
     """Lengths (E,) of (E, 2) edges in an (n, 3) vertex array."""
-    return np.linalg.norm(vertices[edges[:, 1]] - vertices[edges[:, 0]], axis=1)
+    return kernels.edge_lengths(np.ascontiguousarray(edges, dtype=np.int64),
+                                np.ascontiguousarray(vertices, dtype=np.float64))
 
 
 def energy(vertices: np.ndarray, edges: np.ndarray, target: np.ndarray) -> float:

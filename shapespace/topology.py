@@ -195,10 +195,10 @@ def weld(poses: tuple[np.ndarray, ...], tolerance: float) -> tuple[np.ndarray, n
     occurrence) and inverse (n,) the welded index of each caller vertex, so that
     welded = pose[keep] and pose ~= welded[inverse].
     """
-    stacked = np.concatenate([p - p.min(axis=0) for p in poses], axis=1)
-    key = np.round(stacked / tolerance).astype(np.int64)
-    _, keep, inverse = np.unique(key, axis=0, return_index=True, return_inverse=True)
-    order = np.argsort(keep)
-    rank = np.empty_like(order)
-    rank[order] = np.arange(order.size)
-    return keep[order], rank[inverse.ravel()]
+    key = np.empty((poses[0].shape[0], 3 * len(poses)), dtype=np.int64)
+    for k, pose in enumerate(poses):
+        kernels.grid_key(np.ascontiguousarray(pose, dtype=np.float64), float(tolerance), key, 3 * k)
+    hashes = kernels.row_hashes(key)
+    first = kernels.first_of_equal_rows(key, hashes, np.argsort(hashes, kind="stable"))
+    kept = first == np.arange(first.size)
+    return np.flatnonzero(kept), (np.cumsum(kept) - 1)[first]

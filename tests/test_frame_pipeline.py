@@ -140,3 +140,77 @@ def test_rigid_move_kernel_is_the_affine_map():
     center, shift = rng.normal(size=3), rng.normal(size=(3, 3))
     expected = np.array([[mats[k] @ (x - center) + shift[k] for x in frames[k]] for k in range(3)])
     np.testing.assert_allclose(kernels.rigid_move(frames, mats, center, shift), expected, rtol=1e-13, atol=1e-14)
+
+
+@settings(max_examples=25, deadline=None)
+@given(st.integers(0, 2**32 - 1))
+def test_edge_lengths_kernel_is_numpys_norm_to_the_bit(seed):
+    rng = np.random.default_rng(seed)
+    verts = rng.normal(size=(40, 3)) * 10.0 ** rng.integers(-150, 150)
+    edges = rng.integers(0, 40, size=(90, 2))
+    expected = np.sqrt(((verts[edges[:, 1]] - verts[edges[:, 0]]) ** 2).sum(axis=1))
+    np.testing.assert_array_equal(kernels.edge_lengths(edges, verts), expected)
+
+
+@settings(max_examples=25, deadline=None)
+@given(st.integers(0, 2**32 - 1))
+def test_place_pieces_kernel_translates_each_piece_to_its_anchors_mean(seed):
+    rng = np.random.default_rng(seed)
+    n_pieces = int(rng.integers(1, 5))
+    piece = np.sort(rng.integers(0, n_pieces, size=60)).astype(np.int32)
+    piece = np.searchsorted(np.unique(piece), piece).astype(np.int32)  # labels 0..P-1, each used
+    size = np.bincount(piece).astype(np.float64)
+    pinned = np.unique(piece, return_index=True)[1]
+    free = np.setdiff1d(np.arange(piece.size), pinned)
+    solved = rng.normal(size=(free.size, 3))
+    anchor = rng.normal(size=(piece.size, 3))
+    x = kernels.place_pieces(solved, free, piece, size, anchor)
+    # the formula: the solved positions with a zero at each pinned vertex, then each piece moved
+    # by the mean difference between its anchors and its positions
+    raw = np.zeros((piece.size, 3))
+    raw[free] = solved
+    for p in range(size.size):
+        members = piece == p
+        np.testing.assert_allclose(x[members], raw[members] + (anchor[members] - raw[members]).mean(axis=0),
+                                   rtol=1e-12, atol=1e-12)
+        np.testing.assert_allclose(x[members].mean(axis=0), anchor[members].mean(axis=0), atol=1e-12)
+
+
+def _weld_by_unique(poses, tolerance):
+    """The weld written with numpy's row unique: the first occurrence of each snapped row."""
+    key = np.round(np.concatenate([p - p.min(axis=0) for p in poses], axis=1) / tolerance).astype(np.int64)
+    _, keep, inverse = np.unique(key, axis=0, return_index=True, return_inverse=True)
+    order = np.argsort(keep)
+    rank = np.empty_like(order)
+    rank[order] = np.arange(order.size)
+    return keep[order], rank[inverse.ravel()]
+
+
+@settings(max_examples=60, deadline=None)
+@given(st.integers(0, 2**32 - 1), st.sampled_from([1e-9, 0.4, 1.0]), st.integers(1, 3))
+def test_weld_merges_exactly_the_vertices_that_coincide_in_every_pose(seed, tolerance, spread):
+    from shapespace.topology import weld
+
+    rng = np.random.default_rng(seed)
+    n = int(rng.integers(1, 300))
+    pose0 = rng.integers(0, spread + 1, size=(n, 3)).astype(np.float64)  # many exact coincidences
+    pose1 = rng.integers(0, spread + 1, size=(n, 3)).astype(np.float64) * 2.5 - 7.0
+    if seed % 3 == 0:
+        pose0[:, 0] = 4.0  # every vertex on one plane: one long run of a shared coordinate
+    keep, inverse = weld((pose0, pose1), tolerance)
+    expected_keep, expected_inverse = _weld_by_unique((pose0, pose1), tolerance)
+    np.testing.assert_array_equal(keep, expected_keep)
+    np.testing.assert_array_equal(inverse, expected_inverse)
+    np.testing.assert_array_equal(keep[inverse[keep]], keep)
+
+
+def test_equal_rows_are_found_whatever_the_hashes_say():
+    """Rows that collide in the hash (here: every hash equal, one run of 500) are still grouped
+    exactly, by the stable sorts on the columns."""
+    rng = np.random.default_rng(7)
+    key = rng.integers(0, 4, size=(500, 6)).astype(np.int64)
+    same = np.zeros(500, dtype=np.uint64)
+    first = kernels.first_of_equal_rows(key, same, np.arange(500))
+    for v in range(500):
+        matches = np.flatnonzero((key == key[v]).all(axis=1))
+        assert first[v] == matches[0]
