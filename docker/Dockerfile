@@ -15,6 +15,12 @@ ENV PYTHONDONTWRITEBYTECODE=1 \
 
 WORKDIR /srv/shapespace
 
+# OpenBLAS for CHOLMOD's supernodal factorisation (shapespace/blas.py: 0.25 s instead of 0.69 s
+# with the wheel's reference BLAS at 166,000 vertices); bookworm's version, pinned.
+RUN apt-get update \
+    && apt-get install -y --no-install-recommends libopenblas0-pthread=0.3.21+ds-4 \
+    && rm -rf /var/lib/apt/lists/*
+
 # Dependencies first, from pyproject.toml alone: the runtime dependencies and the `service` extra,
 # without the project itself, so that this layer is rebuilt only when pyproject.toml changes;
 # every version pinned by constraints.txt (the versions CI installs; scripts/lock refreshes it).

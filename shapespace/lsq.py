@@ -17,12 +17,13 @@ that its mean matches the mean of its vertices' placed copies.
 The factor (`Factor`) is CHOLMOD's Cholesky (PyPI `sksparse-minimal`, which ships its own
 SuiteSparse): factorised supernodally with CHOLMOD's default choice of fill-reducing ordering,
 then turned into its simplicial form for the per-frame solves. At 166,000 vertices
-(bench.cases.tube(400, 415), one run on the 2-core machine) that is 0.69 s for the factor and
-0.04 s per 3-column solve; cholespy, the first choice, factorises only simplicially after a
+(bench.cases.tube(400, 415), one run on the 2-core machine) the factor takes 0.25 s with the
+system's OpenBLAS (`shapespace.blas`) and 0.69 s with the wheel's own reference BLAS, and a
+3-column solve 0.04 s; cholespy, the first choice, factorises only simplicially after a
 nested-dissection ordering, 1.8 s for the same matrix, and a solve of the supernodal factor
-itself takes 0.07 s. Where it is not installed, scipy's SuperLU with the COLAMD ordering;
-SuperLU's minimum-degree orderings are not an option (MMD_AT_PLUS_A takes minutes at 150k
-vertices). A factor is built and freed by the thread that owns its morph (scipy's SuperLU
+itself takes 0.07 s. Where sksparse-minimal is not installed, scipy's SuperLU with the COLAMD
+ordering; SuperLU's minimum-degree orderings are not an option (MMD_AT_PLUS_A takes minutes at
+150k vertices). A factor is built and freed by the thread that owns its morph (scipy's SuperLU
 frees memory only on the thread that allocated it; see app/admission.py); the CHOLMOD factor
 has no such restriction (measured; a cached factor outlives its request, see
 shapespace/cache.py).
@@ -41,7 +42,10 @@ import scipy.sparse as sp
 from scipy.sparse.csgraph import connected_components
 from scipy.sparse.linalg import splu
 
-from . import kernels
+from . import blas, kernels
+
+BLAS = blas.load()  # before the binding is imported, so that CHOLMOD calls an optimised BLAS
+"""What CHOLMOD's factorisation calls: the system's OpenBLAS, or the wheel's reference BLAS."""
 
 try:  # the binding itself: its change_factor and solve are what sksparse_minimal.SparseCholesky wraps
     from sksparse_minimal._cholespy_core import CholeskySolver as Cholmod
