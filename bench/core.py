@@ -12,7 +12,7 @@ import time
 
 import numpy as np
 
-from shapespace import MeshMorph, SkeletonMorph
+from shapespace import MeshMorph, SkeletonMorph, warmup
 from shapespace.metrics import frame_report
 
 from .cases import mesh_cases, polygon_strip
@@ -101,6 +101,7 @@ def main() -> None:
     ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     ap.add_argument("--quick", action="store_true", help="skip the 135k, 166k and 337k vertex meshes")
     args = ap.parse_args()
+    warmup.warm_up()  # load (or compile) the kernels first, so the first row does not pay for it
     cases = mesh_cases(large=not args.quick)
     small = {"tube-12": _tiny()}
     print("### Meshes: one frame at t = 0.5\n")
