@@ -177,8 +177,7 @@ class MeshSpace:
 
     def encode(self, pose: np.ndarray) -> MeshPoint:
         """The shape-space point of an (n, 3) pose."""
-        lengths = kernels.edge_lengths(np.ascontiguousarray(self.edges, dtype=np.int64),
-                                       np.ascontiguousarray(pose, dtype=np.float64))
+        lengths = topology.edge_lengths(self.edges, pose)
         normals, _ = topology.face_normals(self.faces, pose)
         normals[~self.valid] = 0.0
         first = pose[self.root_u]

@@ -9,15 +9,13 @@ from __future__ import annotations
 
 import numpy as np
 
-from . import kernels
+from . import topology
 from .sphere import normalize
-from .topology import face_normals
 
 
 def edge_lengths(vertices: np.ndarray, edges: np.ndarray) -> np.ndarray:
     """Lengths (E,) of (E, 2) edges in an (n, 3) vertex array."""
-    return kernels.edge_lengths(np.ascontiguousarray(edges, dtype=np.int64),
-                                np.ascontiguousarray(vertices, dtype=np.float64))
+    return topology.edge_lengths(edges, vertices)
 
 
 def energy(vertices: np.ndarray, edges: np.ndarray, target: np.ndarray) -> float:
@@ -37,7 +35,7 @@ def relative_edge_error(vertices: np.ndarray, edges: np.ndarray, target: np.ndar
 def normal_angle_error(vertices: np.ndarray, faces: np.ndarray, target: np.ndarray) -> np.ndarray:
     """Angle (radians, (m,)) between each face's normal and its unit target (m, 3); NaN-free:
     faces with a zero target (outside the dual graph) or zero area get 0."""
-    normals, area = face_normals(faces, vertices)
+    normals, area = topology.face_normals(faces, vertices)
     target, tnorm = normalize(target)
     cross = np.linalg.norm(np.cross(normals, target), axis=1)
     angle = np.arctan2(cross, np.einsum("ij,ij->i", normals, target))

@@ -22,6 +22,12 @@ def face_normals(faces: np.ndarray, vertices: np.ndarray) -> tuple[np.ndarray, n
                                 np.ascontiguousarray(vertices, dtype=np.float64))
 
 
+def edge_lengths(edges: np.ndarray, vertices: np.ndarray) -> np.ndarray:
+    """Lengths (E,) of (E, 2) edges in (n, 3) vertices."""
+    return kernels.edge_lengths(np.ascontiguousarray(edges, dtype=np.int64),
+                                np.ascontiguousarray(vertices, dtype=np.float64))
+
+
 def unique_edges(faces: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
     """(edges (E, 2) sorted pairs, face_edges (m, 3) edge id opposite each corner)."""
     m = faces.shape[0]
