@@ -275,18 +275,12 @@ def morph_job_dependency(from_json: Callable[..., MorphJob], from_upload: Callab
 
     async def morph_job(request: Request, settings: SettingsDep, stats: StatsDep) -> MorphJob:
         accept = request.headers.get("accept")
-        kind = body_kind(request, multipart=True)
-        body = await read_body(request, settings, body_budget(resource, kind, settings))
-        if kind == "json":
-            check_json_values(resource, body, settings)
-        else:
-            check_multipart_end(request, body)
+        ticket, body = await admitted_body(request, settings, resource, multipart=True, file_fields=file_fields)
         gate = request.app.state.admission
-        ticket = await admission.admit(request, len(body))  # released when the request ends
         try:
-            if kind == "json":
+            if isinstance(body, bytes):
                 return await gate.build(ticket, request, from_json, body, accept, settings, stats.decoded)
-            fields, files = await read_form(request, file_fields, max_unpacked=settings.max_body_bytes)
+            fields, files = body
             return await gate.build(ticket, request, from_upload, fields, files, accept, settings, stats.decoded)
         except BaseException:
             ticket.release()
@@ -299,11 +293,8 @@ async def encoding_response(request: Request, settings: SettingsDep, resource: s
                             encode: Callable[..., dict[str, Any]]) -> Response:
     """Answer an encode request: JSON body in, the encoding as JSON out; read like a morph's
     body, then built in a morph slot (an encode is a morph's precomputation)."""
-    body_kind(request, multipart=False)
-    body = await read_body(request, settings, body_budget(resource, "json", settings))
-    check_json_values(resource, body, settings)
+    ticket, body = await admitted_body(request, settings, resource, multipart=False)
     gate = request.app.state.admission
-    ticket = await admission.admit(request, len(body))  # released when the request ends
     out = await gate.build(ticket, request, encode, body, settings)
     data = await gate.build(ticket, request, orjson.dumps, out, None, orjson.OPT_SERIALIZE_NUMPY)
     return Response(data, media_type="application/json")
@@ -311,9 +302,10 @@ async def encoding_response(request: Request, settings: SettingsDep, resource: s
 
 async def admitted_body(request: Request, settings: Settings, resource: str, *, multipart: bool,
                         file_fields: tuple[str, ...] = ()) -> tuple[admission.Ticket, Any]:
-    """Read, check and admit a JSON (or multipart) body as the morph and encode routes do, for
-    routes that build something small in a slot: (the slot's ticket, the body bytes or the
-    multipart (fields, files))."""
+    """Read, check and admit a JSON (or multipart) body, for every route that builds in a slot
+    (morph, encode, topologies): refuse a wrong Content-Type, read the whole body (`read_body`: a
+    timeout and a budget), count its JSON values or check the multipart end, and only then wait
+    for a slot. Returns (the slot's ticket, the body bytes or the multipart (fields, files))."""
     kind = body_kind(request, multipart=multipart)
     body = await read_body(request, settings, body_budget(resource, kind, settings))
     if kind == "json":
