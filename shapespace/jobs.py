@@ -76,6 +76,8 @@ class MorphJob:
     glb/gltf (seam vertices split, `shapespace.io.texcoords`), ``vt`` of obj"""
     ends: dict[float, np.ndarray] = dataclass_field(default_factory=dict)
     """frames (n, 3) the end-frame check decoded, by t (caller order): the first and last frame of the answer"""
+    walked: dict[float, tuple] = dataclass_field(default_factory=dict)
+    """the 'lsq' walks the end-frame check made, by t (`MeshMorph.walk`): the stream solves them, not walks again"""
 
     @property
     def interpolation(self) -> str:
@@ -167,7 +169,8 @@ class MorphJob:
         Each `next` decodes one step, so a caller can run each step on a worker thread and stop
         between steps (a client gone)."""
         if self.kind == "mesh":  # one frame a step; the end frames the checks decoded are reused
-            decoded = self.morph.frames(np.asarray([t for t in self.times.tolist() if t not in self.ends]))
+            decoded = self.morph.frames(np.asarray([t for t in self.times.tolist() if t not in self.ends]),
+                                        self.walked)
             for k, t in enumerate(self.times.tolist()):
                 frame = self.ends.get(t)
                 yield Batch(k, self.times[k:k + 1], self._checked((next(decoded) if frame is None else frame)[None]),
@@ -359,12 +362,19 @@ def _extent(points: np.ndarray) -> float:
 def _check_not_collapsed(job: MorphJob, pose0: np.ndarray, pose1: np.ndarray | None) -> None:
     """Decode both end frames once before anything is answered: a morph whose end frame is not
     finite, or collapses to a point while its input pose has an extent, is refused (422) rather
-    than streamed as a 200 of wrong frames."""
+    than streamed as a 200 of wrong frames. An 'lsq' mesh morph is checked on its walks before
+    the solve (`MeshMorph.anchored`), which the stream then solves; other morphs on their
+    decoded frames, which the stream then answers."""
     if len(pose0) < 2:
         return
     ends = np.asarray([job.times[0], job.times[-1]], dtype=np.float64)
-    with np.errstate(all="ignore"):  # a mesh's two ends through its frame pipeline (walk and solve overlap)
-        frames = np.stack(list(job.morph.frames(ends))) if job.kind == "mesh" else np.asarray(job.morph(ends))
+    walks = job.kind == "mesh" and job.morph.method == "lsq"
+    with np.errstate(all="ignore"):
+        if walks:
+            walked = job.morph.walk(ends)
+            frames = np.stack([job.morph.anchored(t, walked[t]) for t in ends.tolist()])
+        else:
+            frames = np.asarray(job.morph(ends))
     if not np.isfinite(frames).all():
         raise NonFiniteError("the morph of these poses has non-finite coordinates (the coordinates are too large "
                              "or too small for the computation); rescale the input", field="pose0")
@@ -373,7 +383,10 @@ def _check_not_collapsed(job: MorphJob, pose0: np.ndarray, pose1: np.ndarray | N
         if given > 0 and _extent(frame) <= given * 1e-6:
             raise NonFiniteError(f"the morph collapses {name} (which spans {given:g}) to a point: the coordinates "
                                  "are too large or too small for the computation; rescale the input", field=name)
-    job.ends.update(zip(ends.tolist(), frames))
+    if walks:
+        job.walked.update(walked)
+    else:
+        job.ends.update(zip(ends.tolist(), frames))
 
 
 def _alignment(alignment) -> dict[str, Any]:

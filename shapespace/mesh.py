@@ -477,27 +477,51 @@ class MeshMorph:
         return np.mean([space.decode(self.point_at(t, i), self.method, candidates=self.candidates, fallback=linear,
                                      offsets=off) for i, (space, off) in enumerate(zip(self.spaces, offsets))], axis=0)
 
-    def frames(self, times) -> Iterator[np.ndarray]:
+    def frames(self, times, walked: dict | None = None) -> Iterator[np.ndarray]:
         """Each frame (n, 3) at `times` in turn, in the caller's vertex order, equal to `self(t)`.
 
         For 'lsq' the decoding is two stages: the tree walk and the fit's right-hand side
         (compiled kernels that release the GIL), then the least-squares solve. The next frame's
         first stage runs on a helper thread while this frame is solved, so a stream of frames
-        uses two cores."""
+        uses two cores. `walked` ({t: walk}, from `walk`) holds first stages already done; each is
+        taken out of it when used."""
         t, _ = validation.times(times)
         if self.method != "lsq":
             for tk in t:
                 yield self(float(tk))
             return
+        walked = {} if walked is None else walked
         mats, shift = self.alignment.motions(t)
         with ThreadPoolExecutor(1, thread_name_prefix="shapespace-walk") as walker:
-            ahead = walker.submit(self._place_lsq, float(t[0])) if t.size else None
+            def ahead_of(k):
+                tk = float(t[k])
+                return walked.pop(tk) if tk in walked else walker.submit(self._place_lsq, tk)
+
+            ahead = ahead_of(0) if t.size else None
             for k in range(t.size):
-                placed = ahead.result()
+                placed = ahead if isinstance(ahead, tuple) else ahead.result()
                 if k + 1 < t.size:
-                    ahead = walker.submit(self._place_lsq, float(t[k + 1]))
+                    ahead = ahead_of(k + 1)
                 frame = self._decode_lsq(float(t[k]), placed)[None]
                 yield self.alignment.move(frame, mats[k:k + 1], shift[k:k + 1])[0, self.inverse]
+
+    def walk(self, times) -> dict[float, tuple]:
+        """The first decoding stage of 'lsq' (`frames`) at each of `times`, {t: walk}, the
+        walks two at a time (they release the GIL): for `anchored` and then `frames`."""
+        t, _ = validation.times(times)
+        with ThreadPoolExecutor(2, thread_name_prefix="shapespace-walk") as walkers:
+            return dict(zip(t.tolist(), walkers.map(self._place_lsq, t.tolist())))
+
+    def anchored(self, t: float, walked: tuple) -> np.ndarray:
+        """The frame (n, 3) at scalar t of 'lsq', in the caller's vertex order, before its solve:
+        every used vertex at the mean of its copies placed by the walk `walked` (from `walk`),
+        the rest linear. For a sound walk this is the decoded frame to rounding; the solve
+        itself cannot make a finite frame non-finite (its matrix depends on the faces alone),
+        so checking this frame checks the decoding."""
+        out = (1.0 - t) * self._p0 + t * self._p1
+        out[self.solver.used] = walked[1][1]
+        mats, shift = self.alignment.motions(np.array([t]))
+        return self.alignment.move(out[None], mats, shift)[0, self.inverse]
 
     def _place_lsq(self, t: float) -> tuple[list[MeshPoint], tuple[np.ndarray, np.ndarray]]:
         """The walk of every space at scalar t: its points (`placed_at`) and the fit's prepared

@@ -119,18 +119,44 @@ def test_frames_pipeline_can_stop_early():
     np.testing.assert_array_equal(first, morph(0.0))
 
 
-def test_a_mesh_job_answers_its_checked_end_frames_without_decoding_them_again():
+def test_an_lsq_mesh_job_solves_the_walks_its_end_check_made_without_walking_them_again():
     faces, pose0, pose1 = _bumpy_sphere(13)
     job = mesh_job(MeshSpec(faces, pose0, pose1, method="lsq"), Timing(frames=6), "ndjson")
-    assert sorted(job.ends) == [0.0, 1.0]
+    assert sorted(job.walked) == [0.0, 1.0] and job.ends == {}
     calls = []
     job.morph.__dict__["_place_lsq"] = lambda t, place=job.morph._place_lsq: calls.append(t) or place(t)
     batches = list(job.batches())
     assert [b.start for b in batches] == list(range(6))
-    assert calls == pytest.approx([0.2, 0.4, 0.6, 0.8])  # the ends come from the check
+    assert calls == pytest.approx([0.2, 0.4, 0.6, 0.8])  # the ends were walked by the check
+    assert job.walked == {}  # each walk let go once solved
     fresh = MeshMorph(faces, pose0, pose1, method="lsq")
     for b in batches:
         np.testing.assert_array_equal(b.positions[0], fresh(float(b.times[0])))
+
+
+@pytest.mark.parametrize("t", [0.0, 0.35, 1.0])
+def test_the_anchored_frame_the_end_check_inspects_is_the_decoded_frame_to_rounding(t):
+    faces, pose0, pose1 = _bumpy_sphere(12)
+    morph = MeshMorph(faces, pose0, pose1, method="lsq")
+    anchored = morph.anchored(t, morph.walk([t])[t])
+    decoded = morph(t)
+    scale = np.ptp(pose0, axis=0).max()
+    # at the ends every placed copy is the pose's own vertex; between them, the copies differ
+    # by what the solve reconciles, a small fraction of the mesh
+    tolerance = 1e-9 if t in (0.0, 1.0) else 0.05
+    np.testing.assert_allclose(anchored, decoded, atol=tolerance * scale)
+    if t in (0.0, 1.0):
+        np.testing.assert_allclose(anchored, pose0 if t == 0.0 else pose1, atol=1e-9 * scale)
+
+
+def test_a_non_lsq_mesh_job_answers_its_checked_end_frames_without_decoding_them_again():
+    faces, pose0, pose1 = _bumpy_sphere(13)
+    job = mesh_job(MeshSpec(faces, pose0, pose1, method="averaging"), Timing(frames=4), "ndjson")
+    assert sorted(job.ends) == [0.0, 1.0] and job.walked == {}
+    ends = dict(job.ends)
+    batches = list(job.batches())
+    np.testing.assert_array_equal(batches[0].positions[0], ends[0.0])
+    np.testing.assert_array_equal(batches[-1].positions[0], ends[1.0])
 
 
 def test_rigid_move_kernel_is_the_affine_map():
