@@ -11,7 +11,7 @@ machine); numpy and scipy are not affected (their own OpenBLAS has prefixed name
 `load()` looks for the system's OpenBLAS (Debian: libopenblas0-pthread; the Docker image
 installs it) and keeps the bundled BLAS when there is none. Its thread count follows
 OPENBLAS_NUM_THREADS as usual (the image sets 1: the uvicorn workers are the parallelism).
-`shapespace.lsq` calls it before it imports the binding.
+`shapespace.cholmod` calls it before it loads the wheel's library.
 """
 
 from __future__ import annotations

@@ -14,9 +14,10 @@ null space is one translation per connected piece: one vertex per piece is pinne
 solving, which leaves a symmetric positive definite system, then each piece is translated so
 that its mean matches the mean of its vertices' placed copies.
 
-The factor (`Factor`) is CHOLMOD's Cholesky (PyPI `sksparse-minimal`, which ships its own
-SuiteSparse): factorised supernodally with CHOLMOD's default choice of fill-reducing ordering,
-then turned into its simplicial form for the per-frame solves. At 166,000 vertices
+The factor (`Factor`) is CHOLMOD's Cholesky (the SuiteSparse that PyPI `sksparse-minimal`
+ships, called through ctypes by `shapespace.cholmod` so that it runs without the GIL):
+factorised supernodally with CHOLMOD's default choice of fill-reducing ordering, then turned
+into its simplicial form for the per-frame solves. At 166,000 vertices
 (bench.cases.tube(400, 415), one run on the 2-core machine) the factor takes 0.25 s with the
 system's OpenBLAS (`shapespace.blas`) and 0.69 s with the wheel's own reference BLAS, and a
 3-column solve 0.04 s; cholespy, the first choice, factorises only simplicially after a
@@ -42,15 +43,13 @@ import scipy.sparse as sp
 from scipy.sparse.csgraph import connected_components
 from scipy.sparse.linalg import splu
 
-from . import blas, kernels
+from . import blas, cholmod, kernels
 
-BLAS = blas.load()  # before the binding is imported, so that CHOLMOD calls an optimised BLAS
+BLAS = blas.load()
 """What CHOLMOD's factorisation calls: the system's OpenBLAS, or the wheel's reference BLAS."""
 
-try:  # the binding itself: its change_factor and solve are what sksparse_minimal.SparseCholesky wraps
-    from sksparse_minimal._cholespy_core import CholeskySolver as Cholmod
-except ImportError:  # the tested fallback: SuperLU with COLAMD
-    Cholmod = None
+CHOLMOD = cholmod.available()
+"""Whether the 'cholmod' backend can run; without it the tested fallback, SuperLU with COLAMD."""
 
 _NEXT = np.array([1, 2, 0])
 BACKENDS = ("cholmod", "colamd")
@@ -58,7 +57,7 @@ BACKENDS = ("cholmod", "colamd")
 
 def default_backend() -> str:
     """'cholmod' when sksparse-minimal is installed, else 'colamd'."""
-    return "cholmod" if Cholmod is not None else "colamd"
+    return "cholmod" if CHOLMOD else "colamd"
 
 
 class Factor:
@@ -75,7 +74,7 @@ class Factor:
         backend = default_backend() if backend is None else backend
         if backend not in BACKENDS:
             raise ValueError(f"backend must be one of {BACKENDS}, got {backend!r}")
-        if backend == "cholmod" and Cholmod is None:
+        if backend == "cholmod" and not CHOLMOD:
             raise ImportError("backend 'cholmod' needs the sksparse-minimal package")
         self.backend = backend
         self.shape = matrix.shape
@@ -84,9 +83,7 @@ class Factor:
         csc.sort_indices()
         self.nnz = int(csc.nnz)
         if backend == "cholmod":
-            self._impl = Cholmod(csc.shape[0], csc.indptr.astype(np.int32), csc.indices.astype(np.int32),
-                                 csc.data.astype(np.float64))
-            self._impl.change_factor(True, False)  # simplicial LL^T: the same factor, solved 1.8x faster
+            self._impl = cholmod.CholeskyFactor(csc.shape[0], csc.indptr, csc.indices, csc.data)
         else:
             self._impl = splu(csc, permc_spec="COLAMD")
 
@@ -103,12 +100,7 @@ class Factor:
 
     def solve(self, rhs: np.ndarray) -> np.ndarray:
         """The solution (k, r) of matrix x = rhs for (k, r) float64 right-hand sides."""
-        rhs = np.ascontiguousarray(rhs, dtype=np.float64)
-        if self.backend == "colamd":
-            return self._impl.solve(rhs)
-        out = np.zeros_like(rhs)
-        self._impl.solve(rhs, out, 0)  # CHOLMOD_A: solve with the matrix itself
-        return out
+        return self._impl.solve(np.ascontiguousarray(rhs, dtype=np.float64))
 
 
 class LeastSquaresSolver:

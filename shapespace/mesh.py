@@ -30,14 +30,14 @@ graph, non-manifold edges cut. Vertices no valid face holds move linearly.
 from __future__ import annotations
 
 from collections.abc import Iterator
-from concurrent.futures import ThreadPoolExecutor
+from concurrent.futures import Future, ThreadPoolExecutor
 from dataclasses import dataclass
 from functools import cached_property
 
 import numpy as np
 from scipy.spatial.transform import Rotation
 
-from . import kernels, topology, validation
+from . import kernels, lsq, topology, validation
 from .alignment import RigidAlignment
 from .cache import Topology, TopologyCache, topology_key
 from .errors import BudgetExceededError, TopologyError
@@ -311,35 +311,59 @@ class MeshMorph:
                                 "first_edges": first_edges})
             shared = cache.get(key)
             self.cache_status = "miss" if shared is None else "hit"
-        self.space = MeshSpace(faces_w, (p0, p1), roots, repair=repair, shared=shared)
-        self.spaces = [self.space] if first_edges == 1 else [
-            self.space.with_roots(r) for r in self.space.farthest_roots(p0, int(first_edges))]
-        placed = self.space.placed
-        if align:
-            self.alignment = (RigidAlignment.fit(p0[placed], p1[placed], motion="screw") if placed.any()
-                              else RigidAlignment.fit(p0, p1, motion="screw"))
-        else:
-            self.alignment = RigidAlignment.identity("screw")
-        self._p0, self._p1 = p0, self.alignment.apply(p1)
-        self.point0 = self.space.encode(self._p0)
-        self.point1 = self.space.encode(self._p1)
-        self.method = self._resolve(method)
-        self.candidates = int(candidates)
-        if self.method == "exponential":
-            self._offsets = [np.concatenate([[0], np.cumsum(space.candidate_counts(budget))]).astype(np.int64)
-                             for space in self.spaces]
-        self._roots = [self._root_motion(space) for space in self.spaces]
-        self._hinges = [self._hinge_motion(space) for space in self.spaces]
-        if self.method == "lsq":
-            if shared is not None and shared.solver is not None:
-                self.__dict__["solver"] = shared.solver
-            elif key is not None:  # built where the cache can free it (shapespace/cache.py)
-                self.__dict__["solver"] = cache.build(self._new_solver)
+        factoring = self._factor_early(method, faces_w, repair.valid, p0.shape[0], shared)
+        try:
+            self.space = MeshSpace(faces_w, (p0, p1), roots, repair=repair, shared=shared)
+            self.spaces = [self.space] if first_edges == 1 else [
+                self.space.with_roots(r) for r in self.space.farthest_roots(p0, int(first_edges))]
+            placed = self.space.placed
+            if align:
+                self.alignment = (RigidAlignment.fit(p0[placed], p1[placed], motion="screw") if placed.any()
+                                  else RigidAlignment.fit(p0, p1, motion="screw"))
             else:
-                self.solver
-        if key is not None and shared is None:
-            cache.put(key, Topology(self.space.edges, self.space.face_edges, self.space.graph, self.space.is_polygon,
-                                    self.__dict__.get("solver")))
+                self.alignment = RigidAlignment.identity("screw")
+            self._p0, self._p1 = p0, self.alignment.apply(p1)
+            self.point0 = self.space.encode(self._p0)
+            self.point1 = self.space.encode(self._p1)
+            self.method = self._resolve(method)
+            self.candidates = int(candidates)
+            if self.method == "exponential":
+                self._offsets = [np.concatenate([[0], np.cumsum(space.candidate_counts(budget))]).astype(np.int64)
+                                 for space in self.spaces]
+            self._roots = [self._root_motion(space) for space in self.spaces]
+            self._hinges = [self._hinge_motion(space) for space in self.spaces]
+            if self.method == "lsq":
+                if shared is not None and shared.solver is not None:
+                    self.__dict__["solver"] = shared.solver
+                elif factoring is not None:
+                    self.__dict__["solver"] = factoring.result()
+                elif key is not None:  # built where the cache can free it (shapespace/cache.py)
+                    self.__dict__["solver"] = cache.build(self._new_solver)
+                else:
+                    self.solver
+            if key is not None and shared is None:
+                cache.put(key, Topology(self.space.edges, self.space.face_edges, self.space.graph, self.space.is_polygon,
+                                        self.__dict__.get("solver")))
+        finally:
+            if factoring is not None and not factoring.done():
+                factoring.exception()  # a build that failed waits for its factorisation: no work left behind
+
+    @staticmethod
+    def _factor_early(method: str, faces: np.ndarray, valid: np.ndarray, n: int, shared) -> Future | None:
+        """The 'lsq' factorisation of welded faces (m, 3) with their valid mask (m,), started on a
+        thread of its own when the morph will need it and nothing cached has it: CHOLMOD runs
+        without the GIL (`shapespace.cholmod`), so it overlaps the pose-dependent preparation.
+        None for the other methods (and 'auto' on what may be a polygon), a cached factor, and a
+        backend whose factor must stay on its thread (SuperLU)."""
+        likely = method == "lsq" or (method == "auto" and (faces.shape[0] != n - 2 or not valid.all()))
+        if not likely or (shared is not None and shared.solver is not None) or lsq.Factor.backend_thread_bound(
+                lsq.default_backend()):
+            return None
+        pool = ThreadPoolExecutor(1, thread_name_prefix="shapespace-factor")
+        try:
+            return pool.submit(LeastSquaresSolver, faces, valid, n)
+        finally:
+            pool.shutdown(wait=False)  # its thread ends when the factorisation is done
 
     def _weld(self, weld) -> tuple[np.ndarray, np.ndarray]:
         n = self.pose0.shape[0]

@@ -7,6 +7,7 @@ import os
 import subprocess
 import sys
 import threading
+import time
 from pathlib import Path
 
 import numpy as np
@@ -42,7 +43,7 @@ def test_each_backend_solves_spd_systems(backend):
 
 def test_default_is_cholmod_when_installed_and_colamd_without(monkeypatch):
     assert lsq.default_backend() == "cholmod"
-    monkeypatch.setattr(lsq, "Cholmod", None)
+    monkeypatch.setattr(lsq, "CHOLMOD", False)
     assert lsq.default_backend() == "colamd"
     with pytest.raises(ImportError, match="sksparse-minimal"):
         Factor(spd_matrix(10, 0), "cholmod")
@@ -57,7 +58,7 @@ def test_fallback_morph_matches_the_default(monkeypatch):
     default = MeshMorph(faces, verts, other, method="lsq", iterations=1)
     assert default.solver._factor.backend == "cholmod"
     expected = default(times)
-    monkeypatch.setattr(lsq, "Cholmod", None)
+    monkeypatch.setattr(lsq, "CHOLMOD", False)
     fallback = MeshMorph(faces, verts, other, method="lsq", iterations=1)
     assert fallback.solver._factor.backend == "colamd"
     np.testing.assert_allclose(fallback(times), expected, atol=1e-9)
@@ -116,7 +117,7 @@ print(json.dumps({"measured": rss() - before, "estimated": CHOLMOD_BYTES_PER_NON
 """
 
 
-@pytest.mark.skipif(not Path("/proc/self/statm").exists() or lsq.Cholmod is None,
+@pytest.mark.skipif(not Path("/proc/self/statm").exists() or not lsq.CHOLMOD,
                     reason="needs Linux's /proc and the cholmod backend")
 def test_the_cache_estimate_of_a_cholmod_factor_is_its_resident_memory():
     """`shapespace.cache.solver_bytes` counts a CHOLMOD factor at a fixed number of bytes per
@@ -130,3 +131,100 @@ def test_the_cache_estimate_of_a_cholmod_factor_is_its_resident_memory():
     assert out.returncode == 0, out.stderr
     figures = json.loads(out.stdout.strip().splitlines()[-1])
     assert figures["estimated"] / 1.5 <= figures["measured"] <= figures["estimated"] * 1.5, figures
+
+
+@pytest.mark.skipif(not lsq.CHOLMOD, reason="needs the cholmod backend")
+def test_a_cholmod_factorisation_lets_other_threads_run():
+    """`shapespace.cholmod` calls CHOLMOD through ctypes, which releases the GIL: a Python thread
+    spinning beside a factorisation keeps counting (a binding that held the GIL stopped it)."""
+    from bench.cases import tube
+
+    faces, pose, _ = tube(200, 200)
+    solver = LeastSquaresSolver(faces, np.ones(len(faces), bool), pose.shape[0], "colamd")
+    laplacian = (solver.incidence.T @ solver.incidence).tocsr()
+    matrix = laplacian[solver._free][:, solver._free].tocsc()
+    ticks, stop = [0], threading.Event()
+
+    def spin():
+        while not stop.is_set():
+            ticks[0] += 1
+
+    spinner = threading.Thread(target=spin)
+    spinner.start()
+    try:
+        start, t0 = ticks[0], time.perf_counter()
+        while time.perf_counter() - t0 < 0.05:
+            pass
+        alone = ticks[0] - start  # the spinner's share while this thread also runs Python
+        start, t0 = ticks[0], time.perf_counter()
+        factor = Factor(matrix, "cholmod")
+        during, seconds = ticks[0] - start, time.perf_counter() - t0
+    finally:
+        stop.set()
+        spinner.join()
+    assert seconds > 0.02, seconds  # long enough to tell
+    assert during > 0.25 * alone * seconds / 0.05, (during, alone, seconds)
+    rhs = np.ones((matrix.shape[0], 3))
+    np.testing.assert_allclose(matrix @ factor.solve(rhs), rhs, atol=1e-8)
+
+
+@pytest.mark.skipif(not lsq.CHOLMOD, reason="needs the cholmod backend")
+def test_cholmod_refuses_a_matrix_that_is_not_positive_definite_and_a_wrong_right_hand_side():
+    a = spd_matrix(50, 4) - sp.diags(np.full(50, 100.0))
+    with pytest.raises(np.linalg.LinAlgError, match="not positive definite"):
+        Factor(a.tocsc(), "cholmod")
+    factor = Factor(spd_matrix(50, 4), "cholmod")
+    with pytest.raises(ValueError, match=r"\(50, r\)"):
+        factor.solve(np.ones((49, 3)))
+
+
+def _record_solver_builds(monkeypatch, seconds: float = 0.0) -> list[str]:
+    """The thread name of every LeastSquaresSolver built from now on, appended when it is done
+    (each build made to take `seconds` longer)."""
+    built = []
+    real = lsq.LeastSquaresSolver.__init__
+
+    def init(self, *args, **kwargs):
+        real(self, *args, **kwargs)
+        time.sleep(seconds)
+        built.append(threading.current_thread().name)
+
+    monkeypatch.setattr(lsq.LeastSquaresSolver, "__init__", init)
+    return built
+
+
+@pytest.mark.skipif(not lsq.CHOLMOD, reason="needs the cholmod backend")
+def test_a_cold_lsq_morph_factorises_on_its_own_thread_beside_the_preparation(monkeypatch):
+    built = _record_solver_builds(monkeypatch)
+    verts, faces = load_mesh(DATA / "meshes/hand/0.off")
+    other, _ = load_mesh(DATA / "meshes/hand/10.off")
+    early = MeshMorph(faces, verts, other, method="auto")
+    assert early.method == "lsq" and built == ["shapespace-factor_0"]
+    monkeypatch.setattr(lsq, "default_backend", lambda: "colamd")  # SuperLU stays on its thread
+    late = MeshMorph(faces, verts, other, method="lsq")
+    assert built[1] == threading.current_thread().name
+    np.testing.assert_allclose(late(np.linspace(0, 1, 3)), early(np.linspace(0, 1, 3)), atol=1e-9)
+
+
+def test_no_early_factorisation_for_other_methods_or_what_may_be_a_polygon(monkeypatch):
+    built = _record_solver_builds(monkeypatch)
+    verts, faces = load_mesh(DATA / "meshes/hand/0.off")
+    MeshMorph(faces, verts, verts, method="averaging")
+    strip = np.array([[0, 1, 2], [2, 1, 3]])
+    sheet = np.array([[0, 0, 0], [1, 0, 0], [0, 1, 0], [1, 1, 0.0]])
+    assert MeshMorph(strip, sheet, sheet + [0, 0, 0.5], method="auto").method == "polygon"
+    assert built == []
+
+
+@pytest.mark.skipif(not lsq.CHOLMOD, reason="needs the cholmod backend")
+def test_a_morph_whose_build_fails_waits_for_its_factorisation(monkeypatch):
+    built = _record_solver_builds(monkeypatch, seconds=0.5)
+    verts, faces = load_mesh(DATA / "meshes/hand/0.off")
+
+    def fail(*args, **kwargs):
+        raise RuntimeError("the alignment failed")
+
+    monkeypatch.setattr("shapespace.mesh.RigidAlignment.fit", fail)
+    with pytest.raises(RuntimeError, match="alignment failed"):
+        MeshMorph(faces, verts, verts, method="lsq")
+    assert built == ["shapespace-factor_0"]  # done before the error reached the caller
