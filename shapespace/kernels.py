@@ -522,6 +522,52 @@ def walk_schedule(faces, face_edges, order, parent):
 
 
 @njit(cache=True, nogil=True)
+def tree_preorder(indptr, indices, starts):
+    """Depth-first preorder of a forest given as a symmetric CSR adjacency (indptr (N + 1,),
+    indices sorted per row), walked from each of `starts` (ascending) not yet reached, in turn.
+
+    scipy's `depth_first_order` rule, so the order is the same: from the deepest node on the
+    path, step to its first neighbour in CSR order not yet visited; back up when there is none.
+    Returns (order (k,) of the reached nodes, parent (N,): the node each was reached from, -1
+    for the starts and for nodes never reached)."""
+    n = indptr.shape[0] - 1
+    visited = np.zeros(n, dtype=np.bool_)
+    order = np.empty(n, dtype=np.int64)
+    parent = np.full(n, -1, dtype=np.int64)
+    stack = np.empty(n, dtype=np.int64)
+    cursor = np.empty(n, dtype=np.int64)  # per path depth: the next CSR entry to look at
+    count = 0
+    for start in starts:
+        if visited[start]:
+            continue
+        visited[start] = True
+        order[count] = start
+        count += 1
+        depth = 0
+        stack[0] = start
+        cursor[0] = indptr[start]
+        while depth >= 0:
+            node = stack[depth]
+            i = cursor[depth]
+            end = indptr[node + 1]
+            while i < end and visited[indices[i]]:
+                i += 1
+            if i == end:
+                depth -= 1
+                continue
+            child = indices[i]
+            cursor[depth] = i + 1
+            visited[child] = True
+            parent[child] = node
+            order[count] = child
+            count += 1
+            depth += 1
+            stack[depth] = child
+            cursor[depth] = indptr[child]
+    return order[:count].copy(), parent
+
+
+@njit(cache=True, nogil=True)
 def place_pieces(solved, free, piece, piece_size, anchor):
     """Positions (nu, 3) of the least-squares fit: `solved` (k, 3) at the free vertices `free`
     (k,), 0 at each piece's pinned vertex, then every connected piece (`piece` (nu,) its label,

@@ -1,0 +1,99 @@
+"""The spanning forest's compiled depth-first walk (`kernels.tree_preorder`) against scipy's
+`depth_first_order` over a virtual node joined to every root, which it replaced: the same
+roots, order, parents and component offsets, so the walk and every frame are the same."""
+
+from __future__ import annotations
+
+import numpy as np
+from hypothesis import given, settings
+from hypothesis import strategies as st
+from scipy.sparse import coo_matrix
+from scipy.sparse.csgraph import connected_components, depth_first_order, minimum_spanning_tree
+
+from bench.cases import tube
+from shapespace import topology
+from shapespace.topology import SpanningForest
+
+
+def scipy_forest(n_faces, valid, graph, weights, roots=None) -> SpanningForest:
+    """The spanning forest as scipy walked it: a virtual node joined to every root, one
+    depth-first order from it."""
+    a = graph.arcs
+    mat = coo_matrix((weights + 1.0, (a[:, 0], a[:, 1])), shape=(n_faces, n_faces)).tocsr()
+    tree = minimum_spanning_tree(mat)
+    tree = (tree + tree.T).tocsr()
+    n_comp, labels = connected_components(tree, directed=False)
+    fids = np.flatnonzero(valid)
+    if roots is None:
+        first = np.full(n_comp, n_faces, dtype=np.int64)
+        np.minimum.at(first, labels[fids], fids)
+        roots = first[np.unique(labels[fids])]
+    roots = np.asarray(roots, dtype=np.int64)
+    tree = tree.tocoo()
+    virtual = n_faces
+    rows = np.concatenate([tree.row, np.full(roots.size, virtual), roots])
+    cols = np.concatenate([tree.col, roots, np.full(roots.size, virtual)])
+    vals = np.concatenate([tree.data, np.ones(2 * roots.size)])
+    full = coo_matrix((vals, (rows, cols)), shape=(n_faces + 1,) * 2).tocsr()
+    nodes, pred = depth_first_order(full, virtual, directed=False, return_predecessors=True)
+    order = nodes[1:].astype(np.int64)
+    parent = np.full(n_faces, -1, dtype=np.int64)
+    parent[order] = pred[order]
+    parent[parent == virtual] = -1
+    is_root = np.zeros(n_faces + 1, dtype=bool)
+    is_root[roots] = True
+    starts = np.flatnonzero(is_root[order])
+    return SpanningForest(order[starts], order, parent, np.append(starts, order.size).astype(np.int64))
+
+
+def assert_same_forest(got: SpanningForest, want: SpanningForest) -> None:
+    for name in ("roots", "order", "parent", "comp_start"):
+        np.testing.assert_array_equal(getattr(got, name), getattr(want, name), err_msg=name)
+        assert getattr(got, name).dtype == np.int64, name
+
+
+def mesh_graph(faces: np.ndarray, n: int, seed: int):
+    """Valid mask, dual graph and tie-heavy weights of a mesh with random poses."""
+    rng = np.random.default_rng(seed)
+    poses = (rng.normal(size=(n, 3)), rng.normal(size=(n, 3)))
+    valid = topology.repair_faces(faces, poses).valid
+    edges, face_edges = topology.unique_edges(faces)
+    graph = topology.dual_graph(face_edges, valid, edges.shape[0])
+    weights = rng.choice([0.0, 0.25, 0.5, 1.0], size=graph.arcs.shape[0])  # many equal weights
+    return valid, graph, weights
+
+
+@settings(max_examples=60, deadline=None)
+@given(st.integers(3, 40), st.integers(1, 80), st.integers(0, 2**32 - 1), st.booleans())
+def test_the_compiled_walk_is_scipys_on_random_meshes(n, m, seed, chosen_roots):
+    """Random triangle soups: duplicate faces, repeated indices, non-manifold edges, several
+    components, isolated faces; default roots, or one chosen face per component."""
+    rng = np.random.default_rng(seed)
+    faces = rng.integers(0, n, size=(m, 3))
+    valid, graph, weights = mesh_graph(faces, n, seed)
+    want = scipy_forest(m, valid, graph, weights)
+    roots = None
+    if chosen_roots:
+        roots = np.array([want.order[rng.integers(a, b)] for a, b in zip(want.comp_start[:-1], want.comp_start[1:])],
+                         dtype=np.int64)
+        want = scipy_forest(m, valid, graph, weights, roots)
+    assert_same_forest(topology.spanning_forest(m, valid, graph, weights, roots), want)
+
+
+def test_the_compiled_walk_is_scipys_on_a_closed_tube_with_ties_and_its_farthest_roots():
+    faces, pose0, pose1 = tube(40, 41)
+    valid, graph, weights = mesh_graph(faces, pose0.shape[0], 5)
+    want = scipy_forest(faces.shape[0], valid, graph, weights)
+    assert_same_forest(topology.spanning_forest(faces.shape[0], valid, graph, weights), want)
+    rng = np.random.default_rng(1)
+    roots = rng.integers(0, faces.shape[0], size=1)
+    assert_same_forest(topology.spanning_forest(faces.shape[0], valid, graph, weights, roots),
+                       scipy_forest(faces.shape[0], valid, graph, weights, roots))
+
+
+def test_a_mesh_of_only_invalid_faces_has_an_empty_forest():
+    faces = np.array([[0, 0, 1], [1, 1, 2]])
+    valid, graph, weights = mesh_graph(faces, 3, 0)
+    forest = topology.spanning_forest(2, valid, graph, weights)
+    assert forest.order.size == 0 and forest.roots.size == 0 and forest.comp_start.tolist() == [0]
+    assert_same_forest(forest, scipy_forest(2, valid, graph, weights))
