@@ -95,10 +95,11 @@ class MeshSpace:
     repair : the faces' `topology.Repair` in these poses, when already computed
     shared : a cached `shapespace.cache.Topology` (edges, dual graph, is_polygon) of these faces
         with this repair's valid mask, instead of computing them
+    normals : the faces' unit normals (m, 3) in each pose (`topology.face_normals`), when known
     """
 
     def __init__(self, faces: np.ndarray, poses: tuple[np.ndarray, ...], roots: np.ndarray | None = None, *,
-                 repair: topology.Repair | None = None, shared=None):
+                 repair: topology.Repair | None = None, shared=None, normals: list[np.ndarray] | None = None):
         self.faces = faces
         self.n_vertices = poses[0].shape[0]
         self.repair = topology.repair_faces(faces, poses) if repair is None else repair
@@ -109,7 +110,8 @@ class MeshSpace:
         else:  # a cached `shapespace.cache.Topology` of these faces and this valid mask
             self.edges, self.face_edges, self.graph = shared.edges, shared.face_edges, shared.graph
             self.__dict__["is_polygon"] = shared.is_polygon
-        normals = [topology.face_normals(faces, p)[0] for p in poses]
+        if normals is None:
+            normals = [topology.face_normals(faces, p)[0] for p in poses]
         self._weights = (topology.dihedral_change(self.graph.arcs, normals[0], normals[-1])
                          if len(poses) > 1 else np.zeros(self.graph.arcs.shape[0]))
         self.forest = topology.spanning_forest(faces.shape[0], self.valid, self.graph, self._weights, roots)
@@ -175,10 +177,11 @@ class MeshSpace:
         out[self.faces[self.valid].ravel()] = True
         return out
 
-    def encode(self, pose: np.ndarray) -> MeshPoint:
-        """The shape-space point of an (n, 3) pose."""
+    def encode(self, pose: np.ndarray, normals: np.ndarray | None = None) -> MeshPoint:
+        """The shape-space point of an (n, 3) pose; `normals`: its faces' unit normals (m, 3)
+        (`topology.face_normals`), when known."""
         lengths = topology.edge_lengths(self.edges, pose)
-        normals, _ = topology.face_normals(self.faces, pose)
+        normals = topology.face_normals(self.faces, pose)[0] if normals is None else normals.copy()
         normals[~self.valid] = 0.0
         first = pose[self.root_u]
         direction, _ = normalize(pose[self.root_w] - first)
@@ -206,11 +209,13 @@ class MeshSpace:
         out[has] = sums[has] / counts[has, None]
         return out
 
-    def dihedrals(self, pose: np.ndarray) -> np.ndarray:
+    def dihedrals(self, pose: np.ndarray, normals: np.ndarray | None = None) -> np.ndarray:
         """Signed angles (A,) per tree arc in schedule order: the rotation about the shared
         edge u -> w of an (n, 3) pose that takes the parent face's unit normal to the child's,
-        in (-pi, pi]; 0 at the root arcs."""
-        normals, _ = topology.face_normals(self.faces, pose)
+        in (-pi, pi]; 0 at the root arcs. `normals`: the pose's unit face normals (m, 3), when
+        known (only the tree's faces are read)."""
+        if normals is None:
+            normals = topology.face_normals(self.faces, pose)[0]
         return kernels.hinge_angles(normals, self.arc_face, self.arc_parent, self.arc_u, self.arc_w,
                                     np.ascontiguousarray(pose, dtype=np.float64))
 
@@ -302,7 +307,8 @@ class MeshMorph:
         self.keep, self.inverse = self._weld(weld)
         p0, p1 = self.pose0[self.keep], self.pose1[self.keep]
         faces_w = self.inverse[self.faces]
-        repair = topology.repair_faces(faces_w, (p0, p1))
+        shading = [topology.face_normals(faces_w, p) for p in (p0, p1)]  # (normals, doubled areas) per pose
+        repair = topology.repair_faces(faces_w, (p0, p1), areas=tuple(a for _, a in shading))
         self.cache_status: str | None = None
         shared = key = None
         if cache is not None and cache.enabled:
@@ -313,7 +319,8 @@ class MeshMorph:
             self.cache_status = "miss" if shared is None else "hit"
         factoring = self._factor_early(method, faces_w, repair.valid, p0.shape[0], shared)
         try:
-            self.space = MeshSpace(faces_w, (p0, p1), roots, repair=repair, shared=shared)
+            self.space = MeshSpace(faces_w, (p0, p1), roots, repair=repair, shared=shared,
+                                   normals=[n for n, _ in shading])
             self.spaces = [self.space] if first_edges == 1 else [
                 self.space.with_roots(r) for r in self.space.farthest_roots(p0, int(first_edges))]
             placed = self.space.placed
@@ -323,7 +330,7 @@ class MeshMorph:
             else:
                 self.alignment = RigidAlignment.identity("screw")
             self._p0, self._p1 = p0, self.alignment.apply(p1)
-            self.point0 = self.space.encode(self._p0)
+            self.point0 = self.space.encode(self._p0, shading[0][0])  # _p0 is p0
             self.point1 = self.space.encode(self._p1)
             self.method = self._resolve(method)
             self.candidates = int(candidates)
@@ -457,7 +464,7 @@ class MeshMorph:
     def _hinge_motion(self, space: MeshSpace) -> tuple[np.ndarray, np.ndarray]:
         """Per tree arc of `space` (A,): the dihedral angle at t = 0 and its change to t = 1,
         the shorter way round (in [-pi, pi))."""
-        a0, a1 = space.dihedrals(self._p0), space.dihedrals(self._p1)
+        a0, a1 = space.dihedrals(self._p0, self.point0.normals), space.dihedrals(self._p1, self.point1.normals)
         change = np.mod(a1 - a0 + np.pi, 2.0 * np.pi) - np.pi
         # a half turn is as short one way as the other: turn every such hinge the same way
         # about its edge oriented along a fixed direction, so parallel hinges (a fold by pi

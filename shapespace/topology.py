@@ -55,8 +55,10 @@ class Repair:
         return ~(self.duplicate | self.degenerate)
 
 
-def repair_faces(faces: np.ndarray, poses: tuple[np.ndarray, ...], rel_area: float = 1e-12) -> Repair:
-    """Find duplicate faces and degenerate ones (repeated index, zero area in any pose)."""
+def repair_faces(faces: np.ndarray, poses: tuple[np.ndarray, ...], rel_area: float = 1e-12, *,
+                 areas: tuple[np.ndarray, ...] | None = None) -> Repair:
+    """Find duplicate faces and degenerate ones (repeated index, zero area in any pose); `areas`:
+    the faces' doubled areas (m,) per pose (`face_normals`), when the caller has them."""
     key = np.sort(faces, axis=1)
     n = int(key.max()) + 1
     if n < 2_000_000:
@@ -67,8 +69,8 @@ def repair_faces(faces: np.ndarray, poses: tuple[np.ndarray, ...], rel_area: flo
     duplicate[first] = False
     repeated = (key[:, 0] == key[:, 1]) | (key[:, 1] == key[:, 2])
     degenerate = repeated.copy()
-    for pose in poses:
-        _, area2 = face_normals(faces, pose)
+    for k, pose in enumerate(poses):
+        area2 = face_normals(faces, pose)[1] if areas is None else areas[k]
         scale = kernels.edge_square_sum(np.ascontiguousarray(faces, dtype=np.int64),
                                         np.ascontiguousarray(pose, dtype=np.float64)) / max(faces.shape[0] * 3, 1)
         degenerate |= area2 <= rel_area * max(scale, 1e-300)

@@ -8,10 +8,10 @@ import pytest
 from hypothesis import given, settings
 from hypothesis import strategies as st
 
-from shapespace import kernels
+from shapespace import kernels, topology
 from shapespace.jobs import mesh_job
 from shapespace.lsq import LeastSquaresSolver
-from shapespace.mesh import MeshMorph
+from shapespace.mesh import MeshMorph, MeshSpace
 from shapespace.specs import MeshSpec, Timing
 from tests.shapes import fold, grid_sheet, icosphere
 
@@ -240,3 +240,25 @@ def test_equal_rows_are_found_whatever_the_hashes_say():
     for v in range(500):
         matches = np.flatnonzero((key == key[v]).all(axis=1))
         assert first[v] == matches[0]
+
+
+def test_the_normals_a_morph_computes_once_are_the_ones_each_step_would_compute():
+    """MeshMorph computes each pose's face normals once and hands them to the repairs, the
+    forest weights, the encoding and the hinge angles: the same arrays as computed by each."""
+    faces, pose0, pose1 = _bumpy_sphere(21)
+    faces = np.concatenate([faces, [[0, 0, 1]]])  # a degenerate face: left out, its normal zeroed
+    morph = MeshMorph(faces, pose0, pose1, method="lsq")
+    space = morph.space
+    for mine, pose in ((morph.point0, morph._p0), (morph.point1, morph._p1)):
+        fresh = space.encode(pose)
+        np.testing.assert_array_equal(mine.normals, fresh.normals)
+        np.testing.assert_array_equal(mine.edge_lengths, fresh.edge_lengths)
+    angle0, change = morph._hinges[0]
+    np.testing.assert_array_equal(angle0, space.dihedrals(morph._p0))
+    np.testing.assert_array_equal(angle0 + change, angle0 + (np.mod(space.dihedrals(morph._p1) - angle0 + np.pi,
+                                                                       2 * np.pi) - np.pi))
+    repair = topology.repair_faces(space.faces, (morph._p0, morph.pose1[morph.keep]))
+    np.testing.assert_array_equal(space.repair.valid, repair.valid)
+    assert not space.repair.valid[-1]
+    rebuilt = MeshSpace(space.faces, (morph._p0, morph.pose1[morph.keep]), repair=repair)
+    np.testing.assert_array_equal(rebuilt.forest.order, space.forest.order)
