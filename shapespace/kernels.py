@@ -276,6 +276,53 @@ def fit_rest_edges(current, rest, normals):
 
 
 @njit(cache=True, nogil=True)
+def _place_hinged(corners, normals, dst, src, c, cu, cw, cx, pu, pw, root_pos, root_dir, root_normal, root_len,
+                  luw, lux, lwx, angle):
+    """Place one tree face into row `dst` of corners (., 3, 3) and normals (., 3): a root
+    (src < 0) from component c's first vertex, first-edge direction and normal; a child from
+    its parent's row `src`, its shared edge copied (parent slots pu, pw to its slots cu, cw)
+    and its normal the parent's turned about that edge by `angle`; then its third corner cx
+    from the lengths luw, lux, lwx (`walk_hinged`)."""
+    if src < 0:
+        for k in range(3):
+            corners[dst, cu, k] = root_pos[c, k]
+            corners[dst, cw, k] = root_pos[c, k] + root_len[c] * root_dir[c, k]
+            normals[dst, k] = root_normal[c, k]
+    else:
+        for k in range(3):
+            corners[dst, cu, k] = corners[src, pu, k]
+            corners[dst, cw, k] = corners[src, pw, k]
+        ex = corners[dst, cw, 0] - corners[dst, cu, 0]
+        ey = corners[dst, cw, 1] - corners[dst, cu, 1]
+        ez = corners[dst, cw, 2] - corners[dst, cu, 2]
+        d = np.sqrt(ex * ex + ey * ey + ez * ez)
+        px, py, pz = normals[src, 0], normals[src, 1], normals[src, 2]
+        # a collapsed shared edge has no axis: the child keeps the parent's normal
+        ca, sa = 1.0, 0.0
+        if d > _EPS:
+            ex /= d
+            ey /= d
+            ez /= d
+            dot = px * ex + py * ey + pz * ez
+            mx, my, mz = px - dot * ex, py - dot * ey, pz - dot * ez
+            mn = np.sqrt(mx * mx + my * my + mz * mz)
+            if mn > 1e-12:
+                px, py, pz = mx / mn, my / mn, mz / mn
+            ca = np.cos(angle)
+            sa = np.sin(angle)
+        # rotate the parent's normal about e: cos(phi) n + sin(phi) e x n (n perpendicular to e)
+        normals[dst, 0] = ca * px + sa * (ey * pz - ez * py)
+        normals[dst, 1] = ca * py + sa * (ez * px - ex * pz)
+        normals[dst, 2] = ca * pz + sa * (ex * py - ey * px)
+    xx, xy, xz = _apex(corners[dst, cu, 0], corners[dst, cu, 1], corners[dst, cu, 2],
+                       corners[dst, cw, 0], corners[dst, cw, 1], corners[dst, cw, 2], luw, lux, lwx,
+                       normals[dst, 0], normals[dst, 1], normals[dst, 2])
+    corners[dst, cx, 0] = xx
+    corners[dst, cx, 1] = xy
+    corners[dst, cx, 2] = xz
+
+
+@njit(cache=True, nogil=True)
 def walk_hinged(root_face, root_pos, root_dir, root_normal, root_len, comp_start, arc_face, arc_parent,
                 arc_cu, arc_cw, arc_cx, parent_cu, parent_cw, arc_euw, arc_eux, arc_ewx, lengths, angles, n_faces):
     """Place every tree face on its own, each child turned from its parent about their shared
@@ -291,51 +338,40 @@ def walk_hinged(root_face, root_pos, root_dir, root_normal, root_len, comp_start
     """
     corners = np.zeros((n_faces, 3, 3))
     normals = np.zeros((n_faces, 3))
-    n_comp = root_face.shape[0]
-    for c in range(n_comp):
+    for c in range(root_face.shape[0]):
         for a in range(comp_start[c], comp_start[c + 1]):
-            f = arc_face[a]
-            p = arc_parent[a]
-            cu, cw, cx = arc_cu[a], arc_cw[a], arc_cx[a]
-            if p < 0:
-                for k in range(3):
-                    corners[f, cu, k] = root_pos[c, k]
-                    corners[f, cw, k] = root_pos[c, k] + root_len[c] * root_dir[c, k]
-                    normals[f, k] = root_normal[c, k]
-            else:
-                for k in range(3):
-                    corners[f, cu, k] = corners[p, parent_cu[a], k]
-                    corners[f, cw, k] = corners[p, parent_cw[a], k]
-                ex = corners[f, cw, 0] - corners[f, cu, 0]
-                ey = corners[f, cw, 1] - corners[f, cu, 1]
-                ez = corners[f, cw, 2] - corners[f, cu, 2]
-                d = np.sqrt(ex * ex + ey * ey + ez * ez)
-                px, py, pz = normals[p, 0], normals[p, 1], normals[p, 2]
-                # a collapsed shared edge has no axis: the child keeps the parent's normal
-                ca, sa = 1.0, 0.0
-                if d > _EPS:
-                    ex /= d
-                    ey /= d
-                    ez /= d
-                    dot = px * ex + py * ey + pz * ez
-                    mx, my, mz = px - dot * ex, py - dot * ey, pz - dot * ez
-                    mn = np.sqrt(mx * mx + my * my + mz * mz)
-                    if mn > 1e-12:
-                        px, py, pz = mx / mn, my / mn, mz / mn
-                    ca = np.cos(angles[a])
-                    sa = np.sin(angles[a])
-                # rotate the parent's normal about e: cos(phi) n + sin(phi) e x n (n perpendicular to e)
-                normals[f, 0] = ca * px + sa * (ey * pz - ez * py)
-                normals[f, 1] = ca * py + sa * (ez * px - ex * pz)
-                normals[f, 2] = ca * pz + sa * (ex * py - ey * px)
-            xx, xy, xz = _apex(corners[f, cu, 0], corners[f, cu, 1], corners[f, cu, 2],
-                               corners[f, cw, 0], corners[f, cw, 1], corners[f, cw, 2],
-                               lengths[arc_euw[a]], lengths[arc_eux[a]], lengths[arc_ewx[a]],
-                               normals[f, 0], normals[f, 1], normals[f, 2])
-            corners[f, cx, 0] = xx
-            corners[f, cx, 1] = xy
-            corners[f, cx, 2] = xz
+            _place_hinged(corners, normals, arc_face[a], arc_parent[a], c, arc_cu[a], arc_cw[a], arc_cx[a],
+                          parent_cu[a], parent_cw[a], root_pos, root_dir, root_normal, root_len,
+                          lengths[arc_euw[a]], lengths[arc_eux[a]], lengths[arc_ewx[a]], angles[a])
     return corners, normals
+
+
+@njit(cache=True, nogil=True)
+def walk_fit(root_pos, root_dir, root_normal, root_len, comp_start, parent_arc, arc_cu, arc_cw, arc_cx,
+             parent_cu, parent_cw, arc_euw, arc_eux, arc_ewx, lengths, angles, arc_local, rhs, sums):
+    """`walk_hinged` and `add_face_edges` in one pass, for the least-squares fit: every tree face
+    placed as there, into rows in walk order (a parent's row is parent_arc[a], -1 at a root), so
+    the walk reads and writes memory in sequence; each placed face's edge vectors added to
+    rhs (nu, 3) and its corners to sums (nu, 3) at once, arc_local (A, 3) its vertices in the
+    solver's numbering. Returns the normals (A, 3) in walk order."""
+    n_arcs = parent_arc.shape[0]
+    corners = np.empty((n_arcs, 3, 3))
+    normals = np.empty((n_arcs, 3))
+    for c in range(root_pos.shape[0]):
+        for a in range(comp_start[c], comp_start[c + 1]):
+            _place_hinged(corners, normals, a, parent_arc[a], c, arc_cu[a], arc_cw[a], arc_cx[a],
+                          parent_cu[a], parent_cw[a], root_pos, root_dir, root_normal, root_len,
+                          lengths[arc_euw[a]], lengths[arc_eux[a]], lengths[arc_ewx[a]], angles[a])
+            for corner in range(3):
+                following = corner + 1 if corner < 2 else 0
+                tail = arc_local[a, corner]
+                head = arc_local[a, following]
+                for k in range(3):
+                    g = corners[a, following, k] - corners[a, corner, k]
+                    rhs[head, k] += g
+                    rhs[tail, k] -= g
+                    sums[tail, k] += corners[a, corner, k]
+    return normals
 
 
 @njit(cache=True, nogil=True)

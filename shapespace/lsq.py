@@ -122,6 +122,7 @@ class LeastSquaresSolver:
         self.used = np.flatnonzero(used)
         index = np.full(n_vertices, -1, dtype=np.int64)
         index[self.used] = np.arange(self.used.size)
+        self._index = index
         local = index[self.faces]
         nu = self.used.size
         # D^T D without D: -1 per directed face edge between its ends (both ways), the degree on
@@ -175,13 +176,25 @@ class LeastSquaresSolver:
     def prepare(self, placements: list[np.ndarray]) -> tuple[np.ndarray, np.ndarray]:
         """The part of `fit` before the solve, (right-hand side D^T g (nu, 3), anchors (nu, 3)):
         compiled and free of the GIL, so a frame can be prepared while another is solved."""
-        rhs = np.zeros((self.used.size, 3))
-        sums = np.zeros((self.used.size, 3))
+        rhs, sums = self.accumulators()
         for corners in placements:
             kernels.add_face_edges(np.ascontiguousarray(corners, dtype=np.float64), self._valid_faces, self._local,
                                    rhs, sums)
-        scale = 1.0 / len(placements)
+        return self.prepared(rhs, sums, len(placements))
+
+    def accumulators(self) -> tuple[np.ndarray, np.ndarray]:
+        """Zeroed (right-hand side, corner sums), (nu, 3) each, for `kernels.add_face_edges` or
+        `kernels.walk_fit` to add placements to."""
+        return np.zeros((self.used.size, 3)), np.zeros((self.used.size, 3))
+
+    def prepared(self, rhs: np.ndarray, sums: np.ndarray, count: int) -> tuple[np.ndarray, np.ndarray]:
+        """`prepare`'s (right-hand side, anchors) from the accumulated sums of `count` placements."""
+        scale = 1.0 / count
         return rhs * scale, sums * (scale * self._inverse_count[:, None])
+
+    def local_vertices(self, faces: np.ndarray) -> np.ndarray:
+        """The vertices of valid faces (k, 3) in the solver's numbering (the used vertices')."""
+        return self._index[faces]
 
     def solve_prepared(self, prepared: tuple[np.ndarray, np.ndarray]) -> np.ndarray:
         """Positions (nu, 3) from `prepare`'s (right-hand side, anchors)."""

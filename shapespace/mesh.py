@@ -154,6 +154,9 @@ class MeshSpace:
             np.ascontiguousarray(f, dtype=np.int64), np.ascontiguousarray(self.face_edges, dtype=np.int64),
             order, self.forest.parent)
         self.arc_face = order
+        position = np.empty(f.shape[0], dtype=np.int64)
+        position[order] = np.arange(order.size)
+        self.arc_parent_arc = np.where(self.arc_parent >= 0, position[np.maximum(self.arc_parent, 0)], -1)
         roots = self.forest.roots
         self.root_u = f[roots, 0]
         self.root_w = f[roots, 1]
@@ -230,6 +233,18 @@ class MeshSpace:
             self.forest.comp_start, self.arc_face, self.arc_parent, self.arc_cu, self.arc_cw, self.arc_cx,
             self.parent_cu, self.parent_cw, self.arc_euw, self.arc_eux, self.arc_ewx, lengths, angles,
             self.faces.shape[0])
+
+    def place_fit(self, first_vertices: np.ndarray, first_directions: np.ndarray, root_normals: np.ndarray,
+                  lengths: np.ndarray, angles: np.ndarray, arc_local: np.ndarray, rhs: np.ndarray,
+                  sums: np.ndarray) -> np.ndarray:
+        """The walk of `place_hinged`, added straight to a least-squares fit's sums (rhs, sums
+        (nu, 3), `LeastSquaresSolver.accumulators`; arc_local (A, 3): each tree face's vertices in
+        the solver's numbering, in walk order) without keeping the placed corners. Returns the
+        faces' normals (A, 3) in walk order (`arc_face`)."""
+        return kernels.walk_fit(
+            first_vertices, first_directions, root_normals, lengths[self.root_edge], self.forest.comp_start,
+            self.arc_parent_arc, self.arc_cu, self.arc_cw, self.arc_cx, self.parent_cu, self.parent_cw,
+            self.arc_euw, self.arc_eux, self.arc_ewx, lengths, angles, arc_local, rhs, sums)
 
     def candidate_counts(self, budget: int) -> np.ndarray:
         """Final candidate count per vertex under the exponential algorithm, from the topology
@@ -485,14 +500,19 @@ class MeshMorph:
         shared edge by its lerped dihedral angle: a normal turning by about pi has no defined
         great circle of its own, but its face's hinge angle does, so the walk is continuous
         in t and exact (every face a rigid copy) for folds and rigid motions."""
+        first, frame, lengths, angles = self._targets(t, space)
+        corners, normals = self.spaces[space].place_hinged(first, frame[:, :, 0], frame[:, :, 2], lengths, angles)
+        return MeshPoint(first, frame[:, :, 0], lengths, normals), corners
+
+    def _targets(self, t: float, space: int) -> tuple[np.ndarray, np.ndarray, np.ndarray, np.ndarray]:
+        """What the walk of `spaces[space]` places at scalar t (`placed_at`): first vertices
+        (C, 3), root frames (C, 3, 3) (columns: first edge, its perpendicular, normal), edge
+        lengths (E,) and hinge angles (A,)."""
         first0, first1, rot0, delta = self._roots[space]
         angle0, change = self._hinges[space]
         first = (1.0 - t) * first0 + t * first1
         frame = (Rotation.from_rotvec(t * delta) * rot0).as_matrix()
-        lengths = self.target_lengths(t)
-        corners, normals = self.spaces[space].place_hinged(first, frame[:, :, 0], frame[:, :, 2], lengths,
-                                                           angle0 + t * change)
-        return MeshPoint(first, frame[:, :, 0], lengths, normals), corners
+        return first, frame, self.target_lengths(t), angle0 + t * change
 
     def point_at(self, t: float, space: int = 0) -> MeshPoint:
         """The interpolated shape-space point at scalar t (in pose0's frame), with the first
@@ -554,22 +574,37 @@ class MeshMorph:
         mats, shift = self.alignment.motions(np.array([t]))
         return self.alignment.move(out[None], mats, shift)[0, self.inverse]
 
-    def _place_lsq(self, t: float) -> tuple[list[MeshPoint], tuple[np.ndarray, np.ndarray]]:
-        """The walk of every space at scalar t: its points (`placed_at`) and the fit's prepared
-        right-hand side of their placed corners (`LeastSquaresSolver.prepare`)."""
-        placed = [self.placed_at(t, i) for i in range(len(self.spaces))]
-        return [p for p, _ in placed], self.solver.prepare([c for _, c in placed])
+    def _place_lsq(self, t: float) -> tuple[tuple[np.ndarray, np.ndarray | None], tuple[np.ndarray, np.ndarray]]:
+        """The walk of every space at scalar t, straight into the fit's prepared right-hand side
+        (`LeastSquaresSolver.prepare`): ((edge lengths (E,), the first space's face normals
+        (m, 3) when the refinement needs them, else None), (right-hand side, anchors))."""
+        solver = self.solver
+        rhs, sums = solver.accumulators()
+        normals = None
+        for i, (space, arc_local) in enumerate(zip(self.spaces, self._arc_local)):
+            first, frame, lengths, angles = self._targets(t, i)
+            walked = space.place_fit(first, np.ascontiguousarray(frame[:, :, 0]), np.ascontiguousarray(frame[:, :, 2]),
+                                     lengths, angles, arc_local, rhs, sums)
+            if i == 0 and self.iterations:
+                normals = np.zeros((space.faces.shape[0], 3))
+                normals[space.arc_face] = walked
+        return (lengths, normals), solver.prepared(rhs, sums, len(self.spaces))
+
+    @cached_property
+    def _arc_local(self) -> list[np.ndarray]:
+        """Per space: its tree faces' vertices (A, 3) in walk order, in the solver's numbering."""
+        return [np.ascontiguousarray(self.solver.local_vertices(space.faces[space.arc_face])) for space in self.spaces]
 
     def _decode_lsq(self, t: float, placed: tuple | None = None) -> np.ndarray:
         """Vertex positions (k, 3) at t by the least-squares reconstruction of the walks `placed`
         (`_place_lsq(t)`, walked here when None), one frame at a time (a back-substitution is
         fastest with the three coordinate columns alone)."""
         solver, valid = self.solver, self.space.valid
-        points, prepared = self._place_lsq(t) if placed is None else placed
+        (lengths, normals), prepared = self._place_lsq(t) if placed is None else placed
         x = solver.solve_prepared(prepared)[None]
         if self.iterations:
-            rest = rest_triangles(self.space.face_edges[valid], points[0].edge_lengths[None])
-            x = solver.refine(x, rest, points[0].normals[valid][None], self.iterations)
+            rest = rest_triangles(self.space.face_edges[valid], lengths[None])
+            x = solver.refine(x, rest, normals[valid][None], self.iterations)
         out = (1.0 - t) * self._p0 + t * self._p1
         out[solver.used] = x[0]
         return out

@@ -262,3 +262,24 @@ def test_the_normals_a_morph_computes_once_are_the_ones_each_step_would_compute(
     assert not space.repair.valid[-1]
     rebuilt = MeshSpace(space.faces, (morph._p0, morph.pose1[morph.keep]), repair=repair)
     np.testing.assert_array_equal(rebuilt.forest.order, space.forest.order)
+
+
+@pytest.mark.parametrize("first_edges", [1, 3])
+def test_the_fused_walk_places_what_the_walk_places_and_sums_what_prepare_sums(first_edges):
+    """`kernels.walk_fit` (the walk in walk order, added straight to the fit) against
+    `place_hinged` (face order) followed by `LeastSquaresSolver.prepare`: the same normals bit for
+    bit, the same right-hand side and anchors to rounding (the sums are added in another order)."""
+    faces, pose0, pose1 = _bumpy_sphere(17)
+    morph = MeshMorph(faces, pose0, pose1, method="lsq", first_edges=first_edges, iterations=1)
+    for t in (0.0, 0.3, 1.0):
+        placed = [morph.placed_at(t, i) for i in range(len(morph.spaces))]
+        rhs, anchors = morph.solver.prepare([corners for _, corners in placed])
+        (lengths, normals), (fused_rhs, fused_anchors) = morph._place_lsq(t)
+        scale = np.abs(rhs).max()
+        np.testing.assert_allclose(fused_rhs, rhs, rtol=0, atol=1e-13 * scale)
+        np.testing.assert_allclose(fused_anchors, anchors, rtol=0, atol=1e-13 * np.abs(anchors).max())
+        np.testing.assert_array_equal(normals, placed[0][0].normals)
+        np.testing.assert_array_equal(lengths, placed[0][0].edge_lengths)
+        space = morph.spaces[0]
+        np.testing.assert_array_equal(space.arc_face[space.arc_parent_arc[space.arc_parent >= 0]],
+                                      space.arc_parent[space.arc_parent >= 0])
