@@ -340,8 +340,9 @@ class MeshMorph:
                 self.space.with_roots(r) for r in self.space.farthest_roots(p0, int(first_edges))]
             placed = self.space.placed
             if align:
-                self.alignment = (RigidAlignment.fit(p0[placed], p1[placed], motion="screw") if placed.any()
-                                  else RigidAlignment.fit(p0, p1, motion="screw"))
+                some = placed.any() and not placed.all()  # else all points (no copies of every vertex)
+                self.alignment = RigidAlignment.fit(p0[placed] if some else p0, p1[placed] if some else p1,
+                                                    motion="screw")
             else:
                 self.alignment = RigidAlignment.identity("screw")
             self._p0, self._p1 = p0, self.alignment.apply(p1)
