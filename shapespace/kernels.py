@@ -644,3 +644,163 @@ def first_of_equal_rows(key, hashes, order):
                 i = j
         start = end
     return rep
+
+
+@njit(cache=True, inline="always")
+def _corner_edge(faces, f, c):
+    """The sorted ids (lo, hi) of face f's edge opposite corner c (corners c + 1 and c + 2)."""
+    a = faces[f, 1 if c == 0 else (2 if c == 1 else 0)]
+    b = faces[f, 2 if c == 0 else (0 if c == 1 else 1)]
+    return min(a, b), max(a, b)
+
+
+@njit(cache=True, nogil=True)
+def unique_edges(faces, n_ids):
+    """(edges (E, 2), face_edges (m, 3)) of faces (m, 3) int64 with ids in [0, n_ids): the
+    sorted vertex pair (lo, hi) of the edge opposite each corner, numbered in lexicographic order.
+
+    The 3m pairs go into buckets by lo with a counting sort, each as one int64 hi << 32 | its
+    corner's slot (so n_ids <= 2**31 and 3m <= 2**32), and each bucket is sorted: by insertion
+    when short (about 6 pairs on a manifold mesh), by merge sort when long (a fan around one
+    vertex), so no input costs more than m log m.
+    """
+    m = faces.shape[0]
+    if n_ids > 1 << 31 or 3 * m > 1 << 32:
+        raise ValueError("unique_edges takes at most 2**31 vertex ids and 2**32 / 3 faces")
+    start = np.zeros(n_ids + 2, dtype=np.int64)  # counts, then start[lo + 1] is bucket lo's next free slot
+    for f in range(m):
+        for c in range(3):
+            lo, _ = _corner_edge(faces, f, c)
+            start[lo + 2] += 1
+    for v in range(n_ids):
+        start[v + 2] += start[v + 1]
+    bucketed = np.empty(3 * m, dtype=np.int64)
+    for f in range(m):
+        for c in range(3):
+            lo, hi = _corner_edge(faces, f, c)
+            bucketed[start[lo + 1]] = hi << 32 | (3 * f + c)
+            start[lo + 1] += 1
+    n_edges = 0
+    for v in range(n_ids):
+        s, e = start[v], start[v + 1]
+        if e - s <= 32:
+            for i in range(s + 1, e):
+                x = bucketed[i]
+                j = i - 1
+                while j >= s and bucketed[j] > x:
+                    bucketed[j + 1] = bucketed[j]
+                    j -= 1
+                bucketed[j + 1] = x
+        else:
+            run = bucketed[s:e]
+            run[:] = run[np.argsort(run, kind="mergesort")]
+        for i in range(s, e):
+            if i == s or bucketed[i] >> 32 != bucketed[i - 1] >> 32:
+                n_edges += 1
+    edges = np.empty((n_edges, 2), dtype=np.int64)
+    face_edges = np.empty(3 * m, dtype=np.int64)
+    k = -1
+    for v in range(n_ids):
+        for i in range(start[v], start[v + 1]):
+            if i == start[v] or bucketed[i] >> 32 != bucketed[i - 1] >> 32:
+                k += 1
+                edges[k, 0] = v
+                edges[k, 1] = bucketed[i] >> 32
+            face_edges[bucketed[i] & 0xFFFFFFFF] = k
+    return edges, face_edges.reshape(m, 3)
+
+
+@njit(cache=True, nogil=True)
+def dual_graph(face_edges, valid, n_edges):
+    """(arcs (a, 2), arc_edges (a,), non-manifold edge count) of the valid faces (m,) bool, with
+    face_edges (m, 3) int64 ids in [0, n_edges) (larger ids extend the count): one arc per edge
+    that valid faces hold exactly twice, from its first holder to its second in face order
+    (none when one face holds it twice), arcs in edge order; held more than twice is non-manifold."""
+    m = face_edges.shape[0]
+    n = n_edges
+    for f in range(m):
+        if valid[f]:
+            for c in range(3):
+                if face_edges[f, c] < 0:
+                    raise ValueError("face_edges holds a negative edge id")
+                n = max(n, face_edges[f, c] + 1)
+    count = np.zeros(n, dtype=np.int64)
+    first = np.empty(n, dtype=np.int64)
+    second = np.empty(n, dtype=np.int64)
+    for f in range(m):
+        if valid[f]:
+            for c in range(3):
+                e = face_edges[f, c]
+                if count[e] == 0:
+                    first[e] = f
+                elif count[e] == 1:
+                    second[e] = f
+                count[e] += 1
+    n_arcs = 0
+    nonmanifold = 0
+    for e in range(n):
+        if count[e] == 2 and first[e] != second[e]:
+            n_arcs += 1
+        elif count[e] > 2:
+            nonmanifold += 1
+    arcs = np.empty((n_arcs, 2), dtype=np.int64)
+    arc_edges = np.empty(n_arcs, dtype=np.int64)
+    a = 0
+    for e in range(n):
+        if count[e] == 2 and first[e] != second[e]:
+            arcs[a, 0] = first[e]
+            arcs[a, 1] = second[e]
+            arc_edges[a] = e
+            a += 1
+    return arcs, arc_edges, nonmanifold
+
+
+@njit(cache=True, nogil=True)
+def duplicate_faces(faces, n_ids):
+    """(key (m, 3) each face's ids sorted, duplicate (m,) bool: True where an earlier face has the
+    same key) of faces (m, 3) int64 with ids in [0, n_ids). Faces go into buckets by their
+    smallest id with a counting sort (ascending within each); a short bucket compares each face
+    with the earlier ones, a long one (a fan) is sorted stably by the other two ids, so any input
+    costs at most m log m."""
+    m = faces.shape[0]
+    key = np.empty((m, 3), dtype=np.int64)
+    for f in range(m):
+        a, b, c = faces[f, 0], faces[f, 1], faces[f, 2]
+        if a > b:
+            a, b = b, a
+        if b > c:
+            b, c = c, b
+        if a > b:
+            a, b = b, a
+        key[f, 0], key[f, 1], key[f, 2] = a, b, c
+    start = np.zeros(n_ids + 2, dtype=np.int64)  # counts, then start[v + 1] is bucket v's next free slot
+    for f in range(m):
+        start[key[f, 0] + 2] += 1
+    for v in range(n_ids):
+        start[v + 2] += start[v + 1]
+    order = np.empty(m, dtype=np.int64)
+    for f in range(m):
+        order[start[key[f, 0] + 1]] = f
+        start[key[f, 0] + 1] += 1
+    duplicate = np.zeros(m, dtype=np.bool_)
+    for v in range(n_ids):
+        s, e = start[v], start[v + 1]
+        if e - s <= 16:
+            for i in range(s + 1, e):
+                f = order[i]
+                for j in range(s, i):
+                    g = order[j]
+                    if key[g, 1] == key[f, 1] and key[g, 2] == key[f, 2]:
+                        duplicate[f] = True
+                        break
+        else:
+            run = order[s:e].copy()
+            for c in (2, 1):
+                values = np.empty(run.shape[0], dtype=np.int64)
+                for i in range(run.shape[0]):
+                    values[i] = key[run[i], c]
+                run = run[np.argsort(values, kind="mergesort")]
+            for i in range(1, run.shape[0]):
+                f, g = run[i], run[i - 1]
+                duplicate[f] = key[f, 1] == key[g, 1] and key[f, 2] == key[g, 2]
+    return key, duplicate
