@@ -32,6 +32,7 @@ from .mesh import MeshMorph
 from .methods import resolve_options
 from .skeleton import SkeletonMorph
 from .specs import MAX_COORDINATE, Limits, MeshSpec, SkeletonSpec, Timing, check_count
+from .topology import spans
 
 SKELETON_BATCH_POINTS = 20_000
 
@@ -356,7 +357,7 @@ def _seam_bytes(spec: MeshSpec, k: int) -> int:
 
 
 def _extent(points: np.ndarray) -> float:
-    return float(np.ptp(points, axis=0).max()) if len(points) > 1 else 0.0
+    return float(spans(points).max()) if len(points) > 1 else 0.0
 
 
 def _check_not_collapsed(job: MorphJob, pose0: np.ndarray, pose1: np.ndarray | None) -> None:

@@ -558,6 +558,19 @@ def walk_schedule(faces, face_edges, order, parent):
 
 
 @njit(cache=True, nogil=True)
+def bounding_box(points, lo, hi):
+    """Widen the box lo, hi (3,) to hold every row of points (n, 3), in one pass (numpy's
+    ptp over axis 0 makes a strided pass per axis and bound)."""
+    for i in range(points.shape[0]):
+        for k in range(3):
+            v = points[i, k]
+            if v < lo[k]:
+                lo[k] = v
+            if v > hi[k]:
+                hi[k] = v
+
+
+@njit(cache=True, nogil=True)
 def tree_preorder(indptr, indices, starts):
     """Depth-first preorder of a forest given as a symmetric CSR adjacency (indptr (N + 1,),
     indices sorted per row), walked from each of `starts` (ascending) not yet reached, in turn.

@@ -393,14 +393,14 @@ class MeshMorph:
         if weld is False or weld is None:
             return np.arange(n), np.arange(n)
         if weld is True:
-            diag = float(np.linalg.norm(np.ptp(np.concatenate([self.pose0, self.pose1]), axis=0)))
+            diag = float(np.linalg.norm(topology.spans(self.pose0, self.pose1)))
             tol = 1e-9 * diag if diag > 0 else 1e-12
         else:
             tol = float(weld)
             if not np.isfinite(tol) or tol <= 0:
                 raise validation.InputShapeError(f"weld tolerance must be a positive number, got {weld!r}",
                                                  field="weld")
-            extent = float(np.max(np.ptp(np.concatenate([self.pose0, self.pose1]), axis=0)))
+            extent = float(np.max(topology.spans(self.pose0, self.pose1)))
             if extent / tol > 1e15:
                 raise validation.InputShapeError(
                     f"weld tolerance {tol:g} is too small for a mesh {extent:g} across: the extent / tolerance "

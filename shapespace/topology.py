@@ -28,6 +28,15 @@ def edge_lengths(edges: np.ndarray, vertices: np.ndarray) -> np.ndarray:
                                 np.ascontiguousarray(vertices, dtype=np.float64))
 
 
+def spans(*points: np.ndarray) -> np.ndarray:
+    """The extent (3,) along each axis of all the rows of finite (n, 3) arrays together, as
+    np.ptp(np.concatenate(points), axis=0), without the copy; zeros when there are no rows."""
+    lo, hi = np.full(3, np.inf), np.full(3, -np.inf)
+    for array in points:
+        kernels.bounding_box(np.ascontiguousarray(array, dtype=np.float64), lo, hi)
+    return np.where(hi >= lo, hi - lo, 0.0)
+
+
 def unique_edges(faces: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
     """(edges (E, 2) sorted pairs in lexicographic order, face_edges (m, 3) edge id opposite
     each corner), int64.

@@ -283,3 +283,13 @@ def test_the_fused_walk_places_what_the_walk_places_and_sums_what_prepare_sums(f
         space = morph.spaces[0]
         np.testing.assert_array_equal(space.arc_face[space.arc_parent_arc[space.arc_parent >= 0]],
                                       space.arc_parent[space.arc_parent >= 0])
+
+
+@settings(max_examples=40, deadline=None)
+@given(st.integers(0, 2**32 - 1), st.integers(1, 3), st.integers(1, 40))
+def test_spans_are_numpys_ptp_of_the_arrays_together(seed, count, rows):
+    rng = np.random.default_rng(seed)
+    arrays = [rng.normal(scale=10.0 ** rng.integers(-3, 4), size=(rows, 3)) + rng.normal(size=3) * 1e3
+              for _ in range(count)]
+    np.testing.assert_array_equal(topology.spans(*arrays), np.ptp(np.concatenate(arrays), axis=0))
+    assert topology.spans(np.zeros((0, 3))).tolist() == [0.0, 0.0, 0.0]
