@@ -320,6 +320,7 @@ class MeshMorph:
         self.pose1 = validation.points("pose1", pose1, n)
         self.faces = validation.faces(faces, n)
         self.keep, self.inverse = self._weld(weld)
+        self._welded = self.keep.size < n  # else frames are already in the caller's order
         p0, p1 = self.pose0[self.keep], self.pose1[self.keep]
         faces_w = self.inverse[self.faces]
         shading = [topology.face_normals(faces_w, p) for p in (p0, p1)]  # (normals, doubled areas) per pose
@@ -448,7 +449,8 @@ class MeshMorph:
         t, scalar = validation.times(times)
         decode = self._decode_lsq if self.method == "lsq" else self._decode
         frames = np.stack([decode(float(tk)) for tk in t])
-        frames = self.alignment.unalign(frames, t)[:, self.inverse]
+        frames = self.alignment.unalign(frames, t)
+        frames = frames[:, self.inverse] if self._welded else frames
         return frames[0] if scalar else frames
 
     @cached_property
@@ -555,7 +557,8 @@ class MeshMorph:
                 if k + 1 < t.size:
                     ahead = ahead_of(k + 1)
                 frame = self._decode_lsq(float(t[k]), placed)[None]
-                yield self.alignment.move(frame, mats[k:k + 1], shift[k:k + 1])[0, self.inverse]
+                moved = self.alignment.move(frame, mats[k:k + 1], shift[k:k + 1])[0]
+                yield moved[self.inverse] if self._welded else moved
 
     def walk(self, times) -> dict[float, tuple]:
         """The first decoding stage of 'lsq' (`frames`) at each of `times`, {t: walk}, the
@@ -573,7 +576,8 @@ class MeshMorph:
         out = (1.0 - t) * self._p0 + t * self._p1
         out[self.solver.used] = walked[1][1]
         mats, shift = self.alignment.motions(np.array([t]))
-        return self.alignment.move(out[None], mats, shift)[0, self.inverse]
+        moved = self.alignment.move(out[None], mats, shift)[0]
+        return moved[self.inverse] if self._welded else moved
 
     def _place_lsq(self, t: float) -> tuple[tuple[np.ndarray, np.ndarray | None], tuple[np.ndarray, np.ndarray]]:
         """The walk of every space at scalar t, straight into the fit's prepared right-hand side
@@ -606,6 +610,8 @@ class MeshMorph:
         if self.iterations:
             rest = rest_triangles(self.space.face_edges[valid], lengths[None])
             x = solver.refine(x, rest, normals[valid][None], self.iterations)
+        if solver.used.size == self._p0.shape[0]:  # every vertex in a valid face: none moves linearly
+            return x[0]
         out = (1.0 - t) * self._p0 + t * self._p1
         out[solver.used] = x[0]
         return out
