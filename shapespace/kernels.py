@@ -558,6 +558,119 @@ def walk_schedule(faces, face_edges, order, parent):
 
 
 @njit(cache=True, nogil=True)
+def _stable_order(values):
+    """np.argsort(values, kind="stable") of finite values >= 0 (n,): an LSD radix sort of their
+    bits, which order as the numbers do when none is negative; passes whose digit is the same for
+    every value are skipped (the exponent's, for weights within one binade or two)."""
+    keys = values.view(np.uint64)
+    n = keys.shape[0]
+    order = np.arange(n)
+    sorted_keys = keys.copy()
+    spare_order = np.empty(n, dtype=np.int64)
+    spare_keys = np.empty(n, dtype=np.uint64)
+    count = np.empty(2049, dtype=np.int64)
+    for shift in range(0, 64, 11):
+        count[:] = 0
+        for i in range(n):
+            count[((sorted_keys[i] >> shift) & 2047) + 1] += 1
+        if n == 0 or count[((sorted_keys[0] >> shift) & 2047) + 1] == n:
+            continue
+        for b in range(2048):
+            count[b + 1] += count[b]
+        for i in range(n):
+            digit = (sorted_keys[i] >> shift) & 2047
+            spare_order[count[digit]] = order[i]
+            spare_keys[count[digit]] = sorted_keys[i]
+            count[digit] += 1
+        order, spare_order = spare_order, order
+        sorted_keys, spare_keys = spare_keys, sorted_keys
+    return order
+
+
+@njit(cache=True, nogil=True)
+def _find(root, x):
+    while root[x] != x:
+        root[x] = root[root[x]]
+        x = root[x]
+    return x
+
+
+@njit(cache=True, nogil=True)
+def minimum_spanning_forest(rows, cols, weights, n):
+    """The minimum spanning forest of an undirected graph on n nodes with (a,) arcs rows -> cols
+    of positive weights, as scipy's minimum_spanning_tree finds it, and as the symmetric CSR
+    adjacency (indptr (n + 1,), indices sorted in each row) that `tree_preorder` walks.
+
+    scipy's rule, so the forest is the same: the arcs in CSR order (by row, then column; equal
+    pairs merged, their weights summed in input order), then Kruskal over them in stable order of
+    weight: an arc joins the forest when its ends are in different trees."""
+    a = rows.shape[0]
+    start = np.zeros(n + 1, dtype=np.int64)
+    for k in range(a):
+        start[rows[k] + 1] += 1
+    for v in range(n):
+        start[v + 1] += start[v]
+    slot = start[:-1].copy()
+    by_row = np.empty(a, dtype=np.int64)
+    for k in range(a):
+        by_row[slot[rows[k]]] = k
+        slot[rows[k]] += 1
+    for v in range(n):  # stable insertion sort by column within each row (at most 3 arcs per face)
+        for i in range(start[v] + 1, start[v + 1]):
+            k = by_row[i]
+            j = i - 1
+            while j >= start[v] and cols[by_row[j]] > cols[k]:
+                by_row[j + 1] = by_row[j]
+                j -= 1
+            by_row[j + 1] = k
+    entry_row = np.empty(a, dtype=np.int64)
+    entry_col = np.empty(a, dtype=np.int64)
+    entry_weight = np.empty(a, dtype=np.float64)
+    m = 0
+    for v in range(n):
+        for i in range(start[v], start[v + 1]):
+            k = by_row[i]
+            if m > 0 and entry_row[m - 1] == v and entry_col[m - 1] == cols[k]:
+                entry_weight[m - 1] += weights[k]
+            else:
+                entry_row[m] = v
+                entry_col[m] = cols[k]
+                entry_weight[m] = weights[k]
+                m += 1
+    root = np.arange(n)
+    degree = np.zeros(n + 1, dtype=np.int64)
+    kept = np.zeros(m, dtype=np.bool_)
+    for k in _stable_order(entry_weight[:m]):
+        r, c = _find(root, entry_row[k]), _find(root, entry_col[k])
+        if r != c:
+            root[r] = c
+            kept[k] = True
+            degree[entry_row[k] + 1] += 1
+            degree[entry_col[k] + 1] += 1
+    for v in range(n):
+        degree[v + 1] += degree[v]
+    indptr = degree
+    indices = np.empty(indptr[n], dtype=np.int64)
+    fill = indptr[:-1].copy()
+    for k in range(m):
+        if kept[k]:
+            r, c = entry_row[k], entry_col[k]
+            indices[fill[r]] = c
+            fill[r] += 1
+            indices[fill[c]] = r
+            fill[c] += 1
+    for v in range(n):
+        for i in range(indptr[v] + 1, indptr[v + 1]):
+            x = indices[i]
+            j = i - 1
+            while j >= indptr[v] and indices[j] > x:
+                indices[j + 1] = indices[j]
+                j -= 1
+            indices[j + 1] = x
+    return indptr, indices
+
+
+@njit(cache=True, nogil=True)
 def bounding_box(points, lo, hi):
     """Widen the box lo, hi (3,) to hold every row of points (n, 3), in one pass (numpy's
     ptp over axis 0 makes a strided pass per axis and bound)."""

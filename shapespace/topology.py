@@ -11,7 +11,7 @@ from dataclasses import dataclass
 
 import numpy as np
 from scipy.sparse import coo_matrix
-from scipy.sparse.csgraph import connected_components, minimum_spanning_tree
+from scipy.sparse.csgraph import connected_components
 
 from . import kernels
 
@@ -142,20 +142,19 @@ def spanning_forest(n_faces: int, valid: np.ndarray, graph: DualGraph, weights: 
                     roots: np.ndarray | None = None) -> SpanningForest:
     """Minimum spanning forest of the dual graph, walked depth-first from each component's root.
 
-    scipy drops zero-weight entries, so every weight is shifted by 1 (all spanning trees of a
-    component have the same arc count, so the minimum is unchanged). The components are walked
-    in the order of their roots (`kernels.tree_preorder`, scipy's depth-first rule compiled:
-    at 332,000 faces 13 ms instead of 60 ms of graph building and traversal in scipy).
+    Every weight is shifted by 1, as scipy needed (it drops zero-weight entries; all spanning
+    trees of a component have the same arc count, so the minimum is unchanged). The forest and
+    its walk are scipy's minimum_spanning_tree and depth_first_order compiled, rule for rule
+    (`kernels.minimum_spanning_forest`, `kernels.tree_preorder`; tests/test_spanning_forest.py
+    compares them with scipy): at 332,000 faces about 40 ms instead of 100.
     """
-    a = graph.arcs
-    mat = coo_matrix((weights + 1.0, (a[:, 0], a[:, 1])), shape=(n_faces, n_faces)).tocsr()
-    tree = minimum_spanning_tree(mat)
-    tree = (tree + tree.T).tocsr()
-    tree.sort_indices()
+    a = np.ascontiguousarray(graph.arcs, dtype=np.int64)
+    indptr, indices = kernels.minimum_spanning_forest(a[:, 0].copy(), a[:, 1].copy(),
+                                                      np.ascontiguousarray(weights + 1.0, dtype=np.float64), n_faces)
     # without given roots each component starts at its lowest valid face: walking the valid faces
     # in ascending order, every face not reached yet is one
     starts = np.flatnonzero(valid) if roots is None else np.unique(np.asarray(roots, dtype=np.int64))
-    order, parent = kernels.tree_preorder(tree.indptr.astype(np.int64), tree.indices.astype(np.int64), starts)
+    order, parent = kernels.tree_preorder(indptr, indices, starts)
     is_root = np.zeros(n_faces, dtype=bool)
     is_root[order[parent[order] < 0] if roots is None else np.asarray(roots, dtype=np.int64)] = True
     begins = np.flatnonzero(is_root[order])

@@ -97,3 +97,30 @@ def test_a_mesh_of_only_invalid_faces_has_an_empty_forest():
     forest = topology.spanning_forest(2, valid, graph, weights)
     assert forest.order.size == 0 and forest.roots.size == 0 and forest.comp_start.tolist() == [0]
     assert_same_forest(forest, scipy_forest(2, valid, graph, weights))
+
+
+@settings(max_examples=60, deadline=None)
+@given(st.integers(1, 30), st.integers(0, 90), st.integers(0, 2**32 - 1))
+def test_the_compiled_minimum_spanning_forest_is_scipys_on_any_graph(n, a, seed):
+    """Arcs in both directions, repeated pairs (their weights summed, as scipy's CSR does),
+    self-loops and many equal weights: the same forest as scipy's minimum_spanning_tree."""
+    from shapespace import kernels
+
+    rng = np.random.default_rng(seed)
+    rows, cols = rng.integers(0, n, size=(2, a))
+    weights = rng.choice([1.0, 1.25, 1.5, 2.0], size=a)
+    indptr, indices = kernels.minimum_spanning_forest(rows.astype(np.int64), cols.astype(np.int64), weights, n)
+    tree = minimum_spanning_tree(coo_matrix((weights, (rows, cols)), shape=(n, n)).tocsr())
+    want = (tree + tree.T).tocsr()
+    want.sort_indices()
+    np.testing.assert_array_equal(indptr, want.indptr)
+    np.testing.assert_array_equal(indices, want.indices)
+
+
+def test_the_stable_radix_order_is_numpys_stable_argsort():
+    from shapespace import kernels
+
+    rng = np.random.default_rng(3)
+    for values in (rng.random(1000) * 5, np.repeat(rng.random(50), 20), np.ones(300), np.zeros(0),
+                   np.array([0.0, 5e-324, 1e300, 1.0, 0.0])):
+        np.testing.assert_array_equal(kernels._stable_order(values), np.argsort(values, kind="stable"))
