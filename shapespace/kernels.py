@@ -559,10 +559,16 @@ def walk_schedule(faces, face_edges, order, parent):
 
 @njit(cache=True, nogil=True)
 def _stable_order(values):
-    """np.argsort(values, kind="stable") of finite values >= 0 (n,): an LSD radix sort of their
-    bits, which order as the numbers do when none is negative; passes whose digit is the same for
-    every value are skipped (the exponent's, for weights within one binade or two)."""
-    keys = values.view(np.uint64)
+    """np.argsort(values, kind="stable") of finite values >= 0 (n,): their bits order as the
+    numbers do when none is negative (`stable_order`)."""
+    return stable_order(values.view(np.uint64))
+
+
+@njit(cache=True, nogil=True)
+def stable_order(keys):
+    """np.argsort(keys, kind="stable") of uint64 keys (n,) by an LSD radix sort, 11 bits a pass;
+    a pass whose digit is the same for every key is skipped (the exponent's bits, for weights
+    within one binade or two)."""
     n = keys.shape[0]
     order = np.arange(n)
     sorted_keys = keys.copy()

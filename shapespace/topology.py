@@ -204,6 +204,6 @@ def weld(poses: tuple[np.ndarray, ...], tolerance: float) -> tuple[np.ndarray, n
     for k, pose in enumerate(poses):
         kernels.grid_key(np.ascontiguousarray(pose, dtype=np.float64), float(tolerance), key, 3 * k)
     hashes = kernels.row_hashes(key)
-    first = kernels.first_of_equal_rows(key, hashes, np.argsort(hashes, kind="stable"))
+    first = kernels.first_of_equal_rows(key, hashes, kernels.stable_order(hashes))
     kept = first == np.arange(first.size)
     return np.flatnonzero(kept), (np.cumsum(kept) - 1)[first]

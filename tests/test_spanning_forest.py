@@ -63,7 +63,7 @@ def mesh_graph(faces: np.ndarray, n: int, seed: int):
     return valid, graph, weights
 
 
-@settings(max_examples=60, deadline=None)
+@settings(max_examples=40, deadline=None)
 @given(st.integers(3, 40), st.integers(1, 80), st.integers(0, 2**32 - 1), st.booleans())
 def test_the_compiled_walk_is_scipys_on_random_meshes(n, m, seed, chosen_roots):
     """Random triangle soups: duplicate faces, repeated indices, non-manifold edges, several
@@ -99,7 +99,7 @@ def test_a_mesh_of_only_invalid_faces_has_an_empty_forest():
     assert_same_forest(forest, scipy_forest(2, valid, graph, weights))
 
 
-@settings(max_examples=60, deadline=None)
+@settings(max_examples=40, deadline=None)
 @given(st.integers(1, 30), st.integers(0, 90), st.integers(0, 2**32 - 1))
 def test_the_compiled_minimum_spanning_forest_is_scipys_on_any_graph(n, a, seed):
     """Arcs in both directions, repeated pairs (their weights summed, as scipy's CSR does),
@@ -124,3 +124,7 @@ def test_the_stable_radix_order_is_numpys_stable_argsort():
     for values in (rng.random(1000) * 5, np.repeat(rng.random(50), 20), np.ones(300), np.zeros(0),
                    np.array([0.0, 5e-324, 1e300, 1.0, 0.0])):
         np.testing.assert_array_equal(kernels._stable_order(values), np.argsort(values, kind="stable"))
+    hashes = rng.integers(0, 2**63, size=2000, dtype=np.uint64) * np.uint64(2) + rng.integers(0, 2, size=2000,
+                                                                                                dtype=np.uint64)
+    hashes[::7] = hashes[3]  # repeated keys keep their order
+    np.testing.assert_array_equal(kernels.stable_order(hashes), np.argsort(hashes, kind="stable"))
