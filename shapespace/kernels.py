@@ -736,6 +736,95 @@ def tree_preorder(indptr, indices, starts):
 
 
 @njit(cache=True, nogil=True)
+def pinned_laplacian(local, nu):
+    """The least-squares fit's normal matrix D^T D with one vertex of each connected piece
+    pinned, as the lower triangle of a CSC matrix, for faces local (k, 3) over nu vertices.
+
+    D has a row per directed face edge (corner c -> c + 1, each face's three), so D^T D holds,
+    off its diagonal, minus the number of face edges joining two vertices, and on it each
+    vertex's count of face edges. Pieces are the connected components of those edges, each
+    pinned at its lowest vertex; the rest are `free` (ascending), the matrix's rows and columns.
+    Returns (piece (nu,) labels numbered by lowest vertex, n_pieces, free (f,), indptr (f + 1,),
+    indices, data): each column's diagonal first, then its rows below in ascending order, equal
+    entries merged, all exact small integers."""
+    k = local.shape[0]
+    root = np.arange(nu)
+    degree = np.zeros(nu, dtype=np.float64)
+    low = np.empty(3 * k, dtype=np.int64)
+    high = np.empty(3 * k, dtype=np.int64)
+    for j in range(k):
+        for c in range(3):
+            a, b = local[j, c], local[j, c + 1 if c < 2 else 0]
+            low[3 * j + c], high[3 * j + c] = min(a, b), max(a, b)
+            degree[a] += 1.0
+            degree[b] += 1.0
+            ra, rb = _find(root, a), _find(root, b)
+            if ra != rb:
+                if ra < rb:
+                    root[rb] = ra
+                else:
+                    root[ra] = rb
+    piece = np.empty(nu, dtype=np.int64)
+    label = np.full(nu, -1, dtype=np.int64)
+    n_pieces = 0
+    reduced = np.full(nu, -1, dtype=np.int64)  # the free vertices' numbering; -1 when pinned
+    n_free = 0
+    for v in range(nu):
+        r = _find(root, v)
+        if label[r] < 0:  # v is the lowest vertex of its piece: pinned
+            label[r] = n_pieces
+            n_pieces += 1
+        else:
+            reduced[v] = n_free
+            n_free += 1
+        piece[v] = label[r]
+    free = np.empty(n_free, dtype=np.int64)
+    for v in range(nu):
+        if reduced[v] >= 0:
+            free[reduced[v]] = v
+    start = np.zeros(n_free + 1, dtype=np.int64)
+    for e in range(3 * k):
+        if reduced[low[e]] >= 0 and reduced[high[e]] >= 0:
+            start[reduced[low[e]] + 1] += 1
+    for c in range(n_free):
+        start[c + 1] += start[c]
+    rows = np.empty(start[n_free], dtype=np.int64)
+    fill = start[:-1].copy()
+    for e in range(3 * k):
+        col, row = reduced[low[e]], reduced[high[e]]
+        if col >= 0 and row >= 0:
+            rows[fill[col]] = row
+            fill[col] += 1
+    indptr = np.zeros(n_free + 1, dtype=np.int64)
+    indices = np.empty(n_free + start[n_free], dtype=np.int64)
+    data = np.empty(n_free + start[n_free], dtype=np.float64)
+    nnz = 0
+    for c in range(n_free):
+        s, e = start[c], start[c + 1]
+        if e - s > 32:  # the centre of a fan
+            rows[s:e] = np.sort(rows[s:e])
+        for i in range(s + 1, e):  # a vertex has a few neighbours: insertion sort
+            x = rows[i]
+            j = i - 1
+            while j >= s and rows[j] > x:
+                rows[j + 1] = rows[j]
+                j -= 1
+            rows[j + 1] = x
+        indices[nnz] = c
+        data[nnz] = degree[free[c]]
+        nnz += 1
+        for i in range(s, e):
+            if i > s and rows[i] == rows[i - 1]:
+                data[nnz - 1] -= 1.0
+            else:
+                indices[nnz] = rows[i]
+                data[nnz] = -1.0
+                nnz += 1
+        indptr[c + 1] = nnz
+    return piece, n_pieces, free, indptr, indices[:nnz].copy(), data[:nnz].copy()
+
+
+@njit(cache=True, nogil=True)
 def place_pieces(solved, free, piece, piece_size, anchor):
     """Positions (nu, 3) of the least-squares fit: `solved` (k, 3) at the free vertices `free`
     (k,), 0 at each piece's pinned vertex, then every connected piece (`piece` (nu,) its label,

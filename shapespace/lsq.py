@@ -40,7 +40,6 @@ from functools import cached_property
 
 import numpy as np
 import scipy.sparse as sp
-from scipy.sparse.csgraph import connected_components
 from scipy.sparse.linalg import splu
 
 from . import blas, cholmod, kernels
@@ -65,12 +64,15 @@ class Factor:
 
     Parameters
     ----------
-    matrix : (k, k) scipy sparse, symmetric positive definite
+    matrix : (k, k) scipy sparse, symmetric positive definite, whole or (`lower`) its lower
+        triangle with the diagonal
     backend : 'cholmod' (CHOLMOD's Cholesky, factorised supernodally, solved simplicially) or
         'colamd' (scipy SuperLU with COLAMD); the default is `default_backend()`.
+
+    `nnz` counts the nonzeros of the whole symmetric matrix either way.
     """
 
-    def __init__(self, matrix, backend: str | None = None):
+    def __init__(self, matrix, backend: str | None = None, *, lower: bool = False):
         backend = default_backend() if backend is None else backend
         if backend not in BACKENDS:
             raise ValueError(f"backend must be one of {BACKENDS}, got {backend!r}")
@@ -81,7 +83,9 @@ class Factor:
         csc = sp.csc_matrix(matrix)
         csc.sum_duplicates()
         csc.sort_indices()
-        self.nnz = int(csc.nnz)
+        if lower and backend == "colamd":  # SuperLU factorises the whole matrix
+            csc = (csc + sp.tril(csc, -1).T).tocsc()
+        self.nnz = int(2 * csc.nnz - csc.shape[0]) if lower and backend == "cholmod" else int(csc.nnz)
         if backend == "cholmod":
             self._impl = cholmod.CholeskyFactor(csc.shape[0], csc.indptr, csc.indices, csc.data)
         else:
@@ -125,18 +129,14 @@ class LeastSquaresSolver:
         self._index = index
         local = index[self.faces]
         nu = self.used.size
-        # D^T D without D: -1 per directed face edge between its ends (both ways), the degree on
-        # the diagonal; the same matrix, entry for entry, in a quarter of the time
-        step = sp.csr_matrix((np.ones(local.size), (local.ravel(), local[:, _NEXT].ravel())), shape=(nu, nu))
-        adjacent = (step + step.T).tocsr()
-        lap = (sp.diags(np.asarray(adjacent.sum(axis=1)).ravel()) - adjacent).tocsr()
-        n_pieces, self._piece = connected_components(lap, directed=False)
-        pinned = np.zeros(nu, dtype=bool)
-        pinned[np.unique(self._piece, return_index=True)[1]] = True
-        self._free = np.flatnonzero(~pinned)
+        # D^T D with a vertex per piece pinned, built as the lower triangle CHOLMOD reads, in one
+        # compiled pass that holds no GIL (scipy's sparse algebra for the same matrix held it
+        # for 0.13 s at 166,000 vertices, beside the factorisation thread's own work)
+        self._piece, n_pieces, self._free, indptr, indices, data = kernels.pinned_laplacian(
+            np.ascontiguousarray(local, dtype=np.int64), nu)
         self._piece_size = np.bincount(self._piece, minlength=n_pieces).astype(np.float64)
-        reduced = lap[self._free][:, self._free].tocsc()
-        self._factor = Factor(reduced, backend) if reduced.shape[0] else None
+        lower = sp.csc_matrix((data, indices, indptr), shape=(self._free.size,) * 2)
+        self._factor = Factor(lower, backend, lower=True) if self._free.size else None
         self._valid_faces = np.flatnonzero(valid)
         self._inverse_count = 1.0 / np.bincount(local.ravel(), minlength=nu).astype(np.float64)
         self._local = np.ascontiguousarray(local)

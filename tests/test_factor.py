@@ -12,6 +12,8 @@ from pathlib import Path
 
 import numpy as np
 import pytest
+from hypothesis import given, settings
+from hypothesis import strategies as st
 import scipy.sparse as sp
 from scipy.sparse.linalg import spsolve
 
@@ -228,3 +230,58 @@ def test_a_morph_whose_build_fails_waits_for_its_factorisation(monkeypatch):
     with pytest.raises(RuntimeError, match="alignment failed"):
         MeshMorph(faces, verts, verts, method="lsq")
     assert built == ["shapespace-factor_0"]  # done before the error reached the caller
+
+
+def _scipy_pinned_laplacian(local: np.ndarray, nu: int):
+    """The pinned normal matrix as scipy's sparse algebra built it: D^T D from the directed face
+    edges, pieces by connected_components, each pinned at its lowest vertex."""
+    from scipy.sparse.csgraph import connected_components
+
+    step = sp.csr_matrix((np.ones(local.size), (local.ravel(), local[:, [1, 2, 0]].ravel())), shape=(nu, nu))
+    adjacent = (step + step.T).tocsr()
+    lap = (sp.diags(np.asarray(adjacent.sum(axis=1)).ravel()) - adjacent).tocsr()
+    _, piece = connected_components(lap, directed=False)
+    pinned = np.zeros(nu, dtype=bool)
+    pinned[np.unique(piece, return_index=True)[1]] = True
+    free = np.flatnonzero(~pinned)
+    return piece, free, lap[free][:, free].tocsc()
+
+
+@settings(max_examples=40, deadline=None)
+@given(st.integers(3, 30), st.integers(1, 60), st.integers(0, 2**32 - 1))
+def test_the_compiled_pinned_laplacian_is_scipys(nu, k, seed):
+    """Random faces without repeated corners over a few pieces (shared edges, non-manifold
+    edges, isolated faces): the same free vertices, the same pieces (up to their numbering) and
+    the lower triangle of the same matrix, entry for entry."""
+    from hypothesis import assume
+
+    from shapespace import kernels
+
+    rng = np.random.default_rng(seed)
+    local = np.array([rng.choice(nu, size=3, replace=False) for _ in range(k)])
+    assume(np.unique(local).size == nu)  # every vertex in a face, as the solver's numbering is
+    piece, n_pieces, free, indptr, indices, data = kernels.pinned_laplacian(local, nu)
+    want_piece, want_free, want = _scipy_pinned_laplacian(local, nu)
+    np.testing.assert_array_equal(free, want_free)
+    assert n_pieces == want_piece.max() + 1
+    relabel = {}
+    for mine, theirs in zip(piece, want_piece):
+        assert relabel.setdefault(mine, theirs) == theirs
+    got = sp.csc_matrix((data, indices, indptr), shape=(free.size,) * 2)
+    assert got.has_sorted_indices
+    np.testing.assert_array_equal(got.toarray(), sp.tril(want).toarray())
+    assert got.nnz == sp.tril(want).nnz
+
+
+def test_the_pinned_laplacian_of_a_fan_sorts_its_long_column():
+    from shapespace import kernels
+
+    spokes = 200
+    rim = [0] + list(range(2, spokes + 1))  # around vertex 1, which is free (0 is pinned)
+    local = np.array([[1, rim[i], rim[(i + 1) % spokes]] for i in range(spokes)])[::-1]
+    piece, n_pieces, free, indptr, indices, data = kernels.pinned_laplacian(local, spokes + 1)
+    _, want_free, want = _scipy_pinned_laplacian(local, spokes + 1)
+    assert indptr[1] - indptr[0] == spokes  # vertex 1's column: its diagonal and 199 rows below
+    got = sp.csc_matrix((data, indices, indptr), shape=(free.size,) * 2)
+    np.testing.assert_array_equal(got.toarray(), sp.tril(want).toarray())
+    assert n_pieces == 1 and free.tolist() == want_free.tolist()
