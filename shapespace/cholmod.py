@@ -180,7 +180,7 @@ class CholeskyFactor:
             finally:
                 lib.cholmod_free_dense(ctypes.byref(x), common)
 
-    def __del__(self):
+    def __del__(self, byref=ctypes.byref):  # held: ctypes' globals may be gone while the interpreter shuts down
         factor = getattr(self, "_factor", None)
         if factor is not None and factor.value:
-            self._common.lib.cholmod_free_factor(ctypes.byref(factor), self._common.pointer)
+            self._common.lib.cholmod_free_factor(byref(factor), self._common.pointer)
