@@ -275,121 +275,107 @@ def fit_rest_edges(current, rest, normals):
     return out
 
 
-@njit(cache=True, nogil=True)
-def _place_hinged(corners, normals, dst, src, c, cu, cw, cx, pu, pw, root_pos, root_dir, root_normal, root_len,
-                  luw, lux, lwx, angle):
-    """Place one tree face into row `dst` of corners (., 3, 3) and normals (., 3): a root
-    (src < 0) from component c's first vertex, first-edge direction and normal; a child from
-    its parent's row `src`, its shared edge copied (parent slots pu, pw to its slots cu, cw)
-    and its normal the parent's turned about that edge by `angle`; then its third corner cx
-    from the lengths luw, lux, lwx (`walk_hinged`).
-
-    The face's unit edge direction e and its normal n, perpendicular to e by construction, place
-    the apex directly (`_apex` without its own normalisations: a third faster per face); a child
-    whose shared edge has collapsed has no e and goes through `_apex`."""
-    if src < 0:
-        for k in range(3):
-            corners[dst, cu, k] = root_pos[c, k]
-            corners[dst, cw, k] = root_pos[c, k] + root_len[c] * root_dir[c, k]
-            normals[dst, k] = root_normal[c, k]
-        ex, ey, ez = root_dir[c, 0], root_dir[c, 1], root_dir[c, 2]
-    else:
-        for k in range(3):
-            corners[dst, cu, k] = corners[src, pu, k]
-            corners[dst, cw, k] = corners[src, pw, k]
-        ex = corners[dst, cw, 0] - corners[dst, cu, 0]
-        ey = corners[dst, cw, 1] - corners[dst, cu, 1]
-        ez = corners[dst, cw, 2] - corners[dst, cu, 2]
-        d = np.sqrt(ex * ex + ey * ey + ez * ez)
-        px, py, pz = normals[src, 0], normals[src, 1], normals[src, 2]
-        if d <= _EPS:  # a collapsed shared edge has no axis: the child keeps the parent's normal
-            for k in range(3):
-                normals[dst, k] = normals[src, k]
-            xx, xy, xz = _apex(corners[dst, cu, 0], corners[dst, cu, 1], corners[dst, cu, 2],
-                               corners[dst, cw, 0], corners[dst, cw, 1], corners[dst, cw, 2], luw, lux, lwx,
-                               px, py, pz)
-            corners[dst, cx, 0] = xx
-            corners[dst, cx, 1] = xy
-            corners[dst, cx, 2] = xz
-            return
-        ex /= d
-        ey /= d
-        ez /= d
-        dot = px * ex + py * ey + pz * ez
-        mx, my, mz = px - dot * ex, py - dot * ey, pz - dot * ez
-        mn = np.sqrt(mx * mx + my * my + mz * mz)
-        if mn > 1e-12:
-            px, py, pz = mx / mn, my / mn, mz / mn
-        ca = np.cos(angle)
-        sa = np.sin(angle)
-        # rotate the parent's normal about e: cos(phi) n + sin(phi) e x n (n perpendicular to e)
-        normals[dst, 0] = ca * px + sa * (ey * pz - ez * py)
-        normals[dst, 1] = ca * py + sa * (ez * px - ex * pz)
-        normals[dst, 2] = ca * pz + sa * (ex * py - ey * px)
-    nx, ny, nz = normals[dst, 0], normals[dst, 1], normals[dst, 2]
-    # the apex: s along e from u, h along the in-plane perpendicular n x e (so that e x (x - u)
-    # points along n)
-    s = (lux * lux - lwx * lwx + luw * luw) / (2.0 * luw) if luw > _EPS else 0.0
-    h2 = lux * lux - s * s
-    h = np.sqrt(h2) if h2 > 0.0 else 0.0
-    vx = ny * ez - nz * ey
-    vy = nz * ex - nx * ez
-    vz = nx * ey - ny * ex
-    corners[dst, cx, 0] = corners[dst, cu, 0] + s * ex + h * vx
-    corners[dst, cx, 1] = corners[dst, cu, 1] + s * ey + h * vy
-    corners[dst, cx, 2] = corners[dst, cu, 2] + s * ez + h * vz
+@njit(cache=True)
+def _rare_apex(px, py, pz, qx, qy, qz, luw, lux, lwx, nx, ny, nz):
+    """`_apex` as a call of its own, for the walk's rare branch: inlined, its code slowed the
+    walk's loop by a quarter."""
+    return _apex(px, py, pz, qx, qy, qz, luw, lux, lwx, nx, ny, nz)
 
 
 @njit(cache=True, nogil=True)
-def walk_hinged(root_face, root_pos, root_dir, root_normal, root_len, comp_start, arc_face, arc_parent,
-                arc_cu, arc_cw, arc_cx, parent_cu, parent_cw, arc_euw, arc_eux, arc_ewx, lengths, angles, n_faces):
+def walk_tree(root_pos, root_dir, root_normal, root_len, comp_start, parent_arc, arc_cu, arc_cw, arc_cx,
+              parent_cu, parent_cw, arc_euw, arc_eux, arc_ewx, lengths, angles, arc_local, rhs, sums):
     """Place every tree face on its own, each child turned from its parent about their shared
-    edge by its interpolated dihedral angle (the face's normal turns with the face).
+    edge by its interpolated dihedral angle (the face's normal turns with the face), into rows
+    in walk order (a parent's row parent_arc[a], -1 at a root), so that memory is read and
+    written in sequence.
 
-    Each child face copies the shared edge u, w from its parent face's placement and adds its
-    third corner x (corner slots arc_cu/cw/cx in the child, parent_cu/cw in the parent; the
-    first arc of each component is the root face, arc_parent = -1). The child's normal is the parent's normal (made
-    perpendicular to the placed shared edge e = w - u) rotated about e by angles[a], the
-    signed angle (A,) from the parent's normal to the child's about e. The root face of each
-    component takes root_normal (C, 3), its first edge root_dir (C, 3), both unit and
-    perpendicular. Returns (corners (F, 3, 3), normals (F, 3)); faces outside the tree stay 0.
-    """
-    corners = np.zeros((n_faces, 3, 3))
-    normals = np.zeros((n_faces, 3))
-    for c in range(root_face.shape[0]):
-        for a in range(comp_start[c], comp_start[c + 1]):
-            _place_hinged(corners, normals, arc_face[a], arc_parent[a], c, arc_cu[a], arc_cw[a], arc_cx[a],
-                          parent_cu[a], parent_cw[a], root_pos, root_dir, root_normal, root_len,
-                          lengths[arc_euw[a]], lengths[arc_eux[a]], lengths[arc_ewx[a]], angles[a])
-    return corners, normals
+    Each child copies the shared edge u, w from its parent's placement (slots parent_cu/cw
+    there, arc_cu/cw here) and adds its third corner x (slot arc_cx) from the lengths (E,) of
+    its edges arc_euw/eux/ewx. Its normal is the parent's normal (made perpendicular to the
+    placed shared edge e = w - u) turned about e by angles[a], the signed angle from the
+    parent's normal to the child's. The first arc of each component is its root face, placed
+    from root_pos, root_dir and root_normal (C, 3; the direction and the normal unit and
+    perpendicular) and root_len (C,). With e and n unit and perpendicular the apex is placed
+    straight from them (`_apex` normalises both again, a third slower); a child whose shared
+    edge has collapsed has no e and goes through `_apex`.
 
-
-@njit(cache=True, nogil=True)
-def walk_fit(root_pos, root_dir, root_normal, root_len, comp_start, parent_arc, arc_cu, arc_cw, arc_cx,
-             parent_cu, parent_cw, arc_euw, arc_eux, arc_ewx, lengths, angles, arc_local, rhs, sums):
-    """`walk_hinged` and `add_face_edges` in one pass, for the least-squares fit: every tree face
-    placed as there, into rows in walk order (a parent's row is parent_arc[a], -1 at a root), so
-    the walk reads and writes memory in sequence; each placed face's edge vectors added to
-    rhs (nu, 3) and its corners to sums (nu, 3) at once, arc_local (A, 3) its vertices in the
-    solver's numbering. Returns the normals (A, 3) in walk order."""
+    For the least-squares fit, arc_local (A, 3) gives each face's vertices in the solver's
+    numbering and each placed face's edge vectors are added to rhs (nu, 3) and its corners to
+    sums (nu, 3) as it is placed (`add_face_edges`); an arc_local with no rows adds nothing.
+    Returns (corners (A, 3, 3), normals (A, 3)) in walk order."""
     n_arcs = parent_arc.shape[0]
+    fit = arc_local.shape[0] > 0
     corners = np.empty((n_arcs, 3, 3))
     normals = np.empty((n_arcs, 3))
     for c in range(root_pos.shape[0]):
         for a in range(comp_start[c], comp_start[c + 1]):
-            _place_hinged(corners, normals, a, parent_arc[a], c, arc_cu[a], arc_cw[a], arc_cx[a],
-                          parent_cu[a], parent_cw[a], root_pos, root_dir, root_normal, root_len,
-                          lengths[arc_euw[a]], lengths[arc_eux[a]], lengths[arc_ewx[a]], angles[a])
-            for corner in range(3):
-                following = corner + 1 if corner < 2 else 0
-                tail = arc_local[a, corner]
-                head = arc_local[a, following]
+            p = parent_arc[a]
+            cu, cw, cx = arc_cu[a], arc_cw[a], arc_cx[a]
+            collapsed = False
+            if p < 0:
                 for k in range(3):
-                    g = corners[a, following, k] - corners[a, corner, k]
-                    rhs[head, k] += g
-                    rhs[tail, k] -= g
-                    sums[tail, k] += corners[a, corner, k]
-    return normals
+                    corners[a, cu, k] = root_pos[c, k]
+                    corners[a, cw, k] = root_pos[c, k] + root_len[c] * root_dir[c, k]
+                ex, ey, ez = root_dir[c, 0], root_dir[c, 1], root_dir[c, 2]
+                nx, ny, nz = root_normal[c, 0], root_normal[c, 1], root_normal[c, 2]
+            else:
+                pu, pw = parent_cu[a], parent_cw[a]
+                for k in range(3):
+                    corners[a, cu, k] = corners[p, pu, k]
+                    corners[a, cw, k] = corners[p, pw, k]
+                ex = corners[a, cw, 0] - corners[a, cu, 0]
+                ey = corners[a, cw, 1] - corners[a, cu, 1]
+                ez = corners[a, cw, 2] - corners[a, cu, 2]
+                d = np.sqrt(ex * ex + ey * ey + ez * ez)
+                nx, ny, nz = normals[p, 0], normals[p, 1], normals[p, 2]
+                # a collapsed shared edge has no axis: the child keeps the parent's normal
+                collapsed = d <= _EPS
+                if not collapsed:
+                    ex /= d
+                    ey /= d
+                    ez /= d
+                    dot = nx * ex + ny * ey + nz * ez
+                    mx, my, mz = nx - dot * ex, ny - dot * ey, nz - dot * ez
+                    mn = np.sqrt(mx * mx + my * my + mz * mz)
+                    if mn > 1e-12:
+                        nx, ny, nz = mx / mn, my / mn, mz / mn
+                    ca = np.cos(angles[a])
+                    sa = np.sin(angles[a])
+                    # turn the parent's normal about e: cos(phi) n + sin(phi) e x n
+                    nx, ny, nz = (ca * nx + sa * (ey * nz - ez * ny), ca * ny + sa * (ez * nx - ex * nz),
+                                  ca * nz + sa * (ex * ny - ey * nx))
+            normals[a, 0] = nx
+            normals[a, 1] = ny
+            normals[a, 2] = nz
+            luw, lux, lwx = lengths[arc_euw[a]], lengths[arc_eux[a]], lengths[arc_ewx[a]]
+            if collapsed:
+                xx, xy, xz = _rare_apex(corners[a, cu, 0], corners[a, cu, 1], corners[a, cu, 2],
+                                        corners[a, cw, 0], corners[a, cw, 1], corners[a, cw, 2], luw, lux, lwx,
+                                        nx, ny, nz)
+            else:
+                # s along e from u, h along the in-plane perpendicular n x e (so that e x (x - u)
+                # points along n)
+                s = (lux * lux - lwx * lwx + luw * luw) / (2.0 * luw) if luw > _EPS else 0.0
+                h2 = lux * lux - s * s
+                h = np.sqrt(h2) if h2 > 0.0 else 0.0
+                xx = corners[a, cu, 0] + s * ex + h * (ny * ez - nz * ey)
+                xy = corners[a, cu, 1] + s * ey + h * (nz * ex - nx * ez)
+                xz = corners[a, cu, 2] + s * ez + h * (nx * ey - ny * ex)
+            corners[a, cx, 0] = xx
+            corners[a, cx, 1] = xy
+            corners[a, cx, 2] = xz
+            if fit:
+                for corner in range(3):
+                    following = corner + 1 if corner < 2 else 0
+                    tail = arc_local[a, corner]
+                    head = arc_local[a, following]
+                    for k in range(3):
+                        g = corners[a, following, k] - corners[a, corner, k]
+                        rhs[head, k] += g
+                        rhs[tail, k] -= g
+                        sums[tail, k] += corners[a, corner, k]
+    return corners, normals
 
 
 @njit(cache=True, nogil=True)

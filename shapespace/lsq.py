@@ -184,7 +184,7 @@ class LeastSquaresSolver:
 
     def accumulators(self) -> tuple[np.ndarray, np.ndarray]:
         """Zeroed (right-hand side, corner sums), (nu, 3) each, for `kernels.add_face_edges` or
-        `kernels.walk_fit` to add placements to."""
+        `kernels.walk_tree` to add placements to."""
         return np.zeros((self.used.size, 3)), np.zeros((self.used.size, 3))
 
     def prepared(self, rhs: np.ndarray, sums: np.ndarray, count: int) -> tuple[np.ndarray, np.ndarray]:

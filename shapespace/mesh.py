@@ -228,21 +228,25 @@ class MeshSpace:
         that turns each child face from its parent about their shared edge by angles (A,)
         (see `dihedrals`); the root faces from first vertices, first-edge directions and unit
         normals (C, 3) each, lengths (E,) exact per face. Faces outside the dual graph stay 0."""
-        return kernels.walk_hinged(
-            self.forest.roots, first_vertices, first_directions, root_normals, lengths[self.root_edge],
-            self.forest.comp_start, self.arc_face, self.arc_parent, self.arc_cu, self.arc_cw, self.arc_cx,
-            self.parent_cu, self.parent_cw, self.arc_euw, self.arc_eux, self.arc_ewx, lengths, angles,
-            self.faces.shape[0])
+        none = np.zeros((0, 3))
+        walked, normals = self.place_fit(first_vertices, first_directions, root_normals, lengths, angles,
+                                         np.zeros((0, 3), dtype=np.int64), none, none)
+        corners = np.zeros((self.faces.shape[0], 3, 3))
+        corners[self.arc_face] = walked
+        out = np.zeros((self.faces.shape[0], 3))
+        out[self.arc_face] = normals
+        return corners, out
 
     def place_fit(self, first_vertices: np.ndarray, first_directions: np.ndarray, root_normals: np.ndarray,
                   lengths: np.ndarray, angles: np.ndarray, arc_local: np.ndarray, rhs: np.ndarray,
-                  sums: np.ndarray) -> np.ndarray:
-        """The walk of `place_hinged`, added straight to a least-squares fit's sums (rhs, sums
-        (nu, 3), `LeastSquaresSolver.accumulators`; arc_local (A, 3): each tree face's vertices in
-        the solver's numbering, in walk order) without keeping the placed corners. Returns the
-        faces' normals (A, 3) in walk order (`arc_face`)."""
-        return kernels.walk_fit(
-            first_vertices, first_directions, root_normals, lengths[self.root_edge], self.forest.comp_start,
+                  sums: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+        """The walk of `place_hinged` in walk order (`arc_face`), (corners (A, 3, 3), normals
+        (A, 3)), each placed face added to a least-squares fit's sums as it is placed (rhs, sums
+        (nu, 3), `LeastSquaresSolver.accumulators`; arc_local (A, 3): each tree face's vertices
+        in the solver's numbering; no rows: nothing added; `kernels.walk_tree`)."""
+        return kernels.walk_tree(
+            np.ascontiguousarray(first_vertices, dtype=np.float64), np.ascontiguousarray(first_directions),
+            np.ascontiguousarray(root_normals), lengths[self.root_edge], self.forest.comp_start,
             self.arc_parent_arc, self.arc_cu, self.arc_cw, self.arc_cx, self.parent_cu, self.parent_cw,
             self.arc_euw, self.arc_eux, self.arc_ewx, lengths, angles, arc_local, rhs, sums)
 
@@ -588,8 +592,7 @@ class MeshMorph:
         normals = None
         for i, (space, arc_local) in enumerate(zip(self.spaces, self._arc_local)):
             first, frame, lengths, angles = self._targets(t, i)
-            walked = space.place_fit(first, np.ascontiguousarray(frame[:, :, 0]), np.ascontiguousarray(frame[:, :, 2]),
-                                     lengths, angles, arc_local, rhs, sums)
+            _, walked = space.place_fit(first, frame[:, :, 0], frame[:, :, 2], lengths, angles, arc_local, rhs, sums)
             if i == 0 and self.iterations:
                 normals = np.zeros((space.faces.shape[0], 3))
                 normals[space.arc_face] = walked

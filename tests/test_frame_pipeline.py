@@ -266,7 +266,7 @@ def test_the_normals_a_morph_computes_once_are_the_ones_each_step_would_compute(
 
 @pytest.mark.parametrize("first_edges", [1, 3])
 def test_the_fused_walk_places_what_the_walk_places_and_sums_what_prepare_sums(first_edges):
-    """`kernels.walk_fit` (the walk in walk order, added straight to the fit) against
+    """`kernels.walk_tree` (the walk in walk order, added straight to the fit) against
     `place_hinged` (face order) followed by `LeastSquaresSolver.prepare`: the same normals bit for
     bit, the same right-hand side and anchors to rounding (the sums are added in another order)."""
     faces, pose0, pose1 = _bumpy_sphere(17)
@@ -293,3 +293,22 @@ def test_spans_are_numpys_ptp_of_the_arrays_together(seed, count, rows):
               for _ in range(count)]
     np.testing.assert_array_equal(topology.spans(*arrays), np.ptp(np.concatenate(arrays), axis=0))
     assert topology.spans(np.zeros((0, 3))).tolist() == [0.0, 0.0, 0.0]
+
+
+def test_a_child_across_a_collapsed_shared_edge_keeps_its_parents_normal_and_is_placed_by_apex():
+    """The walk's rare branch: a root face whose first edge has length 0 (u = w), and a child
+    across that edge: no axis to turn about, so the child keeps the root's normal and its apex
+    comes from `_apex`'s own fallbacks; everything finite."""
+    root_normal = np.array([[0.0, 0.0, 1.0]])
+    lengths = np.array([0.0, 1.0, 1.0, 2.0, 2.0])  # edges uw, ux, wx of the root, then ux, wx of the child
+    slots = np.array([0, 0]), np.array([1, 1]), np.array([2, 2])
+    corners, normals = kernels.walk_tree(
+        np.zeros((1, 3)), np.array([[1.0, 0.0, 0.0]]), root_normal, np.array([0.0]), np.array([0, 2]),
+        np.array([-1, 0]), *slots, np.array([0, 0]), np.array([1, 1]), np.array([0, 0]), np.array([1, 3]),
+        np.array([2, 4]), lengths, np.array([0.0, 0.3]), np.zeros((0, 3), dtype=np.int64), np.zeros((0, 3)),
+        np.zeros((0, 3)))
+    assert np.isfinite(corners).all() and np.isfinite(normals).all()
+    np.testing.assert_array_equal(normals[1], root_normal[0])
+    apex = kernels._apex(0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 2.0, 2.0, 0.0, 0.0, 1.0)
+    np.testing.assert_array_equal(corners[1, 2], apex)
+    assert np.linalg.norm(corners[1, 2] - corners[1, 0]) == pytest.approx(2.0)
