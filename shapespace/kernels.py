@@ -562,6 +562,41 @@ def walk_schedule(faces, face_edges, order, parent):
 
 
 @njit(cache=True, nogil=True)
+def _stable_argsort(values):
+    """np.argsort(values, kind="stable") of int64 values (n,) by a bottom-up merge sort, for the
+    kernels' rare long runs (a fan's centre, many equal hashes): numba's own sorts took seconds
+    to compile, for code that almost never runs."""
+    n = values.shape[0]
+    order = np.arange(n)
+    spare = np.empty(n, dtype=np.int64)
+    width = 1
+    while width < n:
+        for lo in range(0, n, 2 * width):
+            mid = min(lo + width, n)
+            hi = min(lo + 2 * width, n)
+            i, j, k = lo, mid, lo
+            while i < mid and j < hi:
+                if values[order[j]] < values[order[i]]:  # equal values keep their order
+                    spare[k] = order[j]
+                    j += 1
+                else:
+                    spare[k] = order[i]
+                    i += 1
+                k += 1
+            while i < mid:
+                spare[k] = order[i]
+                i += 1
+                k += 1
+            while j < hi:
+                spare[k] = order[j]
+                j += 1
+                k += 1
+        order, spare = spare, order
+        width *= 2
+    return order
+
+
+@njit(cache=True, nogil=True)
 def _stable_order(values):
     """np.argsort(values, kind="stable") of finite values >= 0 (n,): their bits order as the
     numbers do when none is negative (`stable_order`)."""
@@ -580,7 +615,8 @@ def stable_order(keys):
     spare_keys = np.empty(n, dtype=np.uint64)
     count = np.empty(2049, dtype=np.int64)
     for shift in range(0, 64, 11):
-        count[:] = 0
+        for b in range(2049):
+            count[b] = 0
         for i in range(n):
             count[((sorted_keys[i] >> shift) & 2047) + 1] += 1
         if n == 0 or count[((sorted_keys[0] >> shift) & 2047) + 1] == n:
@@ -806,7 +842,9 @@ def pinned_laplacian(local, nu):
     for c in range(n_free):
         s, e = start[c], start[c + 1]
         if e - s > 32:  # the centre of a fan
-            rows[s:e] = np.sort(rows[s:e])
+            segment = rows[s:e].copy()
+            for i, j in enumerate(_stable_argsort(segment)):  # a loop: a slice assignment compiles seconds of error formatting
+                rows[s + i] = segment[j]
         for i in range(s + 1, e):  # a vertex has a few neighbours: insertion sort
             x = rows[i]
             j = i - 1
@@ -940,7 +978,7 @@ def first_of_equal_rows(key, hashes, order):
             for c in range(key.shape[1] - 1, -1, -1):
                 for i in range(run.shape[0]):
                     values[i] = key[run[i], c]
-                run = run[np.argsort(values, kind="mergesort")]
+                run = run[_stable_argsort(values)]
             i = 0
             while i < run.shape[0]:
                 j = i + 1
@@ -1000,7 +1038,9 @@ def unique_edges(faces, n_ids):
                 bucketed[j + 1] = x
         else:
             run = bucketed[s:e]
-            run[:] = run[np.argsort(run, kind="mergesort")]
+            ordered = run[_stable_argsort(run)]
+            for i in range(ordered.shape[0]):  # a loop: a slice assignment compiles seconds of error formatting
+                run[i] = ordered[i]
         for i in range(s, e):
             if i == s or bucketed[i] >> 32 != bucketed[i - 1] >> 32:
                 n_edges += 1
@@ -1106,7 +1146,7 @@ def duplicate_faces(faces, n_ids):
                 values = np.empty(run.shape[0], dtype=np.int64)
                 for i in range(run.shape[0]):
                     values[i] = key[run[i], c]
-                run = run[np.argsort(values, kind="mergesort")]
+                run = run[_stable_argsort(values)]
             for i in range(1, run.shape[0]):
                 f, g = run[i], run[i - 1]
                 duplicate[f] = key[f, 1] == key[g, 1] and key[f, 2] == key[g, 2]

@@ -5,7 +5,8 @@ code to numba's cache (``NUMBA_CACHE_DIR``), later processes load it. `warm_up` 
 morph through every kernel (skeleton frames, the polygon, averaging and exponential walks, the
 per-face walk and the refinement of ``lsq``), so a container built with ``python -m
 shapespace.warmup`` or a worker that calls it before it reports ready never makes a request
-pay the 1-2 s compile.
+pay the compile (about 14 s into an empty cache on the 2-core machine; loading a filled cache
+takes well under a second).
 
 >>> seconds = warm_up()
 >>> seconds >= 0.0

@@ -477,6 +477,12 @@ def test_image_cmd_serves_healthz_and_passes_its_healthcheck(tmp_path):
     env = {k: v for k, v in os.environ.items() if not k.startswith("SHAPESPACE_")}
     env.update(ENV)
     env.update(SHAPESPACE_HOST="127.0.0.1", SHAPESPACE_PORT=str(port))
+    # the image is built with its kernels compiled into NUMBA_CACHE_DIR (the warm-up RUN step): do the
+    # same into a cache of this test's own, so that the workers load them as in the image
+    env["NUMBA_CACHE_DIR"] = str(tmp_path / "numba-cache")
+    warm = subprocess.run([sys.executable, "-m", "shapespace.warmup"], cwd=ROOT, env=env, capture_output=True,
+                          text=True, timeout=300)
+    assert warm.returncode == 0, warm.stderr
     workers = int(ENV["SHAPESPACE_WORKERS"])
     log_path = tmp_path / "server.log"
 

@@ -128,3 +128,13 @@ def test_the_stable_radix_order_is_numpys_stable_argsort():
                                                                                                 dtype=np.uint64)
     hashes[::7] = hashes[3]  # repeated keys keep their order
     np.testing.assert_array_equal(kernels.stable_order(hashes), np.argsort(hashes, kind="stable"))
+
+
+def test_the_merge_order_for_long_runs_is_numpys_stable_argsort():
+    from shapespace import kernels
+
+    rng = np.random.default_rng(11)
+    for values in (rng.integers(0, 5, size=997), rng.integers(0, 2**62, size=64), np.zeros(0, dtype=np.int64),
+                   np.arange(40)[::-1].copy(), np.full(33, 7)):
+        np.testing.assert_array_equal(kernels._stable_argsort(values.astype(np.int64)),
+                                      np.argsort(values, kind="stable"))
