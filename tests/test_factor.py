@@ -138,13 +138,17 @@ def test_the_cache_estimate_of_a_cholmod_factor_is_its_resident_memory():
 @pytest.mark.skipif(not lsq.CHOLMOD, reason="needs the cholmod backend")
 def test_a_cholmod_factorisation_lets_other_threads_run():
     """`shapespace.cholmod` calls CHOLMOD through ctypes, which releases the GIL: a Python thread
-    spinning beside a factorisation keeps counting (a binding that held the GIL stopped it)."""
+    spinning beside a factorisation counts about as fast as beside this thread's own Python
+    (where the two share the GIL), at least half as fast; a call that holds the GIL (ctypes.PyDLL,
+    or the binding sksparse-minimal ships) all but stops it."""
     from bench.cases import tube
+    from shapespace import cholmod
 
     faces, pose, _ = tube(200, 200)
     solver = LeastSquaresSolver(faces, np.ones(len(faces), bool), pose.shape[0], "colamd")
     laplacian = (solver.incidence.T @ solver.incidence).tocsr()
-    matrix = laplacian[solver._free][:, solver._free].tocsc()
+    lower = sp.tril(laplacian[solver._free][:, solver._free]).tocsc()
+    arrays = (lower.indptr.astype(np.int32), lower.indices.astype(np.int32), lower.data.astype(np.float64))
     ticks, stop = [0], threading.Event()
 
     def spin():
@@ -157,17 +161,18 @@ def test_a_cholmod_factorisation_lets_other_threads_run():
         start, t0 = ticks[0], time.perf_counter()
         while time.perf_counter() - t0 < 0.05:
             pass
-        alone = ticks[0] - start  # the spinner's share while this thread also runs Python
+        shared = (ticks[0] - start) / (time.perf_counter() - t0)  # ticks a second, sharing the GIL
         start, t0 = ticks[0], time.perf_counter()
-        factor = Factor(matrix, "cholmod")
-        during, seconds = ticks[0] - start, time.perf_counter() - t0
+        factor = cholmod.CholeskyFactor(lower.shape[0], *arrays)
+        seconds = time.perf_counter() - t0
+        beside = (ticks[0] - start) / seconds  # ticks a second beside the factorisation
     finally:
         stop.set()
         spinner.join()
     assert seconds > 0.02, seconds  # long enough to tell
-    assert during > 0.25 * alone * seconds / 0.05, (during, alone, seconds)
-    rhs = np.ones((matrix.shape[0], 3))
-    np.testing.assert_allclose(matrix @ factor.solve(rhs), rhs, atol=1e-8)
+    assert beside > 0.5 * shared, (beside, shared, seconds)  # about 1 to 2 measured; 0.16 holding the GIL
+    rhs = np.ones((lower.shape[0], 3))
+    np.testing.assert_allclose(laplacian[solver._free][:, solver._free] @ factor.solve(rhs), rhs, atol=1e-8)
 
 
 @pytest.mark.skipif(not lsq.CHOLMOD, reason="needs the cholmod backend")
