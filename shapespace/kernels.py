@@ -302,7 +302,8 @@ def walk_tree(root_pos, root_dir, root_normal, root_len, comp_start, parent_arc,
 
     For the least-squares fit, arc_local (A, 3) gives each face's vertices in the solver's
     numbering and each placed face's edge vectors are added to rhs (nu, 3) and its corners to
-    sums (nu, 3) as it is placed (`add_face_edges`); an arc_local with no rows adds nothing.
+    sums (nu, 3) as it is placed (`LeastSquaresSolver.prepare` does the same for placements in face
+    order); an arc_local with no rows adds nothing.
     Returns (corners (A, 3, 3), normals (A, 3)) in walk order."""
     n_arcs = parent_arc.shape[0]
     fit = arc_local.shape[0] > 0
@@ -376,30 +377,6 @@ def walk_tree(root_pos, root_dir, root_normal, root_len, comp_start, parent_arc,
                         rhs[tail, k] -= g
                         sums[tail, k] += corners[a, corner, k]
     return corners, normals
-
-
-@njit(cache=True, nogil=True)
-def add_face_edges(corners, valid_faces, local, rhs, sums):
-    """Accumulate one placement of the faces into the least-squares fit's right-hand side.
-
-    For each valid face f (valid_faces (k,), rows of corners (F, 3, 3)) and each corner c with
-    its successor c+1: the target edge vector g = corners[f, c+1] - corners[f, c] goes to
-    rhs (nu, 3) as D^T g (+g at the edge's head local[j, c+1], -g at its tail local[j, c]),
-    and the corner itself to sums (nu, 3) (the sum of each vertex's copies). local (k, 3):
-    the face's vertices in the solver's numbering. A single pass instead of gathering the
-    (3k, 3) edge vectors and two sparse products.
-    """
-    for j in range(valid_faces.shape[0]):
-        f = valid_faces[j]
-        for c in range(3):
-            d = c + 1 if c < 2 else 0
-            tail = local[j, c]
-            head = local[j, d]
-            for k in range(3):
-                g = corners[f, d, k] - corners[f, c, k]
-                rhs[head, k] += g
-                rhs[tail, k] -= g
-                sums[tail, k] += corners[f, c, k]
 
 
 @njit(cache=True, nogil=True)
@@ -597,6 +574,26 @@ def _stable_argsort(values):
 
 
 @njit(cache=True, nogil=True)
+def _sort_run(values, s, e):
+    """Sort values[s:e] (int64) in place: by insertion when the run is short (a vertex's few
+    neighbours, a bucket of about six edges), by `_stable_argsort` when long (a fan's centre),
+    so that no input costs more than n log n."""
+    if e - s > 32:
+        run = values[s:e].copy()
+        order = _stable_argsort(run)
+        for i in range(order.shape[0]):  # a loop: a slice assignment compiles seconds of error formatting
+            values[s + i] = run[order[i]]
+        return
+    for i in range(s + 1, e):
+        x = values[i]
+        j = i - 1
+        while j >= s and values[j] > x:
+            values[j + 1] = values[j]
+            j -= 1
+        values[j + 1] = x
+
+
+@njit(cache=True, nogil=True)
 def _stable_order(values):
     """np.argsort(values, kind="stable") of finite values >= 0 (n,): their bits order as the
     numbers do when none is negative (`stable_order`)."""
@@ -706,13 +703,7 @@ def minimum_spanning_forest(rows, cols, weights, n):
             indices[fill[c]] = r
             fill[c] += 1
     for v in range(n):
-        for i in range(indptr[v] + 1, indptr[v + 1]):
-            x = indices[i]
-            j = i - 1
-            while j >= indptr[v] and indices[j] > x:
-                indices[j + 1] = indices[j]
-                j -= 1
-            indices[j + 1] = x
+        _sort_run(indices, indptr[v], indptr[v + 1])
     return indptr, indices
 
 
@@ -841,17 +832,7 @@ def pinned_laplacian(local, nu):
     nnz = 0
     for c in range(n_free):
         s, e = start[c], start[c + 1]
-        if e - s > 32:  # the centre of a fan
-            segment = rows[s:e].copy()
-            for i, j in enumerate(_stable_argsort(segment)):  # a loop: a slice assignment compiles seconds of error formatting
-                rows[s + i] = segment[j]
-        for i in range(s + 1, e):  # a vertex has a few neighbours: insertion sort
-            x = rows[i]
-            j = i - 1
-            while j >= s and rows[j] > x:
-                rows[j + 1] = rows[j]
-                j -= 1
-            rows[j + 1] = x
+        _sort_run(rows, s, e)
         indices[nnz] = c
         data[nnz] = degree[free[c]]
         nnz += 1
@@ -1028,19 +1009,7 @@ def unique_edges(faces, n_ids):
     n_edges = 0
     for v in range(n_ids):
         s, e = start[v], start[v + 1]
-        if e - s <= 32:
-            for i in range(s + 1, e):
-                x = bucketed[i]
-                j = i - 1
-                while j >= s and bucketed[j] > x:
-                    bucketed[j + 1] = bucketed[j]
-                    j -= 1
-                bucketed[j + 1] = x
-        else:
-            run = bucketed[s:e]
-            ordered = run[_stable_argsort(run)]
-            for i in range(ordered.shape[0]):  # a loop: a slice assignment compiles seconds of error formatting
-                run[i] = ordered[i]
+        _sort_run(bucketed, s, e)
         for i in range(s, e):
             if i == s or bucketed[i] >> 32 != bucketed[i - 1] >> 32:
                 n_edges += 1

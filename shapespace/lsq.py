@@ -175,15 +175,21 @@ class LeastSquaresSolver:
 
     def prepare(self, placements: list[np.ndarray]) -> tuple[np.ndarray, np.ndarray]:
         """The part of `fit` before the solve, (right-hand side D^T g (nu, 3), anchors (nu, 3)):
-        compiled and free of the GIL, so a frame can be prepared while another is solved."""
+        each corner c -> c + 1 edge vector g of every valid face added at its head and taken at
+        its tail, each corner added to its vertex's sum. In numpy: a morph's own walks add to the
+        fit as they place (`kernels.walk_tree`), so this is the API's and the tests' way in."""
         rhs, sums = self.accumulators()
+        tails, heads = self._local.ravel(), self._local[:, _NEXT].ravel()
         for corners in placements:
-            kernels.add_face_edges(np.ascontiguousarray(corners, dtype=np.float64), self._valid_faces, self._local,
-                                   rhs, sums)
+            placed = np.asarray(corners, dtype=np.float64)[self._valid_faces]
+            edges = (placed[:, _NEXT] - placed).reshape(-1, 3)
+            np.add.at(rhs, heads, edges)
+            np.add.at(rhs, tails, -edges)
+            np.add.at(sums, tails, placed.reshape(-1, 3))
         return self.prepared(rhs, sums, len(placements))
 
     def accumulators(self) -> tuple[np.ndarray, np.ndarray]:
-        """Zeroed (right-hand side, corner sums), (nu, 3) each, for `kernels.add_face_edges` or
+        """Zeroed (right-hand side, corner sums), (nu, 3) each, for `prepare` or
         `kernels.walk_tree` to add placements to."""
         return np.zeros((self.used.size, 3)), np.zeros((self.used.size, 3))
 
