@@ -3,10 +3,15 @@
 Keyframe poses P_0..P_k at strictly increasing key times. Piecewise ('linear'): between two
 consecutive keys, the two-pose `SkeletonMorph` (so every segment keeps Theorem 2 and each
 key is reproduced exactly). Smooth ('smooth'): a C1 path through the same shape-space
-points, by the Barry-Goldman pyramid of a Catmull-Rom spline with each of its linear
-interpolations replaced by the shape space's own (roots and lengths linearly, directions and
-rigid-motion rotations by SLERP), so velocities agree at the keys. Lengths then follow the
-cubic through the key lengths (clamped at zero) rather than a straight line.
+points, a Catmull-Rom spline in the shape space's own terms, so velocities agree at the keys.
+Roots, lengths and the rigid motion follow the Barry-Goldman pyramid with each linear
+interpolation replaced by the space's own (roots and lengths linearly, rotations by SLERP).
+Bone directions follow a spherical Bezier curve per segment instead: de Casteljau's SLERPs
+between the two keys and two control points set from the Catmull-Rom tangents in each key's
+tangent plane. The pyramid's SLERPs extrapolate, and two of its intermediate directions can
+pass through antipodes, where the great circle between them flips (a pop in 1 of about 150
+random keyframe sets); the Bezier's SLERPs stay between nearby points. Lengths follow the cubic
+through the key lengths (clamped at zero) rather than a straight line.
 """
 
 from __future__ import annotations
@@ -22,17 +27,37 @@ from .skeleton import SkeletonMorph, SkeletonTopology, decode_skeleton, encode_s
 from .sphere import normalize, perpendicular
 
 
-def slerp_directions(a: np.ndarray, b: np.ndarray, u: np.ndarray) -> np.ndarray:
-    """SLERP of unit (..., 3) directions a -> b at parameters u (...,), extrapolating outside
-    [0, 1]; antipodal pairs turn about a fixed perpendicular, so the result is never NaN."""
+def _great_circle(a: np.ndarray, b: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+    """(angle (...,), unit tangent (..., 3) at a toward b) of unit (..., 3) directions a -> b;
+    antipodal pairs turn about a fixed perpendicular, so neither is ever NaN."""
     dot = np.sum(a * b, axis=-1)
     theta = np.arctan2(np.linalg.norm(np.cross(a, b), axis=-1), dot)
     tangent, tn = normalize(b - dot[..., None] * a)
     anti = (tn <= 1e-12) & (dot < 0)
     if anti.any():
         tangent[anti] = perpendicular(a[anti])
+    return theta, tangent
+
+
+def slerp_directions(a: np.ndarray, b: np.ndarray, u: np.ndarray) -> np.ndarray:
+    """SLERP of unit (..., 3) directions a -> b at parameters u (...,), extrapolating outside
+    [0, 1] (`_great_circle`)."""
+    theta, tangent = _great_circle(a, b)
     ang = u[..., None] * theta[..., None]
     return np.cos(ang) * a + np.sin(ang) * tangent
+
+
+def log_directions(a: np.ndarray, b: np.ndarray) -> np.ndarray:
+    """The tangent vectors (..., 3) at unit directions a that point along the great circle to
+    unit directions b, as long as the angle between them (`_great_circle`)."""
+    theta, tangent = _great_circle(a, b)
+    return theta[..., None] * tangent
+
+
+def exp_directions(a: np.ndarray, v: np.ndarray) -> np.ndarray:
+    """Unit directions (..., 3) reached from unit directions a along tangent vectors v."""
+    unit, angle = normalize(v)
+    return np.cos(angle)[..., None] * a + np.sin(angle)[..., None] * unit
 
 
 def slerp_rotations(a: Rotation, b: Rotation, u: np.ndarray) -> Rotation:
@@ -168,11 +193,31 @@ class KeyframeMorph:
             a3 = _mix(p[2], p[3], (tt - q[2]) / (q[3] - q[2]))
             b1 = _mix(a1, a2, (tt - q[0]) / (q[2] - q[0]))
             b2 = _mix(a2, a3, (tt - q[1]) / (q[3] - q[1]))
-            root, lengths, dirs, rot, shift = _mix(b1, b2, (tt - q[1]) / (q[2] - q[1]))
+            root, lengths, _, rot, shift = _mix(b1, b2, (tt - q[1]) / (q[2] - q[1]))
+            dirs = _bezier_directions([state[2] for state in p], q, (tt - q[1]) / (q[2] - q[1]))
             local = decode_skeleton(self.topology, root, np.maximum(lengths, 0.0), dirs)
             mats = rot.as_matrix()
             out[sel] = np.einsum("tij,tnj->tni", mats, local - self._center) + (self._center + shift)[:, None, :]
         return out
+
+
+def _bezier_directions(keys: list[np.ndarray], q: list[float], u: np.ndarray) -> np.ndarray:
+    """Bone directions (T, B, 3) at parameters u (T,) in [0, 1] of the segment from keys[1] to
+    keys[2] ((B, 3) unit directions each; keys[0] and keys[3] their neighbours, q their four
+    times): the spherical Bezier curve whose control points leave keys[1] and reach keys[2]
+    along the non-uniform Catmull-Rom tangents, each taken in its key's tangent plane."""
+    d0, d1, d2, d3 = keys
+    span = q[2] - q[1]
+    in1 = (q[2] - q[1]) / (q[2] - q[0]) * -log_directions(d1, d0) / (q[1] - q[0]) \
+        + (q[1] - q[0]) / (q[2] - q[0]) * log_directions(d1, d2) / span
+    in2 = (q[3] - q[2]) / (q[3] - q[1]) * -log_directions(d2, d1) / span \
+        + (q[2] - q[1]) / (q[3] - q[1]) * log_directions(d2, d3) / (q[3] - q[2])
+    points = [d1, exp_directions(d1, in1 * span / 3.0), exp_directions(d2, -in2 * span / 3.0), d2]
+    points = [np.broadcast_to(p, (u.size,) + p.shape) for p in points]
+    w = np.broadcast_to(u[:, None], points[0].shape[:2])
+    while len(points) > 1:  # de Casteljau: SLERP neighbours until one point is left
+        points = [slerp_directions(a, b, w) for a, b in zip(points[:-1], points[1:])]
+    return points[0]
 
 
 def _broadcast(state, size: int):

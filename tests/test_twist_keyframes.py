@@ -2,7 +2,7 @@
 
 import numpy as np
 import pytest
-from hypothesis import given, settings
+from hypothesis import example, given, settings
 from hypothesis import strategies as st
 from scipy.spatial.transform import Rotation
 
@@ -95,6 +95,7 @@ def keyframe_poses(rng, n=12, keys=4):
 
 @settings(max_examples=20, deadline=None)
 @given(seed=st.integers(0, 2**31), smooth=st.booleans(), keys=st.integers(2, 5))
+@example(seed=164, smooth=True, keys=5)  # found by CI: the pyramid's SLERPs met an antipode (a 0.33 step)
 def test_keyframes_pass_through_every_key_and_are_continuous(seed, smooth, keys):
     rng = np.random.default_rng(seed)
     parents, poses = keyframe_poses(rng, keys=keys)
