@@ -453,8 +453,7 @@ class MeshMorph:
         t, scalar = validation.times(times)
         decode = self._decode_lsq if self.method == "lsq" else self._decode
         frames = np.stack([decode(float(tk)) for tk in t])
-        frames = self.alignment.unalign(frames, t)
-        frames = frames[:, self.inverse] if self._welded else frames
+        frames = self._caller_order(self.alignment.unalign(frames, t))
         return frames[0] if scalar else frames
 
     @cached_property
@@ -551,18 +550,21 @@ class MeshMorph:
         walked = {} if walked is None else walked
         mats, shift = self.alignment.motions(t)
         with ThreadPoolExecutor(1, thread_name_prefix="shapespace-walk") as walker:
-            def ahead_of(k):
+            def ahead_of(k) -> Future:
                 tk = float(t[k])
-                return walked.pop(tk) if tk in walked else walker.submit(self._place_lsq, tk)
+                if tk not in walked:
+                    return walker.submit(self._place_lsq, tk)
+                done = Future()
+                done.set_result(walked.pop(tk))
+                return done
 
             ahead = ahead_of(0) if t.size else None
             for k in range(t.size):
-                placed = ahead if isinstance(ahead, tuple) else ahead.result()
+                placed = ahead.result()
                 if k + 1 < t.size:
                     ahead = ahead_of(k + 1)
                 frame = self._decode_lsq(float(t[k]), placed)[None]
-                moved = self.alignment.move(frame, mats[k:k + 1], shift[k:k + 1])[0]
-                yield moved[self.inverse] if self._welded else moved
+                yield self._caller_order(self.alignment.move(frame, mats[k:k + 1], shift[k:k + 1]))[0]
 
     def walk(self, times) -> dict[float, tuple]:
         """The first decoding stage of 'lsq' (`frames`) at each of `times`, {t: walk}, the
@@ -577,15 +579,28 @@ class MeshMorph:
         the rest linear. For a sound walk this is the decoded frame to rounding; the solve
         itself cannot make a finite frame non-finite (its matrix depends on the faces alone),
         so checking this frame checks the decoding."""
-        out = (1.0 - t) * self._p0 + t * self._p1
-        out[self.solver.used] = walked[1][1]
+        out = self._with_linear(t, walked[1][1])
         mats, shift = self.alignment.motions(np.array([t]))
-        moved = self.alignment.move(out[None], mats, shift)[0]
-        return moved[self.inverse] if self._welded else moved
+        return self._caller_order(self.alignment.move(out[None], mats, shift))[0]
+
+    def _caller_order(self, frames: np.ndarray) -> np.ndarray:
+        """Frames (T, k, 3) of the welded vertices as (T, n, 3) in the caller's vertex order (the
+        frames themselves when nothing was welded)."""
+        return frames[:, self.inverse] if self._welded else frames
+
+    def _with_linear(self, t: float, used: np.ndarray) -> np.ndarray:
+        """Welded vertex positions (k, 3) at scalar t: the solver's used vertices at `used`
+        (nu, 3), the others (in no valid face) moving linearly; `used` itself when every vertex
+        is used."""
+        if self.solver.used.size == self._p0.shape[0]:
+            return used
+        out = (1.0 - t) * self._p0 + t * self._p1
+        out[self.solver.used] = used
+        return out
 
     def _place_lsq(self, t: float) -> tuple[tuple[np.ndarray, np.ndarray | None], tuple[np.ndarray, np.ndarray]]:
-        """The walk of every space at scalar t, straight into the fit's prepared right-hand side
-        (`LeastSquaresSolver.prepare`): ((edge lengths (E,), the first space's face normals
+        """The walk of every space at scalar t, straight into the fit's right-hand side and anchors
+        (what `LeastSquaresSolver.prepare` returns): ((edge lengths (E,), the first space's face normals
         (m, 3) when the refinement needs them, else None), (right-hand side, anchors))."""
         solver = self.solver
         rhs, sums = solver.accumulators()
@@ -613,11 +628,7 @@ class MeshMorph:
         if self.iterations:
             rest = rest_triangles(self.space.face_edges[valid], lengths[None])
             x = solver.refine(x, rest, normals[valid][None], self.iterations)
-        if solver.used.size == self._p0.shape[0]:  # every vertex in a valid face: none moves linearly
-            return x[0]
-        out = (1.0 - t) * self._p0 + t * self._p1
-        out[solver.used] = x[0]
-        return out
+        return self._with_linear(t, x[0])
 
 
 def morph_mesh(faces, pose0, pose1, times, *, method: str = "auto", align: bool = True, **options) -> np.ndarray:
