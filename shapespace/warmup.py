@@ -3,9 +3,9 @@
 The kernels are compiled with ``cache=True``: the first process that runs them writes machine
 code to numba's cache (``NUMBA_CACHE_DIR``), later processes load it. `warm_up` runs a tiny
 morph through every kernel (skeleton frames, the polygon, averaging and exponential walks, the
-per-face walk and the refinement of ``lsq``), so a container built with ``python -m
-shapespace.warmup`` or a worker that calls it before it reports ready never makes a request
-pay the compile (about 14 s into an empty cache on the 2-core machine; loading a filled cache
+per-face walk and the refinement of ``lsq``) and writes the faces of a stream header, so a
+container built with ``python -m shapespace.warmup`` or a worker that calls it before it
+reports ready never makes a request pay the compile (about 14 s into an empty cache on the 2-core machine; loading a filled cache
 takes well under a second).
 
 >>> seconds = warm_up()
@@ -20,6 +20,7 @@ import time
 
 import numpy as np
 
+from .io.json_text import int_rows
 from .mesh import MeshMorph
 from .skeleton import SkeletonMorph
 
@@ -39,6 +40,7 @@ def warm_up() -> float:
     MeshMorph(_STRIP, _SHEET, _SHEET + [[0, 0, 0], [0, 0, 0], [0, 0, 0], [0, 0, 0.5]], method="polygon")(times)
     for method, options in (("averaging", {}), ("exponential", {}), ("lsq", {"iterations": 1})):
         MeshMorph(_FACES, _OCTAHEDRON, _FOLDED, method=method, **options)(times)
+    int_rows(_FACES)  # a stream header's faces
     return time.perf_counter() - start
 
 

@@ -20,6 +20,7 @@ import numpy as np
 import orjson
 
 from .entries import Output
+from .json_text import rows_fragment
 
 # Output size estimate: bytes per coordinate in text (shortest float64 repr and a separator).
 TEXT_COORDINATE = 25
@@ -48,6 +49,13 @@ def f32_bytes(kind: str, n: int, k: int, faces: int, orientations: bool) -> int:
 
 def _json(value: Any) -> bytes:
     return orjson.dumps(value, option=orjson.OPT_SERIALIZE_NUMPY)
+
+
+def _header_json(head: dict) -> bytes:
+    """The header record's JSON, its integer tables (a mesh's faces: a million integers at
+    332,000 triangles) written by `json_text.int_rows`, the same bytes in a third of the time."""
+    return _json({key: rows_fragment(value) if isinstance(value, np.ndarray) and value.ndim == 2
+                  and value.dtype.kind in "iu" and value.dtype != np.uint64 else value for key, value in head.items()})
 
 
 def _padded(data: bytes) -> bytes:
@@ -86,7 +94,7 @@ class JSONEncoder(Encoder):
     """One JSON document, written incrementally: {"header": ..., "frames": [...]} (+ "error")."""
 
     def header(self, head: dict) -> bytes:
-        return b'{"header":' + _json(head) + b',"frames":['
+        return b'{"header":' + _header_json(head) + b',"frames":['
 
     def frame(self, index: int, t: float, positions: np.ndarray, orientations: np.ndarray | None = None) -> bytes:
         record = _json(_frame_record({"index": index, "t": t}, positions, orientations))
@@ -103,7 +111,7 @@ class NDJSONEncoder(Encoder):
     """One JSON record per line: header, frames, then end or error."""
 
     def header(self, head: dict) -> bytes:
-        return _json(head) + b"\n"
+        return _header_json(head) + b"\n"
 
     def frame(self, index: int, t: float, positions: np.ndarray, orientations: np.ndarray | None = None) -> bytes:
         return _json(_frame_record({"type": "frame", "index": index, "t": t}, positions, orientations)) + b"\n"
@@ -143,7 +151,7 @@ class F32Encoder(Encoder):
     FRAME, END, ERROR = 1, 2, 3
 
     def header(self, head: dict) -> bytes:
-        text = _padded(_json(head))
+        text = _padded(_header_json(head))
         return self.MAGIC + struct.pack("<I", len(text)) + text
 
     def frame(self, index: int, t: float, positions: np.ndarray, orientations: np.ndarray | None = None) -> bytes:
