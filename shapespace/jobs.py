@@ -75,10 +75,11 @@ class MorphJob:
     corner_uvs: np.ndarray | None = None
     """(m, 3, 2) texture coordinates of the input mesh's face corners (`MeshSpec.corner_uvs`): TEXCOORD_0 of
     glb/gltf (seam vertices split, `shapespace.io.texcoords`), ``vt`` of obj"""
-    ends: dict[float, np.ndarray] = dataclass_field(default_factory=dict)
-    """frames (n, 3) the end-frame check decoded, by t (caller order): the first and last frame of the answer"""
+    checked: dict[float, np.ndarray] = dataclass_field(default_factory=dict)
+    """the mesh frame (n, 3) the check decoded, by t (caller order; methods other than 'lsq'): the stream answers
+    it, not decodes it again"""
     walked: dict[float, tuple] = dataclass_field(default_factory=dict)
-    """the 'lsq' walks the end-frame check made, by t (`MeshMorph.walk`): the stream solves them, not walks again"""
+    """the 'lsq' walk the check made, by t (`MeshMorph.walk`): the stream solves it, not walks it again"""
 
     @property
     def interpolation(self) -> str:
@@ -169,11 +170,11 @@ class MorphJob:
 
         Each `next` decodes one step, so a caller can run each step on a worker thread and stop
         between steps (a client gone)."""
-        if self.kind == "mesh":  # one frame a step; the end frames the checks decoded are reused
-            decoded = self.morph.frames(np.asarray([t for t in self.times.tolist() if t not in self.ends]),
+        if self.kind == "mesh":  # one frame a step; the frame the check decoded is reused
+            decoded = self.morph.frames(np.asarray([t for t in self.times.tolist() if t not in self.checked]),
                                         self.walked)
             for k, t in enumerate(self.times.tolist()):
-                frame = self.ends.get(t)
+                frame = self.checked.get(t)
                 yield Batch(k, self.times[k:k + 1], self._checked((next(decoded) if frame is None else frame)[None]),
                             None)
             return
@@ -360,34 +361,64 @@ def _extent(points: np.ndarray) -> float:
     return float(spans(points).max()) if len(points) > 1 else 0.0
 
 
-def _check_not_collapsed(job: MorphJob, pose0: np.ndarray, pose1: np.ndarray | None) -> None:
-    """Decode both end frames once before anything is answered: a morph whose end frame is not
-    finite, or collapses to a point while its input pose has an extent, is refused (422) rather
-    than streamed as a 200 of wrong frames. An 'lsq' mesh morph is checked on its walks before
-    the solve (`MeshMorph.anchored`), which the stream then solves; other morphs on their
-    decoded frames, which the stream then answers."""
-    if len(pose0) < 2:
-        return
-    ends = np.asarray([job.times[0], job.times[-1]], dtype=np.float64)
-    walks = job.kind == "mesh" and job.morph.method == "lsq"
-    with np.errstate(all="ignore"):
-        if walks:
-            walked = job.morph.walk(ends)
-            frames = np.stack([job.morph.anchored(t, walked[t]) for t in ends.tolist()])
-        else:
-            frames = np.asarray(job.morph(ends))
+def _refuse_unsound(frames: np.ndarray, poses: tuple[np.ndarray, ...], names: tuple[str, ...]) -> None:
+    """NonFiniteError for decoded frames (T, n, 3) that are not finite, or that collapse to a point
+    while the input poses they stand for (one per frame, or every pose for each) have an extent."""
     if not np.isfinite(frames).all():
         raise NonFiniteError("the morph of these poses has non-finite coordinates (the coordinates are too large "
                              "or too small for the computation); rescale the input", field="pose0")
-    for frame, pose, name in zip(frames, (pose0, pose0 if pose1 is None else pose1), ("pose0", "pose1")):
+    for frame, pose, name in zip(frames, poses, names):
         given = _extent(pose)
         if given > 0 and _extent(frame) <= given * 1e-6:
             raise NonFiniteError(f"the morph collapses {name} (which spans {given:g}) to a point: the coordinates "
                                  "are too large or too small for the computation; rescale the input", field=name)
-    if walks:
+
+
+def _check_not_collapsed(job: MorphJob, pose0: np.ndarray, pose1: np.ndarray | None) -> None:
+    """Decode a frame once before anything is answered: a morph whose frame is not finite, or
+    collapses to a point while its input poses have an extent, is refused (422) rather than
+    streamed as a 200 of wrong frames.
+
+    A skeleton morph is checked on both end frames. A mesh morph
+    answers its ends with the poses themselves (`MeshMorph.input_at`), so it is checked on the
+    first frame it computes (the first time of the answer that is not 0 or 1; none: nothing to
+    check): 'lsq' on that frame's walk before the solve (`MeshMorph.anchored`), which the stream
+    then solves, other methods on the decoded frame, which the stream then answers. A frame between
+    the poses collapses when it spans less than 1e-6 of the smaller pose; 'linear' is not held to
+    that (its frame half way between a shape and its point reflection is a point)."""
+    if len(pose0) < 2:
+        return
+    if job.kind == "mesh":
+        _check_first_computed(job, pose0, pose1)
+        return
+    ends = np.asarray([job.times[0], job.times[-1]], dtype=np.float64)
+    with np.errstate(all="ignore"):
+        frames = np.asarray(job.morph(ends))
+    _refuse_unsound(frames, (pose0, pose0 if pose1 is None else pose1), ("pose0", "pose1"))
+
+
+def _check_first_computed(job: MorphJob, pose0: np.ndarray, pose1: np.ndarray) -> None:
+    """`_check_not_collapsed` for a mesh morph."""
+    morph = job.morph
+    computed = [t for t in job.times.tolist() if morph.input_at(t) is None]
+    if not computed:
+        return
+    t = computed[0]
+    with np.errstate(all="ignore"):
+        if morph.method == "lsq":
+            walked = morph.walk([t])
+            frame = morph.anchored(t, walked[t])
+        else:
+            frame = morph(t)
+    if morph.method == "linear":
+        _refuse_unsound(frame[None], (), ())
+    else:
+        smaller = pose0 if _extent(pose0) <= _extent(pose1) else pose1
+        _refuse_unsound(frame[None], (smaller,), ("pose0" if smaller is pose0 else "pose1",))
+    if morph.method == "lsq":
         job.walked.update(walked)
     else:
-        job.ends.update(zip(ends.tolist(), frames))
+        job.checked[t] = frame
 
 
 def _alignment(alignment) -> dict[str, Any]:

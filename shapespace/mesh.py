@@ -449,12 +449,33 @@ class MeshMorph:
         return self.point_at(t).normals
 
     def __call__(self, times) -> np.ndarray:
-        """Vertex positions at `times`, in the caller's vertex order: (T, n, 3), or (n, 3) for a scalar."""
+        """Vertex positions at `times`, in the caller's vertex order: (T, n, 3), or (n, 3) for a scalar.
+        At t = 0 and t = 1 they are pose0 and pose1 themselves (`input_at`)."""
         t, scalar = validation.times(times)
-        decode = self._decode_lsq if self.method == "lsq" else self._decode
-        frames = np.stack([decode(float(tk)) for tk in t])
-        frames = self._caller_order(self.alignment.unalign(frames, t))
+        frames = np.empty((t.size, self.pose0.shape[0], 3))
+        inner = (t != 0.0) & (t != 1.0)
+        frames[t == 0.0] = self.pose0
+        frames[t == 1.0] = self.pose1
+        if inner.any():
+            decode = self._decode_lsq if self.method == "lsq" else self._decode
+            decoded = np.stack([decode(float(tk)) for tk in t[inner]])
+            frames[inner] = self._caller_order(self.alignment.unalign(decoded, t[inner]))
         return frames[0] if scalar else frames
+
+    def input_at(self, t: float) -> np.ndarray | None:
+        """The frame (n, 3) at scalar t when t is an end, 0 or 1: a copy of pose0 or pose1 as given;
+        None at any other t.
+
+        Decoding an end's shape-space point rebuilds that pose: every face is placed as a rigid
+        copy of itself there (its lengths and hinge angles are the pose's own), so every method
+        gives back the pose to rounding, and 'lsq' solves a system its pose satisfies exactly.
+        The pose itself is that frame without the rounding, and without the solve: a morph
+        passes through its inputs exactly, seam vertices the weld merged included."""
+        if t == 0.0:
+            return self.pose0.copy()
+        if t == 1.0:
+            return self.pose1.copy()
+        return None
 
     @cached_property
     def solver(self) -> LeastSquaresSolver:
@@ -540,7 +561,8 @@ class MeshMorph:
         For 'lsq' the decoding is two stages: the tree walk and the fit's right-hand side
         (compiled kernels that release the GIL), then the least-squares solve. The next frame's
         first stage runs on a helper thread while this frame is solved, so a stream of frames
-        uses two cores. `walked` ({t: walk}, from `walk`) holds first stages already done; each is
+        uses two cores. The ends (t = 0, 1) are the poses themselves (`input_at`), neither walked
+        nor solved. `walked` ({t: walk}, from `walk`) holds first stages already done; each is
         taken out of it when used."""
         t, _ = validation.times(times)
         if self.method != "lsq":
@@ -548,27 +570,34 @@ class MeshMorph:
                 yield self(float(tk))
             return
         walked = {} if walked is None else walked
-        mats, shift = self.alignment.motions(t)
+        inner = [tk for tk in t.tolist() if self.input_at(tk) is None]
+        mats, shift = self.alignment.motions(np.asarray(inner, dtype=np.float64))
         with ThreadPoolExecutor(1, thread_name_prefix="shapespace-walk") as walker:
-            def ahead_of(k) -> Future:
-                tk = float(t[k])
-                if tk not in walked:
-                    return walker.submit(self._place_lsq, tk)
+            def ahead_of(i) -> Future:
+                if inner[i] not in walked:
+                    return walker.submit(self._place_lsq, inner[i])
                 done = Future()
-                done.set_result(walked.pop(tk))
+                done.set_result(walked.pop(inner[i]))
                 return done
 
-            ahead = ahead_of(0) if t.size else None
-            for k in range(t.size):
+            ahead = ahead_of(0) if inner else None
+            i = 0
+            for tk in t.tolist():
+                end = self.input_at(tk)
+                if end is not None:
+                    yield end
+                    continue
                 placed = ahead.result()
-                if k + 1 < t.size:
-                    ahead = ahead_of(k + 1)
-                frame = self._decode_lsq(float(t[k]), placed)[None]
-                yield self._caller_order(self.alignment.move(frame, mats[k:k + 1], shift[k:k + 1]))[0]
+                if i + 1 < len(inner):
+                    ahead = ahead_of(i + 1)
+                frame = self._decode_lsq(tk, placed)[None]
+                yield self._caller_order(self.alignment.move(frame, mats[i:i + 1], shift[i:i + 1]))[0]
+                i += 1
 
     def walk(self, times) -> dict[float, tuple]:
         """The first decoding stage of 'lsq' (`frames`) at each of `times`, {t: walk}, the
-        walks two at a time (they release the GIL): for `anchored` and then `frames`."""
+        walks two at a time (they release the GIL): for `anchored` and then `frames`. The ends
+        are walked too when asked (`frames` answers them without their walk)."""
         t, _ = validation.times(times)
         with ThreadPoolExecutor(2, thread_name_prefix="shapespace-walk") as walkers:
             return dict(zip(t.tolist(), walkers.map(self._place_lsq, t.tolist())))
@@ -576,9 +605,9 @@ class MeshMorph:
     def anchored(self, t: float, walked: tuple) -> np.ndarray:
         """The frame (n, 3) at scalar t of 'lsq', in the caller's vertex order, before its solve:
         every used vertex at the mean of its copies placed by the walk `walked` (from `walk`),
-        the rest linear. For a sound walk this is the decoded frame to rounding; the solve
-        itself cannot make a finite frame non-finite (its matrix depends on the faces alone),
-        so checking this frame checks the decoding."""
+        the rest linear: the decoded frame to rounding at the ends, and near it between them,
+        where the solve reconciles the copies. The solve cannot make a finite frame non-finite
+        (its matrix depends on the faces alone), so checking this frame checks the decoding."""
         out = self._with_linear(t, walked[1][1])
         mats, shift = self.alignment.motions(np.array([t]))
         return self._caller_order(self.alignment.move(out[None], mats, shift))[0]

@@ -119,23 +119,29 @@ def test_frames_pipeline_can_stop_early():
     np.testing.assert_array_equal(first, morph(0.0))
 
 
-def test_an_lsq_mesh_job_solves_the_walks_its_end_check_made_without_walking_them_again():
+def test_an_lsq_mesh_job_solves_the_walk_its_check_made_and_neither_walks_nor_solves_the_ends():
     faces, pose0, pose1 = _bumpy_sphere(13)
     job = mesh_job(MeshSpec(faces, pose0, pose1, method="lsq"), Timing(frames=6), "ndjson")
-    assert sorted(job.walked) == [0.0, 1.0] and job.ends == {}
-    calls = []
-    job.morph.__dict__["_place_lsq"] = lambda t, place=job.morph._place_lsq: calls.append(t) or place(t)
+    assert sorted(job.walked) == [pytest.approx(0.2)] and job.checked == {}
+    walks, solves = [], []
+    job.morph.__dict__["_place_lsq"] = lambda t, place=job.morph._place_lsq: walks.append(t) or place(t)
+    solver = job.morph.solver
+    solver.__dict__["solve_prepared"] = lambda p, solve=solver.solve_prepared: solves.append(1) or solve(p)
     batches = list(job.batches())
+    del solver.__dict__["solve_prepared"]
     assert [b.start for b in batches] == list(range(6))
-    assert calls == pytest.approx([0.2, 0.4, 0.6, 0.8])  # the ends were walked by the check
-    assert job.walked == {}  # each walk let go once solved
+    assert walks == pytest.approx([0.4, 0.6, 0.8])  # 0.2 was walked by the check, the ends are the poses
+    assert len(solves) == 4
+    assert job.walked == {}  # the walk let go once solved
+    np.testing.assert_array_equal(batches[0].positions[0], pose0)
+    np.testing.assert_array_equal(batches[-1].positions[0], pose1)
     fresh = MeshMorph(faces, pose0, pose1, method="lsq")
     for b in batches:
         np.testing.assert_array_equal(b.positions[0], fresh(float(b.times[0])))
 
 
 @pytest.mark.parametrize("t", [0.0, 0.35, 1.0])
-def test_the_anchored_frame_the_end_check_inspects_is_the_decoded_frame_to_rounding(t):
+def test_the_anchored_frame_the_check_inspects_is_near_the_decoded_frame(t):
     faces, pose0, pose1 = _bumpy_sphere(12)
     morph = MeshMorph(faces, pose0, pose1, method="lsq")
     anchored = morph.anchored(t, morph.walk([t])[t])
@@ -145,18 +151,31 @@ def test_the_anchored_frame_the_end_check_inspects_is_the_decoded_frame_to_round
     # by what the solve reconciles, a small fraction of the mesh
     tolerance = 1e-9 if t in (0.0, 1.0) else 0.05
     np.testing.assert_allclose(anchored, decoded, atol=tolerance * scale)
-    if t in (0.0, 1.0):
-        np.testing.assert_allclose(anchored, pose0 if t == 0.0 else pose1, atol=1e-9 * scale)
 
 
-def test_a_non_lsq_mesh_job_answers_its_checked_end_frames_without_decoding_them_again():
+def test_a_non_lsq_mesh_job_answers_the_frame_its_check_decoded_without_decoding_it_again():
     faces, pose0, pose1 = _bumpy_sphere(13)
     job = mesh_job(MeshSpec(faces, pose0, pose1, method="averaging"), Timing(frames=4), "ndjson")
-    assert sorted(job.ends) == [0.0, 1.0] and job.walked == {}
-    ends = dict(job.ends)
+    assert sorted(job.checked) == [pytest.approx(1 / 3)] and job.walked == {}
+    checked = dict(job.checked)
+    decodes = []
+    job.morph.__dict__["_decode"] = lambda t, decode=job.morph._decode: decodes.append(t) or decode(t)
     batches = list(job.batches())
-    np.testing.assert_array_equal(batches[0].positions[0], ends[0.0])
-    np.testing.assert_array_equal(batches[-1].positions[0], ends[1.0])
+    del job.morph.__dict__["_decode"]
+    assert decodes == [pytest.approx(2 / 3)]
+    np.testing.assert_array_equal(batches[1].positions[0], checked[1 / 3])
+    np.testing.assert_array_equal(batches[0].positions[0], pose0)
+    np.testing.assert_array_equal(batches[-1].positions[0], pose1)
+
+
+def test_a_job_of_the_two_ends_alone_decodes_nothing():
+    faces, pose0, pose1 = _bumpy_sphere(14)
+    job = mesh_job(MeshSpec(faces, pose0, pose1, method="lsq"), Timing(times=(1.0, 0.0)), "ndjson")
+    assert job.walked == {} and job.checked == {}
+    job.morph.__dict__["_place_lsq"] = lambda t: pytest.fail(f"walked {t}")
+    frames = [b.positions[0] for b in job.batches()]
+    np.testing.assert_array_equal(frames[0], pose1)
+    np.testing.assert_array_equal(frames[1], pose0)
 
 
 def test_rigid_move_kernel_is_the_affine_map():
