@@ -102,7 +102,8 @@ class Topology:
     def __post_init__(self) -> None:
         if not self.nbytes:
             self.nbytes = (_nbytes(self.edges) + _nbytes(self.face_edges) + _nbytes(self.graph.arcs)
-                           + _nbytes(self.graph.arc_edges) + (solver_bytes(self.solver) if self.solver else 0))
+                           + _nbytes(self.graph.arc_edges) + sum(_nbytes(a) for a in self.graph.entries)
+                           + (solver_bytes(self.solver) if self.solver else 0))
 
     @property
     def thread_bound(self) -> bool:

@@ -639,14 +639,11 @@ def _find(root, x):
 
 
 @njit(cache=True, nogil=True)
-def minimum_spanning_forest(rows, cols, weights, n):
-    """The minimum spanning forest of an undirected graph on n nodes with (a,) arcs rows -> cols
-    of positive weights, as scipy's minimum_spanning_tree finds it, and as the symmetric CSR
-    adjacency (indptr (n + 1,), indices sorted in each row) that `tree_preorder` walks.
-
-    scipy's rule, so the forest is the same: the arcs in CSR order (by row, then column; equal
-    pairs merged, their weights summed in input order), then Kruskal over them in stable order of
-    weight: an arc joins the forest when its ends are in different trees."""
+def arc_entries(rows, cols, n):
+    """The arcs rows -> cols (a,) of a graph on n nodes in scipy's CSR order, the pose-independent
+    half of `minimum_spanning_forest`: (by_row (a,), entry_start (k + 1,), entry_row (k,),
+    entry_col (k,)). by_row lists the arcs by row, then by column, ties in input order; equal
+    (row, col) pairs make one entry, entry e holding the arcs by_row[entry_start[e]:entry_start[e + 1]]."""
     a = rows.shape[0]
     start = np.zeros(n + 1, dtype=np.int64)
     for k in range(a):
@@ -666,24 +663,39 @@ def minimum_spanning_forest(rows, cols, weights, n):
                 by_row[j + 1] = by_row[j]
                 j -= 1
             by_row[j + 1] = k
+    entry_start = np.empty(a + 1, dtype=np.int64)
     entry_row = np.empty(a, dtype=np.int64)
     entry_col = np.empty(a, dtype=np.int64)
-    entry_weight = np.empty(a, dtype=np.float64)
     m = 0
     for v in range(n):
         for i in range(start[v], start[v + 1]):
             k = by_row[i]
-            if m > 0 and entry_row[m - 1] == v and entry_col[m - 1] == cols[k]:
-                entry_weight[m - 1] += weights[k]
-            else:
+            if m == 0 or entry_row[m - 1] != v or entry_col[m - 1] != cols[k]:
+                entry_start[m] = i
                 entry_row[m] = v
                 entry_col[m] = cols[k]
-                entry_weight[m] = weights[k]
                 m += 1
+    entry_start[m] = a
+    return by_row, entry_start[:m + 1].copy(), entry_row[:m].copy(), entry_col[:m].copy()
+
+
+@njit(cache=True, nogil=True)
+def entry_forest(by_row, entry_start, entry_row, entry_col, weights, n):
+    """The pose-dependent half of `minimum_spanning_forest`: over the entries of `arc_entries`,
+    each weighing the sum of its arcs' weights (a,) in by_row order, Kruskal in stable order of
+    weight. Returns the forest's symmetric CSR adjacency (indptr (n + 1,), indices sorted in
+    each row)."""
+    m = entry_row.shape[0]
+    entry_weight = np.empty(m, dtype=np.float64)
+    for e in range(m):
+        total = weights[by_row[entry_start[e]]]
+        for i in range(entry_start[e] + 1, entry_start[e + 1]):
+            total += weights[by_row[i]]
+        entry_weight[e] = total
     root = np.arange(n)
     degree = np.zeros(n + 1, dtype=np.int64)
     kept = np.zeros(m, dtype=np.bool_)
-    for k in _stable_order(entry_weight[:m]):
+    for k in _stable_order(entry_weight):
         r, c = _find(root, entry_row[k]), _find(root, entry_col[k])
         if r != c:
             root[r] = c
@@ -705,6 +717,20 @@ def minimum_spanning_forest(rows, cols, weights, n):
     for v in range(n):
         _sort_run(indices, indptr[v], indptr[v + 1])
     return indptr, indices
+
+
+@njit(cache=True, nogil=True)
+def minimum_spanning_forest(rows, cols, weights, n):
+    """The minimum spanning forest of an undirected graph on n nodes with (a,) arcs rows -> cols
+    of positive weights, as scipy's minimum_spanning_tree finds it, and as the symmetric CSR
+    adjacency (indptr (n + 1,), indices sorted in each row) that `tree_preorder` walks.
+
+    scipy's rule, so the forest is the same: the arcs in CSR order (by row, then column; equal
+    pairs merged, their weights summed in input order: `arc_entries`), then Kruskal over them in
+    stable order of weight: an arc joins the forest when its ends are in different trees
+    (`entry_forest`)."""
+    by_row, entry_start, entry_row, entry_col = arc_entries(rows, cols, n)
+    return entry_forest(by_row, entry_start, entry_row, entry_col, weights, n)
 
 
 @njit(cache=True, nogil=True)

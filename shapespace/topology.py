@@ -97,11 +97,14 @@ class DualGraph:
 
     arcs : (a, 2) int64 face pairs; arc_edges : (a,) the shared edge ids
     nonmanifold_edges : number of edges held by more than two valid faces (cut)
+    entries : the arcs in the CSR order the spanning forest takes them (`kernels.arc_entries`),
+        computed once with the graph, so a cached graph's forest only weighs and joins them
     """
 
     arcs: np.ndarray
     arc_edges: np.ndarray
     nonmanifold_edges: int
+    entries: tuple[np.ndarray, np.ndarray, np.ndarray, np.ndarray]
 
 
 def dual_graph(face_edges: np.ndarray, valid: np.ndarray, n_edges: int) -> DualGraph:
@@ -111,9 +114,10 @@ def dual_graph(face_edges: np.ndarray, valid: np.ndarray, n_edges: int) -> DualG
     an edge twice makes no arc); one compiled pass over the faces and one over the edges,
     seven times faster at 166,000 vertices than a stable sort of every (face, edge) entry.
     """
+    m = int(face_edges.shape[0])
     arcs, arc_edges, nonmanifold = kernels.dual_graph(np.ascontiguousarray(face_edges, dtype=np.int64),
                                                       np.ascontiguousarray(valid, dtype=bool), int(n_edges))
-    return DualGraph(arcs, arc_edges, int(nonmanifold))
+    return DualGraph(arcs, arc_edges, int(nonmanifold), kernels.arc_entries(arcs[:, 0].copy(), arcs[:, 1].copy(), m))
 
 
 def dihedral_change(arcs: np.ndarray, normals0: np.ndarray, normals1: np.ndarray) -> np.ndarray:
@@ -148,9 +152,8 @@ def spanning_forest(n_faces: int, valid: np.ndarray, graph: DualGraph, weights: 
     (`kernels.minimum_spanning_forest`, `kernels.tree_preorder`; tests/test_spanning_forest.py
     compares them with scipy): at 332,000 faces about 40 ms instead of 100.
     """
-    a = np.ascontiguousarray(graph.arcs, dtype=np.int64)
-    indptr, indices = kernels.minimum_spanning_forest(a[:, 0].copy(), a[:, 1].copy(),
-                                                      np.ascontiguousarray(weights + 1.0, dtype=np.float64), n_faces)
+    indptr, indices = kernels.entry_forest(*graph.entries, np.ascontiguousarray(weights + 1.0, dtype=np.float64),
+                                           n_faces)
     # without given roots each component starts at its lowest valid face: walking the valid faces
     # in ascending order, every face not reached yet is one
     starts = np.flatnonzero(valid) if roots is None else np.unique(np.asarray(roots, dtype=np.int64))
