@@ -176,9 +176,7 @@ class MeshSpace:
     @cached_property
     def placed(self) -> np.ndarray:
         """(n,) bool: vertices that some valid face places; the rest move linearly."""
-        out = np.zeros(self.n_vertices, dtype=bool)
-        out[self.faces[self.valid].ravel()] = True
-        return out
+        return topology.placed_vertices(self.faces, self.valid, self.n_vertices)
 
     def encode(self, pose: np.ndarray, normals: np.ndarray | None = None) -> MeshPoint:
         """The shape-space point of an (n, 3) pose; `normals`: its faces' unit normals (m, 3)
@@ -339,27 +337,33 @@ class MeshMorph:
             self.cache_status = "miss" if shared is None else "hit"
         factoring = self._factor_early(method, faces_w, repair.valid, p0.shape[0], shared)
         try:
-            self.space = MeshSpace(faces_w, (p0, p1), roots, repair=repair, shared=shared,
-                                   normals=[n for n, _ in shading])
-            self.spaces = [self.space] if first_edges == 1 else [
-                self.space.with_roots(r) for r in self.space.farthest_roots(p0, int(first_edges))]
-            placed = self.space.placed
-            if align:
-                some = placed.any() and not placed.all()  # else all points (no copies of every vertex)
-                self.alignment = RigidAlignment.fit(p0[placed] if some else p0, p1[placed] if some else p1,
-                                                    motion="screw")
-            else:
-                self.alignment = RigidAlignment.identity("screw")
-            self._p0, self._p1 = p0, self.alignment.apply(p1)
-            self.point0 = self.space.encode(self._p0, shading[0][0])  # _p0 is p0
-            self.point1 = self.space.encode(self._p1)
-            self.method = self._resolve(method)
-            self.candidates = int(candidates)
-            if self.method == "exponential":
-                self._offsets = [np.concatenate([[0], np.cumsum(space.candidate_counts(budget))]).astype(np.int64)
-                                 for space in self.spaces]
-            self._roots = [self._root_motion(space) for space in self.spaces]
-            self._hinges = [self._hinge_motion(space) for space in self.spaces]
+            # two lanes: the spanning forest and its schedule (compiled, without the GIL) on a
+            # helper thread, the alignment and pose1's aligned normals here meanwhile
+            with ThreadPoolExecutor(1, thread_name_prefix="shapespace-prepare") as helper:
+                building = helper.submit(MeshSpace, faces_w, (p0, p1), roots, repair=repair, shared=shared,
+                                         normals=[n for n, _ in shading])
+                placed = topology.placed_vertices(faces_w, repair.valid, p0.shape[0])
+                if align:
+                    some = placed.any() and not placed.all()  # else all points (no copies of every vertex)
+                    self.alignment = RigidAlignment.fit(p0[placed] if some else p0, p1[placed] if some else p1,
+                                                        motion="screw")
+                else:
+                    self.alignment = RigidAlignment.identity("screw")
+                self._p0, self._p1 = p0, self.alignment.apply(p1)
+                normals1 = topology.face_normals(faces_w, self._p1)[0]
+                self.space = building.result()
+                self.space.__dict__["placed"] = placed
+                self.spaces = [self.space] if first_edges == 1 else [
+                    self.space.with_roots(r) for r in self.space.farthest_roots(p0, int(first_edges))]
+                self.point0 = self.space.encode(self._p0, shading[0][0])  # _p0 is p0
+                self.point1 = self.space.encode(self._p1, normals1)
+                self.method = self._resolve(method)
+                self.candidates = int(candidates)
+                if self.method == "exponential":
+                    self._offsets = [np.concatenate([[0], np.cumsum(space.candidate_counts(budget))]).astype(np.int64)
+                                     for space in self.spaces]
+                self._roots = [self._root_motion(space) for space in self.spaces]
+                self._hinges = [self._hinge_motion(space, helper) for space in self.spaces]
             if self.method == "lsq":
                 if shared is not None and shared.solver is not None:
                     self.__dict__["solver"] = shared.solver
@@ -503,10 +507,12 @@ class MeshMorph:
         r0, r1 = frame(self._p0), frame(self._p1)
         return self._p0[space.root_u], self._p1[space.root_u], r0, (r1 * r0.inv()).as_rotvec()
 
-    def _hinge_motion(self, space: MeshSpace) -> tuple[np.ndarray, np.ndarray]:
+    def _hinge_motion(self, space: MeshSpace, helper: ThreadPoolExecutor) -> tuple[np.ndarray, np.ndarray]:
         """Per tree arc of `space` (A,): the dihedral angle at t = 0 and its change to t = 1,
-        the shorter way round (in [-pi, pi))."""
-        a0, a1 = space.dihedrals(self._p0, self.point0.normals), space.dihedrals(self._p1, self.point1.normals)
+        the shorter way round (in [-pi, pi)); pose0's angles on the `helper` thread, pose1's here."""
+        first = helper.submit(space.dihedrals, self._p0, self.point0.normals)
+        a1 = space.dihedrals(self._p1, self.point1.normals)
+        a0 = first.result()
         change = np.mod(a1 - a0 + np.pi, 2.0 * np.pi) - np.pi
         # a half turn is as short one way as the other: turn every such hinge the same way
         # about its edge oriented along a fixed direction, so parallel hinges (a fold by pi

@@ -91,6 +91,13 @@ def repair_faces(faces: np.ndarray, poses: tuple[np.ndarray, ...], rel_area: flo
     return Repair(duplicate, degenerate & ~duplicate)
 
 
+def placed_vertices(faces: np.ndarray, valid: np.ndarray, n_vertices: int) -> np.ndarray:
+    """(n,) bool: the vertices that some valid face of faces (m, 3) holds (valid (m,) bool)."""
+    out = np.zeros(n_vertices, dtype=bool)
+    out[faces[valid].ravel()] = True
+    return out
+
+
 @dataclass(frozen=True)
 class DualGraph:
     """Arcs between valid faces that share a manifold edge (an edge of exactly two valid faces).
