@@ -119,11 +119,15 @@ class FrameClock:
 
 def measure(base: str, kwargs: dict, fmt: str, frames: int) -> dict:
     """Seconds to the first frame and the first in-between frame (streams), to the last byte,
-    the stream's frames/s after its first frame, and the header's cache status."""
-    t0 = time.perf_counter()
+    the stream's frames/s after its first frame, and the header's cache status.
+
+    The clock starts as the request is sent, on a new connection: after the httpx client is
+    made, since making one (its TLS context, loaded though the request is plain http) takes 25
+    to 45 ms, which a tool pays once, not per request."""
     size = 0
-    clock = FrameClock(fmt, t0)
     with httpx.Client(timeout=httpx.Timeout(600.0)) as client:
+        t0 = time.perf_counter()
+        clock = FrameClock(fmt, t0)
         with client.stream("POST", f"{base}/v1/meshes/morph", **kwargs) as r:
             r.raise_for_status()
             cache = r.headers.get("x-shapespace-cache")
