@@ -4,11 +4,11 @@ What a mesh morph precomputes splits in two (profiled at 166,000 vertices, `tube
 
 - pose-dependent, rebuilt every time: the weld, the repairs (zero-area faces, in either pose),
   the spanning forest (its weights are the dihedral changes between the poses) and its walk
-  schedule, the alignment and the two encodings (about 0.9 s together);
+  schedule, the hinge angles, the alignment and the two encodings (about 0.3 s together);
 - pose-independent, given the welded faces and the valid-face mask: the edge table, the dual
-  graph, whether the mesh is a triangulated polygon, and for `lsq` the whole
-  `LeastSquaresSolver`, its CHOLMOD factorisation included (about 2.7 s, 2.4 s of it the
-  factorisation): this is what a `Topology` holds.
+  graph and its arcs in the forest's order, whether the mesh is a triangulated polygon, and for
+  `lsq` the whole `LeastSquaresSolver`, its CHOLMOD factorisation included (0.25 s, on a thread
+  of its own beside the pose-dependent part): this is what a `Topology` holds.
 
 The key (`topology_key`) is a SHA-256 of what that part depends on: the welded faces, the
 valid-face mask, the welded vertex count, the method and the options. A second morph of the same

@@ -8,7 +8,7 @@ import pytest
 from hypothesis import given, settings
 from hypothesis import strategies as st
 
-from shapespace import kernels, topology
+from shapespace import NonFiniteError, kernels, topology
 from shapespace.jobs import mesh_job
 from shapespace.lsq import LeastSquaresSolver
 from shapespace.mesh import MeshMorph, MeshSpace
@@ -176,6 +176,24 @@ def test_a_job_of_the_two_ends_alone_decodes_nothing():
     frames = [b.positions[0] for b in job.batches()]
     np.testing.assert_array_equal(frames[0], pose1)
     np.testing.assert_array_equal(frames[1], pose0)
+
+
+@pytest.mark.parametrize("method", ["lsq", "averaging"])
+@pytest.mark.parametrize("broken", ["nan", "point"])
+def test_a_mesh_job_whose_first_computed_frame_is_unsound_is_refused_before_any_byte(monkeypatch, method, broken):
+    faces, pose0, pose1 = _bumpy_sphere(15)
+    seen = []
+
+    def unsound(self, t, *args):
+        seen.append(t)
+        return np.full(pose0.shape, np.nan) if broken == "nan" else np.zeros(pose0.shape)
+
+    monkeypatch.setattr(MeshMorph, "anchored" if method == "lsq" else "_decode", unsound)
+    with pytest.raises(NonFiniteError, match="non-finite" if broken == "nan" else "collapses pose0"):
+        mesh_job(MeshSpec(faces, pose0, pose1, method=method), Timing(times=(0.0, 0.3, 0.6, 1.0)), "ndjson")
+    assert seen == [0.3]
+    job = mesh_job(MeshSpec(faces, pose0, pose1, method=method), Timing(frames=2), "ndjson")  # the ends alone
+    assert [b.positions[0].tolist() for b in job.batches()] == [pose0.tolist(), pose1.tolist()]
 
 
 def test_rigid_move_kernel_is_the_affine_map():
