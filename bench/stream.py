@@ -12,8 +12,8 @@ large meshes. Columns:
 
 - first frame: seconds from sending the request to the first frame's bytes (t = 0);
 - first in-between: to the first frame with 0 < t < 1;
-- parse: the JSON body's parse on the service (`app.translate.parse_json`, measured here in the
-  same process on the same bytes; for npy the parts' read, `shapespace.io.arrays.read_array`),
+- parse: the JSON body's parse on the service (`app.translate.parse_json`, measured here on the
+  same bytes, the best of three; for npy the parts' read, `shapespace.io.arrays.read_array`),
   part of both the above; minus it, what follows the upload being read;
 - frames/s: frames after the first frame over the seconds after it (the stream's rate).
 """
@@ -53,19 +53,25 @@ def request(n_around: int, n_along: int, frames: int, fmt: str, upload: str, sca
             "data": {"frames": str(frames), "format": fmt}}
 
 
-def parse_seconds(kwargs: dict) -> float:
-    """The service's parse of the request's pose data, timed here on the same bytes."""
+def parse_seconds(kwargs: dict, repeats: int = 3) -> float:
+    """The service's parse of the request's pose data, timed here on the same bytes: the best of
+    `repeats`, since the first parses of a fresh process run several times slower (about 0.1 s
+    against 0.014 s for a 10,000-vertex JSON body) than a worker's, which has parsed before."""
     from app import schemas
     from app.translate import parse_json
     from shapespace.io.arrays import read_array
 
-    t0 = time.perf_counter()
-    if "content" in kwargs:
-        parse_json(schemas.MeshMorphRequest, kwargs["content"])
-    else:
-        for name, (filename, data) in kwargs["files"].items():
-            read_array(data, filename=filename, what="faces" if name == "faces" else "points", max_rows=1 << 30)
-    return time.perf_counter() - t0
+    best = float("inf")
+    for _ in range(repeats):
+        t0 = time.perf_counter()
+        if "content" in kwargs:
+            parse_json(schemas.MeshMorphRequest, kwargs["content"])
+        else:
+            for name, (filename, data) in kwargs["files"].items():
+                read_array(data, filename=filename, what="faces" if name == "faces" else "points",
+                           max_rows=1 << 30)
+        best = min(best, time.perf_counter() - t0)
+    return best
 
 
 class FrameClock:

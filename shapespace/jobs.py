@@ -363,7 +363,7 @@ def _extent(points: np.ndarray) -> float:
 
 def _refuse_unsound(frames: np.ndarray, poses: tuple[np.ndarray, ...], names: tuple[str, ...]) -> None:
     """NonFiniteError for decoded frames (T, n, 3) that are not finite, or that collapse to a point
-    while the input poses they stand for (one per frame, or every pose for each) have an extent."""
+    while the input pose each stands for (`poses`, named `names`, one per frame) has an extent."""
     if not np.isfinite(frames).all():
         raise NonFiniteError("the morph of these poses has non-finite coordinates (the coordinates are too large "
                              "or too small for the computation); rescale the input", field="pose0")
@@ -379,13 +379,13 @@ def _check_not_collapsed(job: MorphJob, pose0: np.ndarray, pose1: np.ndarray | N
     collapses to a point while its input poses have an extent, is refused (422) rather than
     streamed as a 200 of wrong frames.
 
-    A skeleton morph is checked on both end frames. A mesh morph
-    answers its ends with the poses themselves (`MeshMorph.input_at`), so it is checked on the
-    first frame it computes (the first time of the answer that is not 0 or 1; none: nothing to
-    check): 'lsq' on that frame's walk before the solve (`MeshMorph.anchored`), which the stream
-    then solves, other methods on the decoded frame, which the stream then answers. A frame between
-    the poses collapses when it spans less than 1e-6 of the smaller pose; 'linear' is not held to
-    that (its frame half way between a shape and its point reflection is a point)."""
+    A skeleton morph is checked on both end frames. A mesh morph answers its ends with the poses
+    themselves (`MeshMorph.input_at`), so it is checked on the first frame it computes (the first
+    time of the answer that is not 0 or 1; none: nothing to check): 'lsq' on that frame's walk
+    before the solve (`MeshMorph.anchored`), which the stream then solves, other methods on the
+    decoded frame, which the stream then answers. A frame between the poses collapses when it
+    spans less than 1e-6 of the smaller pose; 'linear' is not held to that (its frame half way
+    between a shape and its point reflection is a point)."""
     if len(pose0) < 2:
         return
     if job.kind == "mesh":
@@ -400,7 +400,7 @@ def _check_not_collapsed(job: MorphJob, pose0: np.ndarray, pose1: np.ndarray | N
 def _check_first_computed(job: MorphJob, pose0: np.ndarray, pose1: np.ndarray) -> None:
     """`_check_not_collapsed` for a mesh morph."""
     morph = job.morph
-    computed = [t for t in job.times.tolist() if morph.input_at(t) is None]
+    computed = [t for t in job.times.tolist() if not morph.is_end(t)]
     if not computed:
         return
     t = computed[0]

@@ -475,11 +475,14 @@ class MeshMorph:
         gives back the pose to rounding, and 'lsq' solves a system its pose satisfies exactly.
         The pose itself is that frame without the rounding, and without the solve: a morph
         passes through its inputs exactly, seam vertices the weld merged included."""
-        if t == 0.0:
-            return self.pose0.copy()
-        if t == 1.0:
-            return self.pose1.copy()
-        return None
+        if not self.is_end(t):
+            return None
+        return (self.pose0 if t == 0.0 else self.pose1).copy()
+
+    @staticmethod
+    def is_end(t: float) -> bool:
+        """Whether scalar t is 0 or 1, where the frame is an input pose (`input_at`)."""
+        return t == 0.0 or t == 1.0
 
     @cached_property
     def solver(self) -> LeastSquaresSolver:
@@ -576,7 +579,7 @@ class MeshMorph:
                 yield self(float(tk))
             return
         walked = {} if walked is None else walked
-        inner = [tk for tk in t.tolist() if self.input_at(tk) is None]
+        inner = [tk for tk in t.tolist() if not self.is_end(tk)]
         mats, shift = self.alignment.motions(np.asarray(inner, dtype=np.float64))
         with ThreadPoolExecutor(1, thread_name_prefix="shapespace-walk") as walker:
             def ahead_of(i) -> Future:
@@ -589,9 +592,8 @@ class MeshMorph:
             ahead = ahead_of(0) if inner else None
             i = 0
             for tk in t.tolist():
-                end = self.input_at(tk)
-                if end is not None:
-                    yield end
+                if self.is_end(tk):
+                    yield self.input_at(tk)
                     continue
                 placed = ahead.result()
                 if i + 1 < len(inner):
