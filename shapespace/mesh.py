@@ -55,6 +55,31 @@ WELD_DEFAULT = True
 weld at 1e-9 of the bounding-box diagonal merges nothing else."""
 
 
+LANE_FACES = 50_000
+"""From this many faces a morph prepares in two lanes (`MeshMorph`); below it one thread is
+faster. Medians of alternating builds: 166,000 vertices 220 ms against 279 ms cached and 511
+against 548 ms cold; 10,000 vertices 13.2 against 11.5 ms cached and 27.5 against 23.1 ms cold."""
+
+
+class _Inline:
+    """An executor that runs each call at once on the caller's thread: the helper lane of a
+    small mesh, where a thread costs more than it saves."""
+
+    def __enter__(self) -> "_Inline":
+        return self
+
+    def __exit__(self, *exc) -> None:
+        return None
+
+    def submit(self, fn, *args, **kwargs) -> Future:
+        done = Future()
+        try:
+            done.set_result(fn(*args, **kwargs))
+        except Exception as exc:
+            done.set_exception(exc)
+        return done
+
+
 @dataclass(frozen=True)
 class MeshPoint:
     """A point of the mesh shape space.
@@ -339,7 +364,8 @@ class MeshMorph:
         try:
             # two lanes: the spanning forest and its schedule (compiled, without the GIL) on a
             # helper thread, the alignment and pose1's aligned normals here meanwhile
-            with ThreadPoolExecutor(1, thread_name_prefix="shapespace-prepare") as helper:
+            with (ThreadPoolExecutor(1, thread_name_prefix="shapespace-prepare") if faces_w.shape[0] >= LANE_FACES
+                  else _Inline()) as helper:
                 building = helper.submit(MeshSpace, faces_w, (p0, p1), roots, repair=repair, shared=shared,
                                          normals=[n for n, _ in shading])
                 placed = topology.placed_vertices(faces_w, repair.valid, p0.shape[0])
@@ -510,7 +536,7 @@ class MeshMorph:
         r0, r1 = frame(self._p0), frame(self._p1)
         return self._p0[space.root_u], self._p1[space.root_u], r0, (r1 * r0.inv()).as_rotvec()
 
-    def _hinge_motion(self, space: MeshSpace, helper: ThreadPoolExecutor) -> tuple[np.ndarray, np.ndarray]:
+    def _hinge_motion(self, space: MeshSpace, helper: ThreadPoolExecutor | _Inline) -> tuple[np.ndarray, np.ndarray]:
         """Per tree arc of `space` (A,): the dihedral angle at t = 0 and its change to t = 1,
         the shorter way round (in [-pi, pi)); pose0's angles on the `helper` thread, pose1's here."""
         first = helper.submit(space.dihedrals, self._p0, self.point0.normals)

@@ -3,11 +3,14 @@ two-stage frame pipeline against one-frame decoding, and a job's reuse of its ch
 
 from __future__ import annotations
 
+import threading
+
 import numpy as np
 import pytest
 from hypothesis import given, settings
 from hypothesis import strategies as st
 
+import shapespace.mesh as mesh_module
 from shapespace import NonFiniteError, kernels, topology
 from shapespace.jobs import mesh_job
 from shapespace.lsq import LeastSquaresSolver
@@ -194,6 +197,23 @@ def test_a_mesh_job_whose_first_computed_frame_is_unsound_is_refused_before_any_
     assert seen == [0.3]
     job = mesh_job(MeshSpec(faces, pose0, pose1, method=method), Timing(frames=2), "ndjson")  # the ends alone
     assert [b.positions[0].tolist() for b in job.batches()] == [pose0.tolist(), pose1.tolist()]
+
+
+@pytest.mark.parametrize("lane_faces", [0, 10**9])
+def test_the_two_lane_preparation_builds_the_morph_one_thread_builds(monkeypatch, lane_faces):
+    """From `LANE_FACES` faces the mesh space and pose0's hinge angles are built on a helper thread;
+    below, on the caller's: the same morph either way."""
+    faces, pose0, pose1 = _bumpy_sphere(16)
+    alone = MeshMorph(faces, pose0, pose1, method="lsq", first_edges=2)
+    threads = []
+    monkeypatch.setattr(MeshSpace, "dihedrals", lambda self, *a, real=MeshSpace.dihedrals: threads.append(
+        threading.current_thread().name) or real(self, *a))
+    monkeypatch.setattr(mesh_module, "LANE_FACES", lane_faces)
+    built = MeshMorph(faces, pose0, pose1, method="lsq", first_edges=2)
+    on_helper = sum(name.startswith("shapespace-prepare") for name in threads)
+    assert len(threads) == 4 and on_helper == (2 if lane_faces == 0 else 0)  # pose0's angles, per space
+    for t in (0.3, 0.7):
+        np.testing.assert_array_equal(built(t), alone(t))
 
 
 def test_rigid_move_kernel_is_the_affine_map():
