@@ -629,12 +629,11 @@ class MeshMorph:
                 i += 1
 
     def walk(self, times) -> dict[float, tuple]:
-        """The first decoding stage of 'lsq' (`frames`) at each of `times`, {t: walk}, the
-        walks two at a time (they release the GIL): for `anchored` and then `frames`. The ends
-        are walked too when asked (`frames` answers them without their walk)."""
+        """The first decoding stage of 'lsq' (`frames`) at each of `times`, {t: walk}: for
+        `anchored` and then `frames`. The ends are walked too when asked (`frames` answers them
+        without their walk)."""
         t, _ = validation.times(times)
-        with ThreadPoolExecutor(2, thread_name_prefix="shapespace-walk") as walkers:
-            return dict(zip(t.tolist(), walkers.map(self._place_lsq, t.tolist())))
+        return {tk: self._place_lsq(tk) for tk in t.tolist()}
 
     def anchored(self, t: float, walked: tuple) -> np.ndarray:
         """The frame (n, 3) at scalar t of 'lsq', in the caller's vertex order, before its solve:
