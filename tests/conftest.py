@@ -3,7 +3,8 @@
 `server` starts ``python -m uvicorn app.main:app`` on a free loopback port once per session
 (with no SHAPESPACE_* variables inherited, so the defaults apply), waits for /healthz and
 stops it at the end. `decode_stream` parses every output format the service writes, by the
-layout docs/api.md describes rather than with the service's own code.
+layout docs/api.md describes rather than with the service's own code. `image_kernel_cache` is
+the numba cache an image build compiles.
 """
 
 from __future__ import annotations
@@ -11,12 +12,14 @@ from __future__ import annotations
 import contextlib
 import json
 import os
+import re
 import socket
 import struct
 import subprocess
 import sys
 import time
 from collections.abc import Callable, Iterator
+from dataclasses import dataclass
 from pathlib import Path
 
 import httpx
@@ -99,6 +102,29 @@ def serve(settings: dict[str, str] | None = None) -> Iterator[str]:
         except subprocess.TimeoutExpired:
             proc.kill()
             proc.wait()
+
+
+@dataclass(frozen=True)
+class KernelCache:
+    """A numba cache directory and the seconds the warm-up took to compile into it from empty."""
+
+    path: Path
+    compile_seconds: float
+
+
+@pytest.fixture(scope="session")
+def image_kernel_cache(tmp_path_factory) -> KernelCache:
+    """The numba cache an image's build step fills: `python -m shapespace.warmup` into an empty
+    NUMBA_CACHE_DIR, with no SHAPESPACE_* variables. Compiled once per session (about 14 s on 2
+    cores) for the tests that run the image's and the Deployment's commands; each copies it, as a
+    pod's init container does, and never writes here."""
+    cache = tmp_path_factory.mktemp("image-numba-cache")
+    env = {k: v for k, v in os.environ.items() if not k.startswith("SHAPESPACE_")}
+    warm = subprocess.run([sys.executable, "-m", "shapespace.warmup"], cwd=ROOT, capture_output=True, text=True,
+                          env={**env, "NUMBA_CACHE_DIR": str(cache)}, timeout=300)
+    assert warm.returncode == 0, warm.stderr
+    assert any(cache.rglob("*.nbi")), "the warm-up wrote no kernel into the cache"
+    return KernelCache(cache, float(re.search(r"ready in (\d+\.\d+) s", warm.stderr).group(1)))
 
 
 @pytest.fixture(scope="session")

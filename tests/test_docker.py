@@ -470,19 +470,16 @@ def run_healthcheck(check: Healthcheck, env: dict[str, str]) -> subprocess.Compl
                           timeout=seconds(check.options["timeout"]))
 
 
-def test_image_cmd_serves_healthz_and_passes_its_healthcheck(tmp_path):
+def test_image_cmd_serves_healthz_and_passes_its_healthcheck(tmp_path, image_kernel_cache):
     cmd = exec_form(next(ins.rest for ins in INSTRUCTIONS if ins.keyword == "CMD"), "CMD")
     check = dockerfile_healthcheck(INSTRUCTIONS)
     port = free_port()
     env = {k: v for k, v in os.environ.items() if not k.startswith("SHAPESPACE_")}
     env.update(ENV)
     env.update(SHAPESPACE_HOST="127.0.0.1", SHAPESPACE_PORT=str(port))
-    # the image is built with its kernels compiled into NUMBA_CACHE_DIR (the warm-up RUN step): do the
-    # same into a cache of this test's own, so that the workers load them as in the image
-    env["NUMBA_CACHE_DIR"] = str(tmp_path / "numba-cache")
-    warm = subprocess.run([sys.executable, "-m", "shapespace.warmup"], cwd=ROOT, env=env, capture_output=True,
-                          text=True, timeout=300)
-    assert warm.returncode == 0, warm.stderr
+    # the image is built with its kernels compiled into NUMBA_CACHE_DIR (the warm-up RUN step): a copy
+    # of that cache of this test's own, so that the workers load them as in the image
+    env["NUMBA_CACHE_DIR"] = str(shutil.copytree(image_kernel_cache.path, tmp_path / "numba-cache"))
     workers = int(ENV["SHAPESPACE_WORKERS"])
     log_path = tmp_path / "server.log"
 

@@ -18,7 +18,6 @@ from __future__ import annotations
 
 import copy
 import os
-import re
 import signal
 import socket
 import subprocess
@@ -273,15 +272,12 @@ def _free_port() -> int:
         return s.getsockname()[1]
 
 
-def test_the_deployment_environment_serves_its_probes(tmp_path):
-    """The init container's copy, then the container's env run as `python -m app.main`."""
+def test_the_deployment_environment_serves_its_probes(tmp_path, image_kernel_cache):
+    """The init container's copy of the cache the image's build compiled (`image_kernel_cache`),
+    then the container's env run as `python -m app.main`."""
     image_cache, pod_cache = IMAGE_ENV["NUMBA_CACHE_DIR"], env_of(container())["NUMBA_CACHE_DIR"]["value"]
-    built, copied = tmp_path / "image-cache", tmp_path / "pod-cache"
+    built, copied = image_kernel_cache.path, tmp_path / "pod-cache"
     base_env = {k: v for k, v in os.environ.items() if not k.startswith("SHAPESPACE_")}
-    # the image build's step: compile the kernels into its cache
-    warm = subprocess.run([sys.executable, "-m", "shapespace.warmup"], cwd=ROOT, capture_output=True, text=True,
-                          env={**base_env, "NUMBA_CACHE_DIR": str(built)}, timeout=300)
-    assert warm.returncode == 0, warm.stderr
     (init,) = pod_spec()["initContainers"]
     assert init["command"][:2] == ["python", "-c"]
     script = init["command"][2].replace(repr(image_cache), repr(str(built))).replace(repr(pod_cache), repr(str(copied)))
@@ -323,7 +319,7 @@ def test_the_deployment_environment_serves_its_probes(tmp_path):
             assert ready.status_code == 503 and time.monotonic() < deadline, ready.text
             time.sleep(0.2)
         seconds = ready.json()["warmup_seconds"]
-        compiled = float(re.search(r"ready in (\d+\.\d+) s", warm.stderr).group(1))
+        compiled = image_kernel_cache.compile_seconds
         print(f"ready with the copied cache: warm-up {seconds:.2f} s (compiling into an empty cache: {compiled:.2f} s)")
         assert seconds < compiled / 2, "the pod's copied cache was not used: the worker compiled again"
     finally:
