@@ -496,11 +496,13 @@ class MeshMorph:
         """The frame (n, 3) at scalar t when t is an end, 0 or 1: a copy of pose0 or pose1 as given;
         None at any other t.
 
-        Decoding an end's shape-space point rebuilds that pose: every face is placed as a rigid
-        copy of itself there (its lengths and hinge angles are the pose's own), so every method
-        gives back the pose to rounding, and 'lsq' solves a system its pose satisfies exactly.
-        The pose itself is that frame without the rounding, and without the solve: a morph
-        passes through its inputs exactly, seam vertices the weld merged included."""
+        Decoding an end's shape-space point rebuilds that pose in exact arithmetic: every face is
+        placed as a rigid copy of itself there (its lengths and hinge angles are the pose's own).
+        'polygon' and 'lsq' (which solves a system its pose satisfies exactly) give it back to
+        rounding; the walks of 'averaging' and 'exponential' can drift from it on a large mesh
+        (averaging, a 10,000-vertex tube 1 long: 0.02 at K = 1, 0.7 at K = 4). The pose itself is
+        that frame without the rounding or the drift, and without the solve: a morph passes
+        through its inputs exactly, seam vertices the weld merged included."""
         if not self.is_end(t):
             return None
         return (self.pose0 if t == 0.0 else self.pose1).copy()

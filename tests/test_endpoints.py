@@ -1,6 +1,7 @@
 """A mesh morph passes through its inputs: at t = 0 and t = 1 it answers pose0 and pose1 as given,
-and that is what decoding those ends gives to rounding (every face a rigid copy of itself), for
-every method, with welding, alignment, several first edges and the refinement."""
+for every method, with welding, alignment, several first edges and the refinement. On these
+meshes decoding the ends gives the same poses to rounding (every face a rigid copy of itself);
+on large meshes the walks of averaging and exponential can drift from them (`MeshMorph.input_at`)."""
 
 from __future__ import annotations
 
