@@ -640,10 +640,16 @@ def _find(root, x):
 
 @njit(cache=True, nogil=True)
 def arc_entries(rows, cols, n):
-    """The arcs rows -> cols (a,) of a graph on n nodes in scipy's CSR order, the pose-independent
-    half of `minimum_spanning_forest`: (by_row (a,), entry_start (k + 1,), entry_row (k,),
-    entry_col (k,)). by_row lists the arcs by row, then by column, ties in input order; equal
-    (row, col) pairs make one entry, entry e holding the arcs by_row[entry_start[e]:entry_start[e + 1]]."""
+    """The arcs rows -> cols (a,) of an undirected graph on n nodes in scipy's CSR order, the
+    pose-independent half of its minimum spanning forest (`entry_forest` the other): (by_row (a,),
+    entry_start (k + 1,), entry_row (k,), entry_col (k,)). by_row lists the arcs by row, then by
+    column, ties in input order; equal (row, col) pairs make one entry, entry e holding the arcs
+    by_row[entry_start[e]:entry_start[e + 1]].
+
+    Together the two find the forest scipy's minimum_spanning_tree finds, rule for rule: the
+    arcs in CSR order (equal pairs merged, their weights summed in input order), then Kruskal
+    over them in stable order of weight, an arc joining the forest when its ends are in
+    different trees."""
     a = rows.shape[0]
     start = np.zeros(n + 1, dtype=np.int64)
     for k in range(a):
@@ -681,10 +687,10 @@ def arc_entries(rows, cols, n):
 
 @njit(cache=True, nogil=True)
 def entry_forest(by_row, entry_start, entry_row, entry_col, weights, n):
-    """The pose-dependent half of `minimum_spanning_forest`: over the entries of `arc_entries`,
-    each weighing the sum of its arcs' weights (a,) in by_row order, Kruskal in stable order of
-    weight. Returns the forest's symmetric CSR adjacency (indptr (n + 1,), indices sorted in
-    each row)."""
+    """The pose-dependent half of the minimum spanning forest (`arc_entries`): over its entries,
+    each weighing the sum of its arcs' positive weights (a,) in by_row order, Kruskal in stable
+    order of weight. Returns the forest's symmetric CSR adjacency (indptr (n + 1,), indices
+    sorted in each row), which `tree_preorder` walks."""
     m = entry_row.shape[0]
     entry_weight = np.empty(m, dtype=np.float64)
     for e in range(m):
@@ -717,20 +723,6 @@ def entry_forest(by_row, entry_start, entry_row, entry_col, weights, n):
     for v in range(n):
         _sort_run(indices, indptr[v], indptr[v + 1])
     return indptr, indices
-
-
-@njit(cache=True, nogil=True)
-def minimum_spanning_forest(rows, cols, weights, n):
-    """The minimum spanning forest of an undirected graph on n nodes with (a,) arcs rows -> cols
-    of positive weights, as scipy's minimum_spanning_tree finds it, and as the symmetric CSR
-    adjacency (indptr (n + 1,), indices sorted in each row) that `tree_preorder` walks.
-
-    scipy's rule, so the forest is the same: the arcs in CSR order (by row, then column; equal
-    pairs merged, their weights summed in input order: `arc_entries`), then Kruskal over them in
-    stable order of weight: an arc joins the forest when its ends are in different trees
-    (`entry_forest`)."""
-    by_row, entry_start, entry_row, entry_col = arc_entries(rows, cols, n)
-    return entry_forest(by_row, entry_start, entry_row, entry_col, weights, n)
 
 
 @njit(cache=True, nogil=True)

@@ -156,8 +156,8 @@ def spanning_forest(n_faces: int, valid: np.ndarray, graph: DualGraph, weights: 
     Every weight is shifted by 1, as scipy needed (it drops zero-weight entries; all spanning
     trees of a component have the same arc count, so the minimum is unchanged). The forest and
     its walk are scipy's minimum_spanning_tree and depth_first_order compiled, rule for rule
-    (`kernels.minimum_spanning_forest`, here its two halves: the arcs' CSR order, `graph.entries`,
-    made with the graph, and `kernels.entry_forest`; then `kernels.tree_preorder`;
+    (the arcs' CSR order `graph.entries`, made with the graph by `kernels.arc_entries`, then
+    `kernels.entry_forest` and `kernels.tree_preorder`;
     tests/test_spanning_forest.py compares them with scipy): at 332,000 faces about 60 ms.
     """
     indptr, indices = kernels.entry_forest(*graph.entries, np.ascontiguousarray(weights + 1.0, dtype=np.float64),
