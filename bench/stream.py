@@ -12,6 +12,8 @@ large meshes. Columns:
 
 - first frame: seconds from sending the request to the first frame's bytes (t = 0);
 - first in-between: to the first frame with 0 < t < 1;
+- after upload: the first in-between frame from the request's last byte being sent (httpx's
+  `send_request_body.complete` trace event): the goal's clock, the upload's transfer left out;
 - parse: the JSON body's parse on the service (`app.translate.parse_json`, measured here on the
   same bytes, the best of three; for npy the parts' read, `shapespace.io.arrays.read_array`),
   part of both the above; minus it, what follows the upload being read;
@@ -124,17 +126,24 @@ class FrameClock:
 
 
 def measure(base: str, kwargs: dict, fmt: str, frames: int) -> dict:
-    """Seconds to the first frame and the first in-between frame (streams), to the last byte,
-    the stream's frames/s after its first frame, and the header's cache status.
+    """Seconds to the first frame and the first in-between frame (streams), the latter also from
+    the request body's last byte being sent, to the last byte, the stream's frames/s after its
+    first frame, and the header's cache status.
 
     The clock starts as the request is sent, on a new connection: after the httpx client is
     made, since making one (its TLS context, loaded though the request is plain http) takes 25
     to 45 ms, which a tool pays once, not per request."""
     size = 0
+    sent: list[float] = []
+
+    def trace(event: str, info: dict) -> None:
+        if event == "http11.send_request_body.complete":
+            sent.append(time.perf_counter() - t0)
+
     with httpx.Client(timeout=httpx.Timeout(600.0)) as client:
         t0 = time.perf_counter()
         clock = FrameClock(fmt, t0)
-        with client.stream("POST", f"{base}/v1/meshes/morph", **kwargs) as r:
+        with client.stream("POST", f"{base}/v1/meshes/morph", extensions={"trace": trace}, **kwargs) as r:
             r.raise_for_status()
             cache = r.headers.get("x-shapespace-cache")
             for chunk in r.iter_bytes():
@@ -142,12 +151,14 @@ def measure(base: str, kwargs: dict, fmt: str, frames: int) -> dict:
                 if fmt != "glb":
                     clock.feed(chunk)
     total = time.perf_counter() - t0
-    out = {"format": fmt, "cache": cache, "first_frame_s": None, "first_between_s": None, "total_s": total,
-           "frames_per_s": frames / total, "megabytes": size / 1e6}
+    out = {"format": fmt, "cache": cache, "first_frame_s": None, "first_between_s": None, "after_upload_s": None,
+           "total_s": total, "frames_per_s": frames / total, "megabytes": size / 1e6}
     if clock.times:
         assert len(clock.times) == frames, (len(clock.times), frames)
         out["first_frame_s"] = clock.times[0][1]
         out["first_between_s"] = next((s for t, s in clock.times if 0.0 < t < 1.0), None)
+        if out["first_between_s"] is not None:
+            out["after_upload_s"] = out["first_between_s"] - sent[0]
         after = clock.times[-1][1] - clock.times[0][1]
         out["frames_per_s"] = (frames - 1) / after if after > 0 else float("inf")
     return out
@@ -162,9 +173,9 @@ def main() -> None:
     cases = [("10,000 vertices", (100, 100), 60)]
     if not args.quick:
         cases.append(("166,000 vertices", (400, 415), 10))
-    print("| mesh | frames | format | upload | topology | first frame (s) | first in-between (s) | parse (s) | "
-          "all frames (s) | frames/s after the first | MB |")
-    print("|---|---:|---|---|---|---:|---:|---:|---:|---:|---:|")
+    print("| mesh | frames | format | upload | topology | first frame (s) | first in-between (s) | after upload (s) | "
+          "parse (s) | all frames (s) | frames/s after the first | MB |")
+    print("|---|---:|---|---|---|---:|---:|---:|---:|---:|---:|---:|")
     with Server(workers=1) as server:
         measure(server.base, request(10, 10, 2, "ndjson", "json"), "ndjson", 2)  # the kernels' compilation
         for name, shape, frames in cases:
@@ -179,7 +190,9 @@ def main() -> None:
                     assert r["cache"] == ("miss" if topology == "cold" else "hit"), r
                     first = "whole file" if r["first_frame_s"] is None else f"{r['first_frame_s']:.2f}"
                     between = "whole file" if r["first_between_s"] is None else f"{r['first_between_s']:.2f}"
-                    print(f"| {name} | {frames} | {fmt} | {upload} | {topology} | {first} | {between} | {parse:.3f} | "
+                    after = "whole file" if r["after_upload_s"] is None else f"{r['after_upload_s']:.2f}"
+                    print(f"| {name} | {frames} | {fmt} | {upload} | {topology} | {first} | {between} | {after} | "
+                          f"{parse:.3f} | "
                           f"{r['total_s']:.2f} | {r['frames_per_s']:.1f} | {r['megabytes']:.1f} |", flush=True)
 
 

@@ -380,13 +380,16 @@ def walk_tree(root_pos, root_dir, root_normal, root_len, comp_start, parent_arc,
 
 
 @njit(cache=True, nogil=True)
-def face_normals(faces, vertices):
-    """(unit normals (m, 3), doubled areas (m,)) of faces (m, 3) int64 over vertices (n, 3):
-    the right-hand cross product (v1 - v0) x (v2 - v0) and its length; a zero-area face's
-    normal stays zero. One pass, where numpy's gathers, cross product and norm take six."""
+def face_shading(faces, vertices):
+    """(unit normals (m, 3), doubled areas (m,), the sum of squared edge lengths) of faces
+    (m, 3) int64 over vertices (n, 3): the right-hand cross product (v1 - v0) x (v2 - v0), its
+    length, and each face's three squared edges v0 -> v1 -> v2 -> v0 added in turn (shared
+    edges once per face); a zero-area face's normal
+    stays zero. One pass, where numpy's gathers, cross product and norm take six."""
     m = faces.shape[0]
     normals = np.empty((m, 3))
     area2 = np.empty(m)
+    total = 0.0
     for f in range(m):
         i, j, k = faces[f, 0], faces[f, 1], faces[f, 2]
         ax = vertices[j, 0] - vertices[i, 0]
@@ -395,6 +398,18 @@ def face_normals(faces, vertices):
         bx = vertices[k, 0] - vertices[i, 0]
         by = vertices[k, 1] - vertices[i, 1]
         bz = vertices[k, 2] - vertices[i, 2]
+        dx = vertices[k, 0] - vertices[j, 0]
+        dy = vertices[k, 1] - vertices[j, 1]
+        dz = vertices[k, 2] - vertices[j, 2]
+        total += ax * ax
+        total += ay * ay
+        total += az * az
+        total += dx * dx
+        total += dy * dy
+        total += dz * dz
+        total += bx * bx  # (v0 - v2)^2, the same number
+        total += by * by
+        total += bz * bz
         cx = ay * bz - az * by
         cy = az * bx - ax * bz
         cz = ax * by - ay * bx
@@ -404,24 +419,24 @@ def face_normals(faces, vertices):
         normals[f, 0] = cx / s
         normals[f, 1] = cy / s
         normals[f, 2] = cz / s
-    return normals, area2
+    return normals, area2, total
 
 
 @njit(cache=True, nogil=True)
-def hinge_angles(normals, arc_face, arc_parent, arc_u, arc_w, pose):
-    """Signed angles (A,) per tree arc: the rotation about the shared edge u -> w (pose (n, 3))
-    that takes the parent face's unit normal to the child's (normals (m, 3)), in (-pi, pi];
-    0 at the root arcs (arc_parent < 0)."""
-    n_arcs = arc_face.shape[0]
-    out = np.zeros(n_arcs)
-    for a in range(n_arcs):
-        p = arc_parent[a]
-        if p < 0:
-            continue
-        f = arc_face[a]
-        ex = pose[arc_w[a], 0] - pose[arc_u[a], 0]
-        ey = pose[arc_w[a], 1] - pose[arc_u[a], 1]
-        ez = pose[arc_w[a], 2] - pose[arc_u[a], 2]
+def edge_hinge_angles(arcs, arc_edges, edges, normals, pose, out):
+    """Per dual arc (arcs (a, 2) faces, across edge arc_edges (a,)), into out[edge] (out (E,)):
+    the signed angle in (-pi, pi] of the rotation about the edge from edges[e, 0] to
+    edges[e, 1] (pose (n, 3)) that takes the lower-numbered face's unit normal to the other's
+    (normals (m, 3)). Pose-dependent but tree-free, so it runs beside the spanning forest;
+    `tree_hinge_angles` gives each tree arc its angle from these."""
+    for a in range(arcs.shape[0]):
+        f, g = arcs[a, 0], arcs[a, 1]
+        lo, hi = (f, g) if f < g else (g, f)
+        e = arc_edges[a]
+        u, w = edges[e, 0], edges[e, 1]
+        ex = pose[w, 0] - pose[u, 0]
+        ey = pose[w, 1] - pose[u, 1]
+        ez = pose[w, 2] - pose[u, 2]
         d = np.sqrt(ex * ex + ey * ey + ez * ez)
         if d > _EPS:
             ex /= d
@@ -429,27 +444,55 @@ def hinge_angles(normals, arc_face, arc_parent, arc_u, arc_w, pose):
             ez /= d
         else:  # a collapsed shared edge: no axis, the angle's sine is 0
             ex = ey = ez = 0.0
-        px, py, pz = normals[p, 0], normals[p, 1], normals[p, 2]
-        cx, cy, cz = normals[f, 0], normals[f, 1], normals[f, 2]
+        px, py, pz = normals[lo, 0], normals[lo, 1], normals[lo, 2]
+        cx, cy, cz = normals[hi, 0], normals[hi, 1], normals[hi, 2]
         sine = (py * cz - pz * cy) * ex + (pz * cx - px * cz) * ey + (px * cy - py * cx) * ez
-        out[a] = np.arctan2(sine, px * cx + py * cy + pz * cz)
+        out[e] = np.arctan2(sine, px * cx + py * cy + pz * cz)
+
+
+@njit(cache=True, nogil=True)
+def tree_hinge_angles(edge_angles, edges, arc_face, arc_parent, arc_u, arc_euw):
+    """Signed angles (A,) per tree arc: the rotation about the shared edge u -> w that takes the
+    parent face's unit normal to the child's, in (-pi, pi]; 0 at the root arcs (arc_parent < 0).
+    Each is its edge's angle in `edge_angles` (`edge_hinge_angles`) negated once for a parent
+    numbered above its child and once for u not the edge's first vertex: exact, as negation
+    is (the cross product and the axis change sign, and atan2 is odd in its first argument)."""
+    n_arcs = arc_face.shape[0]
+    out = np.zeros(n_arcs)
+    for a in range(n_arcs):
+        p = arc_parent[a]
+        if p < 0:
+            continue
+        e = arc_euw[a]
+        angle = edge_angles[e]
+        if p > arc_face[a]:
+            angle = -angle
+        if arc_u[a] != edges[e, 0]:
+            angle = -angle
+        out[a] = angle
     return out
 
 
 @njit(cache=True, nogil=True)
-def arc_angles(arcs, normals):
-    """Unsigned angles (a,) between the unit normals (m, 3) of each arc's two faces (arcs (a, 2))."""
+def arc_angle_changes(arcs, normals0, normals1):
+    """Per arc (arcs (a, 2) faces): |the unsigned angle between its two faces' unit normals in
+    normals0 (m, 3) - the same in normals1|, both poses in one pass over the arcs."""
     n_arcs = arcs.shape[0]
     out = np.empty(n_arcs)
     for a in range(n_arcs):
         f, g = arcs[a, 0], arcs[a, 1]
-        ax, ay, az = normals[f, 0], normals[f, 1], normals[f, 2]
-        bx, by, bz = normals[g, 0], normals[g, 1], normals[g, 2]
-        cx = ay * bz - az * by
-        cy = az * bx - ax * bz
-        cz = ax * by - ay * bx
-        out[a] = np.arctan2(np.sqrt(cx * cx + cy * cy + cz * cz), ax * bx + ay * by + az * bz)
+        out[a] = abs(_unsigned_angle(normals0, f, g) - _unsigned_angle(normals1, f, g))
     return out
+
+
+@njit(cache=True, nogil=True, inline="always")
+def _unsigned_angle(normals, f, g):
+    ax, ay, az = normals[f, 0], normals[f, 1], normals[f, 2]
+    bx, by, bz = normals[g, 0], normals[g, 1], normals[g, 2]
+    cx = ay * bz - az * by
+    cy = az * bx - ax * bz
+    cz = ax * by - ay * bx
+    return np.arctan2(np.sqrt(cx * cx + cy * cy + cz * cz), ax * bx + ay * by + az * bz)
 
 
 @njit(cache=True, nogil=True)
@@ -467,21 +510,6 @@ def rigid_move(frames, mats, center, shift):
             for r in range(3):
                 out[k, i, r] = m[r, 0] * x + m[r, 1] * y + m[r, 2] * z + shift[k, r]
     return out
-
-
-@njit(cache=True, nogil=True)
-def edge_square_sum(faces, vertices):
-    """Sum over faces (m, 3) and their three edges of the squared edge length in vertices (n, 3)
-    (each shared edge counted once per face)."""
-    total = 0.0
-    for f in range(faces.shape[0]):
-        for c in range(3):
-            a = faces[f, c]
-            b = faces[f, c + 1 if c < 2 else 0]
-            for k in range(3):
-                d = vertices[b, k] - vertices[a, k]
-                total += d * d
-    return total
 
 
 @njit(cache=True, nogil=True)

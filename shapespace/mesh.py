@@ -118,23 +118,23 @@ class MeshSpace:
     poses : one or two (n, 3) float64 poses (used for repairs and the spanning-tree weights)
     roots : optional root face per dual component (for order-invariance experiments)
     repair : the faces' `topology.Repair` in these poses, when already computed
-    shared : a cached `shapespace.cache.Topology` (edges, dual graph, is_polygon) of these faces
-        with this repair's valid mask, instead of computing them
+    connectivity : (edges, face_edges, dual graph) of these faces with this repair's valid mask
+        (`topology.connectivity`, or a cached `shapespace.cache.Topology`'s), when known
+    is_polygon : whether they are a triangulated polygon, when known (a cached topology's)
     normals : the faces' unit normals (m, 3) in each pose (`topology.face_normals`), when known
     """
 
     def __init__(self, faces: np.ndarray, poses: tuple[np.ndarray, ...], roots: np.ndarray | None = None, *,
-                 repair: topology.Repair | None = None, shared=None, normals: list[np.ndarray] | None = None):
+                 repair: topology.Repair | None = None, connectivity: tuple | None = None,
+                 is_polygon: bool | None = None, normals: list[np.ndarray] | None = None):
         self.faces = faces
         self.n_vertices = poses[0].shape[0]
         self.repair = topology.repair_faces(faces, poses) if repair is None else repair
         self.valid = self.repair.valid
-        if shared is None:
-            self.edges, self.face_edges = topology.unique_edges(faces)
-            self.graph = topology.dual_graph(self.face_edges, self.valid, self.edges.shape[0])
-        else:  # a cached `shapespace.cache.Topology` of these faces and this valid mask
-            self.edges, self.face_edges, self.graph = shared.edges, shared.face_edges, shared.graph
-            self.__dict__["is_polygon"] = shared.is_polygon
+        self.edges, self.face_edges, self.graph = (topology.connectivity(faces, self.valid) if connectivity is None
+                                                   else connectivity)
+        if is_polygon is not None:
+            self.__dict__["is_polygon"] = is_polygon
         if normals is None:
             normals = [topology.face_normals(faces, p)[0] for p in poses]
         self._weights = (topology.dihedral_change(self.graph.arcs, normals[0], normals[-1])
@@ -239,11 +239,16 @@ class MeshSpace:
         """Signed angles (A,) per tree arc in schedule order: the rotation about the shared
         edge u -> w of an (n, 3) pose that takes the parent face's unit normal to the child's,
         in (-pi, pi]; 0 at the root arcs. `normals`: the pose's unit face normals (m, 3), when
-        known (only the tree's faces are read)."""
+        known."""
         if normals is None:
             normals = topology.face_normals(self.faces, pose)[0]
-        return kernels.hinge_angles(normals, self.arc_face, self.arc_parent, self.arc_u, self.arc_w,
-                                    np.ascontiguousarray(pose, dtype=np.float64))
+        return self.tree_angles(topology.edge_hinge_angles(self.graph, self.edges, normals, pose))
+
+    def tree_angles(self, edge_angles: np.ndarray) -> np.ndarray:
+        """`dihedrals` from a pose's hinge angle per edge (E,) (`topology.edge_hinge_angles`),
+        which every walk of one graph shares."""
+        return kernels.tree_hinge_angles(edge_angles, self.edges, self.arc_face, self.arc_parent, self.arc_u,
+                                         self.arc_euw)
 
     def place_hinged(self, first_vertices: np.ndarray, first_directions: np.ndarray, root_normals: np.ndarray,
                      lengths: np.ndarray, angles: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
@@ -348,26 +353,35 @@ class MeshMorph:
         self.faces = validation.faces(faces, n)
         self.keep, self.inverse = self._weld(weld)
         self._welded = self.keep.size < n  # else frames are already in the caller's order
-        p0, p1 = self.pose0[self.keep], self.pose1[self.keep]
-        faces_w = self.inverse[self.faces]
-        shading = [topology.face_normals(faces_w, p) for p in (p0, p1)]  # (normals, doubled areas) per pose
-        repair = topology.repair_faces(faces_w, (p0, p1), areas=tuple(a for _, a in shading))
+        p0, p1, faces_w = ((self.pose0[self.keep], self.pose1[self.keep], self.inverse[self.faces]) if self._welded
+                           else (self.pose0, self.pose1, self.faces))
         self.cache_status: str | None = None
         shared = key = None
-        if cache is not None and cache.enabled:
-            key = topology_key(faces_w, repair.valid, p0.shape[0], method,
-                               {"candidates": candidates, "budget": budget, "iterations": self.iterations,
-                                "first_edges": first_edges})
-            shared = cache.get(key)
-            self.cache_status = "miss" if shared is None else "hit"
-        factoring = self._factor_early(method, faces_w, repair.valid, p0.shape[0], shared)
-        try:
-            # two lanes: the spanning forest and its schedule (compiled, without the GIL) on a
-            # helper thread, the alignment and pose1's aligned normals here meanwhile
-            with (ThreadPoolExecutor(1, thread_name_prefix="shapespace-prepare") if faces_w.shape[0] >= LANE_FACES
-                  else _Inline()) as helper:
-                building = helper.submit(MeshSpace, faces_w, (p0, p1), roots, repair=repair, shared=shared,
-                                         normals=[n for n, _ in shading])
+        # two lanes: pose1's shading, the connectivity (on a miss), the spanning forest and its
+        # schedule (compiled, without the GIL) on a helper thread; pose0's shading, the repairs,
+        # the alignment, pose1's aligned normals and both poses' hinge angles (which need the
+        # graph, not the tree) here
+        with (ThreadPoolExecutor(1, thread_name_prefix="shapespace-prepare") if faces_w.shape[0] >= LANE_FACES
+              else _Inline()) as helper:
+            other = helper.submit(topology.face_shading, faces_w, p1)
+            shading = [topology.face_shading(faces_w, p0), other.result()]  # (normals, doubled areas, edges' squares)
+            repair = topology.repair_faces(faces_w, (p0, p1), shading=shading)
+            if cache is not None and cache.enabled:
+                key = topology_key(faces_w, repair.valid, p0.shape[0], method,
+                                   {"candidates": candidates, "budget": budget, "iterations": self.iterations,
+                                    "first_edges": first_edges})
+                shared = cache.get(key)
+                self.cache_status = "miss" if shared is None else "hit"
+            factoring = self._factor_early(method, faces_w, repair.valid, p0.shape[0], shared)
+            try:
+                if shared is None:
+                    connected = helper.submit(topology.connectivity, faces_w, repair.valid)
+                else:
+                    connected = Future()
+                    connected.set_result((shared.edges, shared.face_edges, shared.graph))
+                building = helper.submit(lambda: MeshSpace(
+                    faces_w, (p0, p1), roots, repair=repair, connectivity=connected.result(),
+                    is_polygon=None if shared is None else shared.is_polygon, normals=[each[0] for each in shading]))
                 placed = topology.placed_vertices(faces_w, repair.valid, p0.shape[0])
                 if align:
                     some = placed.any() and not placed.all()  # else all points (no copies of every vertex)
@@ -377,6 +391,9 @@ class MeshMorph:
                     self.alignment = RigidAlignment.identity("screw")
                 self._p0, self._p1 = p0, self.alignment.apply(p1)
                 normals1 = topology.face_normals(faces_w, self._p1)[0]
+                edges, _, graph = connected.result()
+                hinges = [topology.edge_hinge_angles(graph, edges, normals, pose)
+                          for normals, pose in ((shading[0][0], self._p0), (normals1, self._p1))]
                 self.space = building.result()
                 self.space.__dict__["placed"] = placed
                 self.spaces = [self.space] if first_edges == 1 else [
@@ -389,22 +406,23 @@ class MeshMorph:
                     self._offsets = [np.concatenate([[0], np.cumsum(space.candidate_counts(budget))]).astype(np.int64)
                                      for space in self.spaces]
                 self._roots = [self._root_motion(space) for space in self.spaces]
-                self._hinges = [self._hinge_motion(space, helper) for space in self.spaces]
-            if self.method == "lsq":
-                if shared is not None and shared.solver is not None:
-                    self.__dict__["solver"] = shared.solver
-                elif factoring is not None:
-                    self.__dict__["solver"] = factoring.result()
-                elif key is not None:  # built where the cache can free it (shapespace/cache.py)
-                    self.__dict__["solver"] = cache.build(self._new_solver)
-                else:
-                    self.solver
-            if key is not None and shared is None:
-                cache.put(key, Topology(self.space.edges, self.space.face_edges, self.space.graph, self.space.is_polygon,
-                                        self.__dict__.get("solver")))
-        finally:
-            if factoring is not None and not factoring.done():
-                factoring.exception()  # a build that failed waits for its factorisation: no work left behind
+                self._hinges = [self._hinge_motion(space, *hinges) for space in self.spaces]
+                if self.method == "lsq":
+                    if shared is not None and shared.solver is not None:
+                        self.__dict__["solver"] = shared.solver
+                    elif factoring is not None:
+                        self.__dict__["solver"] = factoring.result()
+                    elif key is not None:  # built where the cache can free it (shapespace/cache.py)
+                        self.__dict__["solver"] = cache.build(self._new_solver)
+                    else:
+                        self.solver
+                if key is not None and shared is None:
+                    space = self.space
+                    cache.put(key, Topology(space.edges, space.face_edges, space.graph, space.is_polygon,
+                                            self.__dict__.get("solver")))
+            finally:
+                if factoring is not None and not factoring.done():
+                    factoring.exception()  # a build that failed waits for its factorisation: no work left behind
 
     @staticmethod
     def _factor_early(method: str, faces: np.ndarray, valid: np.ndarray, n: int, shared) -> Future | None:
@@ -538,12 +556,12 @@ class MeshMorph:
         r0, r1 = frame(self._p0), frame(self._p1)
         return self._p0[space.root_u], self._p1[space.root_u], r0, (r1 * r0.inv()).as_rotvec()
 
-    def _hinge_motion(self, space: MeshSpace, helper: ThreadPoolExecutor | _Inline) -> tuple[np.ndarray, np.ndarray]:
+    def _hinge_motion(self, space: MeshSpace, edge_angles0: np.ndarray,
+                      edge_angles1: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
         """Per tree arc of `space` (A,): the dihedral angle at t = 0 and its change to t = 1,
-        the shorter way round (in [-pi, pi)); pose0's angles on the `helper` thread, pose1's here."""
-        first = helper.submit(space.dihedrals, self._p0, self.point0.normals)
-        a1 = space.dihedrals(self._p1, self.point1.normals)
-        a0 = first.result()
+        the shorter way round (in [-pi, pi)), from each pose's hinge angle per edge (E,)
+        (`topology.edge_hinge_angles`)."""
+        a0, a1 = space.tree_angles(edge_angles0), space.tree_angles(edge_angles1)
         change = np.mod(a1 - a0 + np.pi, 2.0 * np.pi) - np.pi
         # a half turn is as short one way as the other: turn every such hinge the same way
         # about its edge oriented along a fixed direction, so parallel hinges (a fold by pi

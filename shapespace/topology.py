@@ -16,10 +16,17 @@ from scipy.sparse.csgraph import connected_components
 from . import kernels
 
 
+def face_shading(faces: np.ndarray, vertices: np.ndarray) -> tuple[np.ndarray, np.ndarray, float]:
+    """(unit normals (m, 3), doubled areas (m,), sum of the faces' squared edge lengths) by the
+    right-hand rule over each face's order, in one pass: what the repairs, the forest's weights
+    and the encoding read of a pose."""
+    return kernels.face_shading(np.ascontiguousarray(faces, dtype=np.int64),
+                                np.ascontiguousarray(vertices, dtype=np.float64))
+
+
 def face_normals(faces: np.ndarray, vertices: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
     """(unit normals (m, 3), doubled areas (m,)) by the right-hand rule over each face's order."""
-    return kernels.face_normals(np.ascontiguousarray(faces, dtype=np.int64),
-                                np.ascontiguousarray(vertices, dtype=np.float64))
+    return face_shading(faces, vertices)[:2]
 
 
 def edge_lengths(edges: np.ndarray, vertices: np.ndarray) -> np.ndarray:
@@ -72,9 +79,10 @@ class Repair:
 
 
 def repair_faces(faces: np.ndarray, poses: tuple[np.ndarray, ...], rel_area: float = 1e-12, *,
-                 areas: tuple[np.ndarray, ...] | None = None) -> Repair:
-    """Find duplicate faces and degenerate ones (repeated index, zero area in any pose); `areas`:
-    the faces' doubled areas (m,) per pose (`face_normals`), when the caller has them.
+                 shading: tuple[tuple, ...] | None = None) -> Repair:
+    """Find duplicate faces and degenerate ones (repeated index, zero area in any pose: a doubled
+    area at most `rel_area` times the mean squared edge length); `shading`: each pose's
+    `face_shading`, when the caller has it.
 
     One compiled kernel sorts each face's ids and buckets the faces by the smallest: O(m + n) at
     any vertex count (numpy's row sort and unique over packed keys took four times as long at
@@ -85,8 +93,8 @@ def repair_faces(faces: np.ndarray, poses: tuple[np.ndarray, ...], rel_area: flo
     repeated = (key[:, 0] == key[:, 1]) | (key[:, 1] == key[:, 2])
     degenerate = repeated.copy()
     for k, pose in enumerate(poses):
-        area2 = face_normals(faces, pose)[1] if areas is None else areas[k]
-        scale = kernels.edge_square_sum(faces, np.ascontiguousarray(pose, dtype=np.float64)) / max(faces.shape[0] * 3, 1)
+        _, area2, square_sum = face_shading(faces, pose) if shading is None else shading[k]
+        scale = square_sum / max(faces.shape[0] * 3, 1)
         degenerate |= area2 <= rel_area * max(scale, 1e-300)
     return Repair(duplicate, degenerate & ~duplicate)
 
@@ -127,10 +135,31 @@ def dual_graph(face_edges: np.ndarray, valid: np.ndarray, n_edges: int) -> DualG
     return DualGraph(arcs, arc_edges, int(nonmanifold), kernels.arc_entries(arcs[:, 0].copy(), arcs[:, 1].copy(), m))
 
 
+def connectivity(faces: np.ndarray, valid: np.ndarray) -> tuple[np.ndarray, np.ndarray, DualGraph]:
+    """The pose-independent structure of faces (m, 3) with their valid mask (m,): (edges,
+    face_edges) (`unique_edges`) and the dual graph of the valid faces (`dual_graph`); what the
+    topology cache keeps."""
+    edges, face_edges = unique_edges(faces)
+    return edges, face_edges, dual_graph(face_edges, valid, edges.shape[0])
+
+
+def edge_hinge_angles(graph: DualGraph, edges: np.ndarray, normals: np.ndarray, pose: np.ndarray) -> np.ndarray:
+    """Per edge (E,): the signed hinge angle across it of the dual arc it carries, about the
+    edge from edges[e, 0] to edges[e, 1] of an (n, 3) pose, from the lower-numbered face's unit
+    normal to the other's (normals (m, 3)); 0 for an edge without an arc. Needs no spanning tree
+    (`kernels.edge_hinge_angles`), so a morph computes it beside the forest, once per pose for
+    all its walks."""
+    out = np.zeros(edges.shape[0])
+    kernels.edge_hinge_angles(graph.arcs, graph.arc_edges, edges, np.ascontiguousarray(normals, dtype=np.float64),
+                              np.ascontiguousarray(pose, dtype=np.float64), out)
+    return out
+
+
 def dihedral_change(arcs: np.ndarray, normals0: np.ndarray, normals1: np.ndarray) -> np.ndarray:
     """|angle(n_f, n_g) in pose0 - the same in pose1| per arc; invariant to each face's winding."""
-    arcs = np.ascontiguousarray(arcs, dtype=np.int64)
-    return np.abs(kernels.arc_angles(arcs, normals0) - kernels.arc_angles(arcs, normals1))
+    return kernels.arc_angle_changes(np.ascontiguousarray(arcs, dtype=np.int64),
+                                     np.ascontiguousarray(normals0, dtype=np.float64),
+                                     np.ascontiguousarray(normals1, dtype=np.float64))
 
 
 @dataclass(frozen=True)

@@ -3,6 +3,7 @@ two-stage frame pipeline against one-frame decoding, and a job's reuse of its ch
 
 from __future__ import annotations
 
+import math
 import threading
 
 import numpy as np
@@ -29,12 +30,18 @@ def _bumpy_sphere(seed: int) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
 
 @settings(max_examples=25, deadline=None)
 @given(st.integers(0, 2**32 - 1))
-def test_face_normals_kernel_is_the_cross_product_rule(seed):
+def test_face_shading_kernel_is_the_cross_product_rule_and_the_edges_squares(seed):
     rng = np.random.default_rng(seed)
     verts = rng.normal(size=(30, 3))
     faces = rng.integers(0, 30, size=(50, 3))
     faces[0] = [3, 3, 7]  # a repeated index: zero area, zero normal
-    normals, area2 = kernels.face_normals(faces, verts)
+    normals, area2, square_sum = kernels.face_shading(faces, verts)
+    expected = 0.0  # each face's edges v0 -> v1 -> v2 -> v0, coordinate by coordinate, in turn
+    for face in faces:
+        for c in range(3):
+            for d in verts[face[(c + 1) % 3]] - verts[face[c]]:
+                expected += float(d) * float(d)
+    assert square_sum == expected
     cross = np.array([np.cross(verts[j] - verts[i], verts[k] - verts[i]) for i, j, k in faces])
     length = np.sqrt((cross**2).sum(axis=1))
     np.testing.assert_allclose(area2, length, rtol=1e-14, atol=0)
@@ -64,6 +71,41 @@ def test_hinge_angles_kernel_matches_the_signed_angle_about_the_shared_edge():
             assert got[arc] == pytest.approx(expected, abs=1e-12)
         # the fold's own hinge turns by the fold's angle, every other arc stays flat
         assert np.sort(np.abs(got))[-1] == pytest.approx(abs(angle), abs=1e-12)
+
+
+def _tree_arc_angle(pose, normals, parent, child, u, w):
+    """The hinge angle of one tree arc, straight from its parent's and child's normals about
+    u -> w, in the float operations the per-edge kernel does (Python floats are IEEE doubles)."""
+    ex, ey, ez = (float(pose[w, k]) - float(pose[u, k]) for k in range(3))
+    d = math.sqrt(ex * ex + ey * ey + ez * ez)
+    ex, ey, ez = (ex / d, ey / d, ez / d) if d > 1e-300 else (0.0, 0.0, 0.0)
+    px, py, pz = (float(v) for v in normals[parent])
+    cx, cy, cz = (float(v) for v in normals[child])
+    sine = (py * cz - pz * cy) * ex + (pz * cx - px * cz) * ey + (px * cy - py * cx) * ez
+    return math.atan2(sine, px * cx + py * cy + pz * cz)
+
+
+@settings(max_examples=30, deadline=None)
+@given(st.integers(0, 2**32 - 1), st.booleans())
+def test_hinge_angles_by_edge_are_each_tree_arcs_own_to_the_bit(seed, flip):
+    """`topology.edge_hinge_angles` once per pose, then `tree_angles` per walk: every tree arc's
+    angle equals the one computed from its own parent, child and u -> w, bit for bit, whichever
+    face is numbered lower and whichever way the edge is stored (faces' windings flipped at
+    random, the roots chosen at random)."""
+    faces, pose0, pose1 = _bumpy_sphere(seed % 1000)
+    rng = np.random.default_rng(seed)
+    if flip:
+        turn = rng.random(faces.shape[0]) < 0.5
+        faces[turn] = faces[turn][:, ::-1]
+    space = MeshSpace(faces, (pose0, pose1), np.array([rng.integers(faces.shape[0])]))
+    for pose in (pose0, pose1):
+        normals = topology.face_normals(faces, pose)[0]
+        got = space.tree_angles(topology.edge_hinge_angles(space.graph, space.edges, normals, pose))
+        for arc in range(got.size):
+            parent = space.arc_parent[arc]
+            expected = 0.0 if parent < 0 else _tree_arc_angle(pose, normals, parent, space.arc_face[arc],
+                                                             space.arc_u[arc], space.arc_w[arc])
+            assert got[arc] == expected or (np.isnan(got[arc]) and np.isnan(expected)), arc
 
 
 def test_fit_solves_the_normal_equations_of_the_placed_edges():
@@ -201,17 +243,22 @@ def test_a_mesh_job_whose_first_computed_frame_is_unsound_is_refused_before_any_
 
 @pytest.mark.parametrize("lane_faces", [0, 10**9])
 def test_the_two_lane_preparation_builds_the_morph_one_thread_builds(monkeypatch, lane_faces):
-    """From `LANE_FACES` faces the mesh space and pose0's hinge angles are built on a helper thread;
-    below, on the caller's: the same morph either way."""
+    """From `LANE_FACES` faces the connectivity and the spanning forests are built on a helper
+    thread while the caller's computes each pose's hinge angles once for every walk; below,
+    everything on the caller's: the same morph either way."""
     faces, pose0, pose1 = _bumpy_sphere(16)
     alone = MeshMorph(faces, pose0, pose1, method="lsq", first_edges=2)
-    threads = []
-    monkeypatch.setattr(MeshSpace, "dihedrals", lambda self, *a, real=MeshSpace.dihedrals: threads.append(
-        threading.current_thread().name) or real(self, *a))
+    threads = {"forest": [], "hinges": [], "connectivity": []}
+    for name, key in (("spanning_forest", "forest"), ("edge_hinge_angles", "hinges"), ("connectivity", "connectivity")):
+        monkeypatch.setattr(topology, name, lambda *a, real=getattr(topology, name), key=key, **k: threads[key].append(
+            threading.current_thread().name) or real(*a, **k))
     monkeypatch.setattr(mesh_module, "LANE_FACES", lane_faces)
     built = MeshMorph(faces, pose0, pose1, method="lsq", first_edges=2)
-    on_helper = sum(name.startswith("shapespace-prepare") for name in threads)
-    assert len(threads) == 4 and on_helper == (2 if lane_faces == 0 else 0)  # pose0's angles, per space
+    helper = "shapespace-prepare" if lane_faces == 0 else "MainThread"
+    assert [name.split("_")[0] for name in threads["connectivity"]] == [helper]
+    # the first forest's; the two walks from farthest roots are built here afterwards
+    assert [name.split("_")[0] for name in threads["forest"]] == [helper, "MainThread", "MainThread"]
+    assert threads["hinges"] == ["MainThread"] * 2  # once per pose, for both walks
     for t in (0.3, 0.7):
         np.testing.assert_array_equal(built(t), alone(t))
 

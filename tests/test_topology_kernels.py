@@ -10,7 +10,7 @@ from hypothesis import given, settings
 from hypothesis import strategies as st
 
 from bench.cases import tube
-from shapespace import kernels, topology
+from shapespace import topology
 
 
 def oracle_unique_edges(faces):
@@ -36,8 +36,7 @@ def oracle_repair_faces(faces, poses, rel_area=1e-12):
     degenerate = repeated.copy()
     for pose in poses:
         _, area2 = topology.face_normals(faces, pose)
-        scale = kernels.edge_square_sum(np.ascontiguousarray(faces, dtype=np.int64),
-                                        np.ascontiguousarray(pose, dtype=np.float64)) / max(faces.shape[0] * 3, 1)
+        scale = float(((pose[faces[:, [1, 2, 0]]] - pose[faces]) ** 2).sum()) / max(faces.shape[0] * 3, 1)
         degenerate |= area2 <= rel_area * max(scale, 1e-300)
     return duplicate, degenerate & ~duplicate
 
