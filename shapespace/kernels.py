@@ -451,26 +451,51 @@ def edge_hinge_angles(arcs, arc_edges, edges, normals, pose, out):
 
 
 @njit(cache=True, nogil=True)
-def tree_hinge_angles(edge_angles, edges, arc_face, arc_parent, arc_u, arc_euw):
-    """Signed angles (A,) per tree arc: the rotation about the shared edge u -> w that takes the
-    parent face's unit normal to the child's, in (-pi, pi]; 0 at the root arcs (arc_parent < 0).
-    Each is its edge's angle in `edge_angles` (`edge_hinge_angles`) negated once for a parent
-    numbered above its child and once for u not the edge's first vertex: exact, as negation
-    is (the cross product and the axis change sign, and atan2 is odd in its first argument)."""
+def renumbered_rows(numbers, faces, rows):
+    """numbers[faces[rows]] (k, 3) for faces (m, 3) int64 and rows (k,): one pass, where numpy
+    gathers the rows and then the numbers."""
+    out = np.empty((rows.shape[0], 3), dtype=np.int64)
+    for r in range(rows.shape[0]):
+        f = rows[r]
+        for c in range(3):
+            out[r, c] = numbers[faces[f, c]]
+    return out
+
+
+@njit(cache=True, nogil=True)
+def hinge_motion(edge_angles0, edge_angles1, edges, arc_face, arc_parent, arc_u, arc_euw):
+    """Per tree arc (A,): (the signed angle in pose0 of the rotation about the shared edge
+    u -> w that takes the parent face's unit normal to the child's, in (-pi, pi], its change to
+    pose1 the shorter way round, in [-pi, pi)); 0 and 0 at the root arcs (arc_parent < 0).
+
+    Each angle is its edge's in `edge_angles0` / `edge_angles1` (`edge_hinge_angles`), negated
+    once for a parent numbered above its child and once for u not the edge's first vertex:
+    exact, as negation is (the cross product and the axis change sign, and atan2 is odd in its
+    first argument). The change is numpy's mod(a1 - a0 + pi, 2 pi) - pi, to the bit (fmod is
+    exact; a remainder below 0 takes 2 pi, one of 0 is +0)."""
     n_arcs = arc_face.shape[0]
-    out = np.zeros(n_arcs)
+    angle0 = np.zeros(n_arcs)
+    change = np.zeros(n_arcs)
+    turn = 2.0 * np.pi
     for a in range(n_arcs):
         p = arc_parent[a]
         if p < 0:
             continue
         e = arc_euw[a]
-        angle = edge_angles[e]
+        a0, a1 = edge_angles0[e], edge_angles1[e]
         if p > arc_face[a]:
-            angle = -angle
+            a0, a1 = -a0, -a1
         if arc_u[a] != edges[e, 0]:
-            angle = -angle
-        out[a] = angle
-    return out
+            a0, a1 = -a0, -a1
+        angle0[a] = a0
+        rest = np.fmod(a1 - a0 + np.pi, turn)
+        if rest != 0.0:
+            if rest < 0.0:
+                rest += turn
+        else:
+            rest = 0.0
+        change[a] = rest - np.pi
+    return angle0, change
 
 
 @njit(cache=True, nogil=True)

@@ -198,9 +198,11 @@ class LeastSquaresSolver:
         scale = 1.0 / count
         return rhs * scale, sums * (scale * self._inverse_count[:, None])
 
-    def local_vertices(self, faces: np.ndarray) -> np.ndarray:
-        """The vertices of valid faces (k, 3) in the solver's numbering (the used vertices')."""
-        return self._index[faces]
+    def local_vertices(self, faces: np.ndarray, rows: np.ndarray) -> np.ndarray:
+        """The vertices of valid faces (m, 3) `faces[rows]` (k, 3) in the solver's numbering (the
+        used vertices')."""
+        return kernels.renumbered_rows(self._index, np.ascontiguousarray(faces, dtype=np.int64),
+                                       np.ascontiguousarray(rows, dtype=np.int64))
 
     def solve_prepared(self, prepared: tuple[np.ndarray, np.ndarray]) -> np.ndarray:
         """Positions (nu, 3) from `prepare`'s (right-hand side, anchors)."""

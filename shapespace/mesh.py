@@ -203,10 +203,12 @@ class MeshSpace:
         """(n,) bool: vertices that some valid face places; the rest move linearly."""
         return topology.placed_vertices(self.faces, self.valid, self.n_vertices)
 
-    def encode(self, pose: np.ndarray, normals: np.ndarray | None = None) -> MeshPoint:
+    def encode(self, pose: np.ndarray, normals: np.ndarray | None = None,
+               lengths: np.ndarray | None = None) -> MeshPoint:
         """The shape-space point of an (n, 3) pose; `normals`: its faces' unit normals (m, 3)
-        (`topology.face_normals`), when known."""
-        lengths = topology.edge_lengths(self.edges, pose)
+        (`topology.face_normals`), `lengths`: its edge lengths (E,) (`topology.edge_lengths`), when
+        known."""
+        lengths = topology.edge_lengths(self.edges, pose) if lengths is None else lengths
         normals = topology.face_normals(self.faces, pose)[0] if normals is None else normals.copy()
         normals[~self.valid] = 0.0
         first = pose[self.root_u]
@@ -242,13 +244,14 @@ class MeshSpace:
         known."""
         if normals is None:
             normals = topology.face_normals(self.faces, pose)[0]
-        return self.tree_angles(topology.edge_hinge_angles(self.graph, self.edges, normals, pose))
+        return self.hinge_motion(*[topology.edge_hinge_angles(self.graph, self.edges, normals, pose)] * 2)[0]
 
-    def tree_angles(self, edge_angles: np.ndarray) -> np.ndarray:
-        """`dihedrals` from a pose's hinge angle per edge (E,) (`topology.edge_hinge_angles`),
-        which every walk of one graph shares."""
-        return kernels.tree_hinge_angles(edge_angles, self.edges, self.arc_face, self.arc_parent, self.arc_u,
-                                         self.arc_euw)
+    def hinge_motion(self, edge_angles0: np.ndarray, edge_angles1: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+        """Per tree arc (A,): pose0's `dihedrals` and their change to pose1's, the shorter way
+        round (in [-pi, pi)), from each pose's hinge angle per edge (E,)
+        (`topology.edge_hinge_angles`, which every walk of one graph shares); one pass."""
+        return kernels.hinge_motion(edge_angles0, edge_angles1, self.edges, self.arc_face, self.arc_parent,
+                                    self.arc_u, self.arc_euw)
 
     def place_hinged(self, first_vertices: np.ndarray, first_directions: np.ndarray, root_normals: np.ndarray,
                      lengths: np.ndarray, angles: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
@@ -394,12 +397,13 @@ class MeshMorph:
                 edges, _, graph = connected.result()
                 hinges = [topology.edge_hinge_angles(graph, edges, normals, pose)
                           for normals, pose in ((shading[0][0], self._p0), (normals1, self._p1))]
+                lengths = [topology.edge_lengths(edges, pose) for pose in (self._p0, self._p1)]
                 self.space = building.result()
                 self.space.__dict__["placed"] = placed
                 self.spaces = [self.space] if first_edges == 1 else [
                     self.space.with_roots(r) for r in self.space.farthest_roots(p0, int(first_edges))]
-                self.point0 = self.space.encode(self._p0, shading[0][0])  # _p0 is p0
-                self.point1 = self.space.encode(self._p1, normals1)
+                self.point0 = self.space.encode(self._p0, shading[0][0], lengths[0])  # _p0 is p0
+                self.point1 = self.space.encode(self._p1, normals1, lengths[1])
                 self.method = self._resolve(method)
                 self.candidates = int(candidates)
                 if self.method == "exponential":
@@ -561,8 +565,7 @@ class MeshMorph:
         """Per tree arc of `space` (A,): the dihedral angle at t = 0 and its change to t = 1,
         the shorter way round (in [-pi, pi)), from each pose's hinge angle per edge (E,)
         (`topology.edge_hinge_angles`)."""
-        a0, a1 = space.tree_angles(edge_angles0), space.tree_angles(edge_angles1)
-        change = np.mod(a1 - a0 + np.pi, 2.0 * np.pi) - np.pi
+        a0, change = space.hinge_motion(edge_angles0, edge_angles1)
         # a half turn is as short one way as the other: turn every such hinge the same way
         # about its edge oriented along a fixed direction, so parallel hinges (a fold by pi
         # crossed by the tree at several arcs) agree
@@ -698,7 +701,7 @@ class MeshMorph:
     @cached_property
     def _arc_local(self) -> list[np.ndarray]:
         """Per space: its tree faces' vertices (A, 3) in walk order, in the solver's numbering."""
-        return [np.ascontiguousarray(self.solver.local_vertices(space.faces[space.arc_face])) for space in self.spaces]
+        return [self.solver.local_vertices(space.faces, space.arc_face) for space in self.spaces]
 
     def _decode_lsq(self, t: float, placed: tuple | None = None) -> np.ndarray:
         """Vertex positions (k, 3) at t by the least-squares reconstruction of the walks `placed`

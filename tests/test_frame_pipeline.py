@@ -88,7 +88,7 @@ def _tree_arc_angle(pose, normals, parent, child, u, w):
 @settings(max_examples=30, deadline=None)
 @given(st.integers(0, 2**32 - 1), st.booleans())
 def test_hinge_angles_by_edge_are_each_tree_arcs_own_to_the_bit(seed, flip):
-    """`topology.edge_hinge_angles` once per pose, then `tree_angles` per walk: every tree arc's
+    """`topology.edge_hinge_angles` once per pose, then `hinge_motion` per walk: every tree arc's
     angle equals the one computed from its own parent, child and u -> w, bit for bit, whichever
     face is numbered lower and whichever way the edge is stored (faces' windings flipped at
     random, the roots chosen at random)."""
@@ -100,12 +100,29 @@ def test_hinge_angles_by_edge_are_each_tree_arcs_own_to_the_bit(seed, flip):
     space = MeshSpace(faces, (pose0, pose1), np.array([rng.integers(faces.shape[0])]))
     for pose in (pose0, pose1):
         normals = topology.face_normals(faces, pose)[0]
-        got = space.tree_angles(topology.edge_hinge_angles(space.graph, space.edges, normals, pose))
+        got = space.hinge_motion(*[topology.edge_hinge_angles(space.graph, space.edges, normals, pose)] * 2)[0]
         for arc in range(got.size):
             parent = space.arc_parent[arc]
             expected = 0.0 if parent < 0 else _tree_arc_angle(pose, normals, parent, space.arc_face[arc],
                                                              space.arc_u[arc], space.arc_w[arc])
             assert got[arc] == expected or (np.isnan(got[arc]) and np.isnan(expected)), arc
+
+
+@settings(max_examples=50, deadline=None)
+@given(st.lists(st.tuples(st.sampled_from([0.0, -0.0, np.pi, -np.pi, np.pi / 2, 3.0, -3.0, 1e-300]),
+                          st.floats(-np.pi, np.pi)), min_size=1, max_size=40))
+def test_hinge_motion_kernel_wraps_the_change_as_numpys_mod(pairs):
+    """The change the kernel computes is numpy's mod(a1 - a0 + pi, 2 pi) - pi to the bit, at
+    half turns, zeros of either sign and tiny differences too (arcs whose parent is the lower
+    face and whose u is the edge's first vertex, so no sign is flipped)."""
+    a0 = np.array([p[0] for p in pairs] + [p[1] for p in pairs])
+    a1 = np.array([p[1] for p in pairs] + [p[0] for p in pairs])
+    k = a0.size
+    edges = np.stack([np.arange(k), np.arange(k) + 1], axis=1)
+    angle0, change = kernels.hinge_motion(a0, a1, edges, np.arange(k) + 1, np.arange(k), np.arange(k), np.arange(k))
+    np.testing.assert_array_equal(angle0, a0)
+    expected = np.mod(a1 - a0 + np.pi, 2.0 * np.pi) - np.pi
+    assert np.array_equal(change, expected) and np.array_equal(np.signbit(change), np.signbit(expected))
 
 
 def test_fit_solves_the_normal_equations_of_the_placed_edges():
