@@ -108,7 +108,7 @@ class Topology:
     @property
     def thread_bound(self) -> bool:
         """Its factor must be freed on the thread that built it (SuperLU)."""
-        return self.solver is not None and self.solver._factor is not None and self.solver._factor.thread_bound
+        return self.solver is not None and self.solver.thread_bound
 
 
 class TopologyCache:

@@ -18,6 +18,7 @@ a refused job costs no precomputation. What is left is per-frame work: `MorphJob
 from __future__ import annotations
 
 from collections.abc import Callable, Iterator
+from concurrent.futures import Future, ThreadPoolExecutor
 from dataclasses import dataclass
 from dataclasses import field as dataclass_field
 from typing import Any
@@ -75,11 +76,10 @@ class MorphJob:
     corner_uvs: np.ndarray | None = None
     """(m, 3, 2) texture coordinates of the input mesh's face corners (`MeshSpec.corner_uvs`): TEXCOORD_0 of
     glb/gltf (seam vertices split, `shapespace.io.texcoords`), ``vt`` of obj"""
-    checked: dict[float, np.ndarray] = dataclass_field(default_factory=dict)
-    """the mesh frame (n, 3) the check decoded, by t (caller order; methods other than 'lsq'): the stream answers
-    it, not decodes it again"""
-    walked: dict[float, tuple] = dataclass_field(default_factory=dict)
-    """the 'lsq' walk the check made, by t (`MeshMorph.walk`): the stream solves it, not walks it again"""
+    checked: dict[float, Future] = dataclass_field(default_factory=dict)
+    """the first mesh frame the morph computes (n, 3, caller order), by t, decoded or being decoded: for 'lsq' the
+    check's walk, solved on a thread of its own from the moment the job is built (while the header is made and
+    sent); for the other methods the frame the check decoded. The stream answers it, not decodes it again"""
 
     @property
     def interpolation(self) -> str:
@@ -171,12 +171,11 @@ class MorphJob:
         Each `next` decodes one step, so a caller can run each step on a worker thread and stop
         between steps (a client gone)."""
         if self.kind == "mesh":  # one frame a step; the frame the check decoded is reused
-            decoded = self.morph.frames(np.asarray([t for t in self.times.tolist() if t not in self.checked]),
-                                        self.walked)
+            decoded = self.morph.frames(np.asarray([t for t in self.times.tolist() if t not in self.checked]))
             for k, t in enumerate(self.times.tolist()):
-                frame = self.checked.get(t)
-                yield Batch(k, self.times[k:k + 1], self._checked((next(decoded) if frame is None else frame)[None]),
-                            None)
+                early = self.checked.pop(t, None)
+                frame = next(decoded) if early is None else early.result()
+                yield Batch(k, self.times[k:k + 1], self._checked(frame[None]), None)
             return
         previous = None
         for start in range(0, self.times.size, self.batch):
@@ -382,8 +381,8 @@ def _check_not_collapsed(job: MorphJob, pose0: np.ndarray, pose1: np.ndarray | N
     A skeleton morph is checked on both end frames. A mesh morph answers its ends with the poses
     themselves (`MeshMorph.input_at`), so it is checked on the first frame it computes (the first
     time of the answer that is not 0 or 1; none: nothing to check): 'lsq' on that frame's walk
-    before the solve (`MeshMorph.anchored`), which the stream then solves, other methods on the
-    decoded frame, which the stream then answers. A frame between the poses collapses when it
+    before the solve (`MeshMorph.anchored`), which is then solved at once on a thread of its own
+    (`_solve_early`), other methods on the decoded frame; the stream answers either. A frame between the poses collapses when it
     spans less than 1e-6 of the smaller pose; 'linear' is not held to that (its frame half way
     between a shape and its point reflection is a point)."""
     if len(pose0) < 2:
@@ -416,9 +415,27 @@ def _check_first_computed(job: MorphJob, pose0: np.ndarray, pose1: np.ndarray) -
         smaller = pose0 if _extent(pose0) <= _extent(pose1) else pose1
         _refuse_unsound(frame[None], (smaller,), ("pose0" if smaller is pose0 else "pose1",))
     if morph.method == "lsq":
-        job.walked.update(walked)
+        job.checked[t] = _solve_early(morph, t, walked[t])
     else:
-        job.checked[t] = frame
+        job.checked[t] = Future()
+        job.checked[t].set_result(frame)
+
+
+def _solve_early(morph: MeshMorph, t: float, walked: tuple) -> Future:
+    """The 'lsq' frame at t from its walk (`MeshMorph.solved`), solved on a thread of its own that
+    ends with the solve: it starts as the job is built, so the stream's first computed frame is
+    ready while the header is encoded and sent (the solve runs without the GIL). A factor that
+    must be freed where it was built (SuperLU) is solved here instead: that thread could hold the
+    morph last, were the job dropped meanwhile."""
+    if morph.solver.thread_bound:
+        done: Future = Future()
+        done.set_result(morph.solved(t, walked))
+        return done
+    pool = ThreadPoolExecutor(1, thread_name_prefix="shapespace-solve")
+    try:
+        return pool.submit(morph.solved, t, walked)
+    finally:
+        pool.shutdown(wait=False)
 
 
 def _alignment(alignment) -> dict[str, Any]:

@@ -188,6 +188,11 @@ class LeastSquaresSolver:
             np.add.at(sums, tails, placed.reshape(-1, 3))
         return self.prepared(rhs, sums, len(placements))
 
+    @property
+    def thread_bound(self) -> bool:
+        """Its factor must be freed on the thread that built it (SuperLU; see `Factor`)."""
+        return self._factor is not None and self._factor.thread_bound
+
     def accumulators(self) -> tuple[np.ndarray, np.ndarray]:
         """Zeroed (right-hand side, corner sums), (nu, 3) each, for `prepare` or
         `kernels.walk_tree` to add placements to."""

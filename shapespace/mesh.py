@@ -613,30 +613,24 @@ class MeshMorph:
         return np.mean([space.decode(self.point_at(t, i), self.method, candidates=self.candidates, fallback=linear,
                                      offsets=off) for i, (space, off) in enumerate(zip(self.spaces, offsets))], axis=0)
 
-    def frames(self, times, walked: dict | None = None) -> Iterator[np.ndarray]:
+    def frames(self, times) -> Iterator[np.ndarray]:
         """Each frame (n, 3) at `times` in turn, in the caller's vertex order, equal to `self(t)`.
 
         For 'lsq' the decoding is two stages: the tree walk and the fit's right-hand side
         (compiled kernels that release the GIL), then the least-squares solve. The next frame's
         first stage runs on a helper thread while this frame is solved, so a stream of frames
         uses two cores. The ends (t = 0, 1) are the poses themselves (`input_at`), neither walked
-        nor solved. `walked` ({t: walk}, from `walk`) holds first stages already done; each is
-        taken out of it when used."""
+        nor solved."""
         t, _ = validation.times(times)
         if self.method != "lsq":
             for tk in t:
                 yield self(float(tk))
             return
-        walked = {} if walked is None else walked
         inner = [tk for tk in t.tolist() if not self.is_end(tk)]
         mats, shift = self.alignment.motions(np.asarray(inner, dtype=np.float64))
         with ThreadPoolExecutor(1, thread_name_prefix="shapespace-walk") as walker:
             def ahead_of(i) -> Future:
-                if inner[i] not in walked:
-                    return walker.submit(self._place_lsq, inner[i])
-                done = Future()
-                done.set_result(walked.pop(inner[i]))
-                return done
+                return walker.submit(self._place_lsq, inner[i])
 
             ahead = ahead_of(0) if inner else None
             i = 0
@@ -653,10 +647,16 @@ class MeshMorph:
 
     def walk(self, times) -> dict[float, tuple]:
         """The first decoding stage of 'lsq' (`frames`) at each of `times`, {t: walk}: for
-        `anchored` and then `frames`. The ends are walked too when asked (`frames` answers them
+        `anchored` and then `solved`. The ends are walked too when asked (`frames` answers them
         without their walk)."""
         t, _ = validation.times(times)
         return {tk: self._place_lsq(tk) for tk in t.tolist()}
+
+    def solved(self, t: float, walked: tuple) -> np.ndarray:
+        """The 'lsq' frame (n, 3) at scalar t in the caller's vertex order from its walk `walked`
+        (`walk(t)[t]`): the second stage of `frames`, equal to `self(t)`."""
+        mats, shift = self.alignment.motions(np.array([t], dtype=np.float64))
+        return self._caller_order(self.alignment.move(self._decode_lsq(t, walked)[None], mats, shift))[0]
 
     def anchored(self, t: float, walked: tuple) -> np.ndarray:
         """The frame (n, 3) at scalar t of 'lsq', in the caller's vertex order, before its solve:

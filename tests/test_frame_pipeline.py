@@ -12,7 +12,7 @@ from hypothesis import given, settings
 from hypothesis import strategies as st
 
 import shapespace.mesh as mesh_module
-from shapespace import NonFiniteError, kernels, topology
+from shapespace import NonFiniteError, kernels, lsq, topology
 from shapespace.jobs import mesh_job
 from shapespace.lsq import LeastSquaresSolver
 from shapespace.mesh import MeshMorph, MeshSpace
@@ -181,10 +181,15 @@ def test_frames_pipeline_can_stop_early():
     np.testing.assert_array_equal(first, morph(0.0))
 
 
-def test_an_lsq_mesh_job_solves_the_walk_its_check_made_and_neither_walks_nor_solves_the_ends():
+def test_an_lsq_mesh_job_solves_the_walk_its_check_made_at_once_and_neither_walks_nor_solves_the_ends(monkeypatch):
     faces, pose0, pose1 = _bumpy_sphere(13)
+    threads = []
+    monkeypatch.setattr(MeshMorph, "solved", lambda self, t, walked, real=MeshMorph.solved: threads.append(
+        threading.current_thread().name) or real(self, t, walked))
     job = mesh_job(MeshSpec(faces, pose0, pose1, method="lsq"), Timing(frames=6), "ndjson")
-    assert sorted(job.walked) == [pytest.approx(0.2)] and job.checked == {}
+    assert sorted(job.checked) == [pytest.approx(0.2)]
+    early = job.checked[0.2].result()  # solved as the job was built, on a thread of its own
+    assert [name.split("_")[0] for name in threads] == ["shapespace-solve"]
     walks, solves = [], []
     job.morph.__dict__["_place_lsq"] = lambda t, place=job.morph._place_lsq: walks.append(t) or place(t)
     solver = job.morph.solver
@@ -193,13 +198,29 @@ def test_an_lsq_mesh_job_solves_the_walk_its_check_made_and_neither_walks_nor_so
     del solver.__dict__["solve_prepared"]
     assert [b.start for b in batches] == list(range(6))
     assert walks == pytest.approx([0.4, 0.6, 0.8])  # 0.2 was walked by the check, the ends are the poses
-    assert len(solves) == 4
-    assert job.walked == {}  # the walk let go once solved
+    assert len(solves) == 3
+    assert job.checked == {}  # the frame let go once answered
+    np.testing.assert_array_equal(batches[1].positions[0], early)
     np.testing.assert_array_equal(batches[0].positions[0], pose0)
     np.testing.assert_array_equal(batches[-1].positions[0], pose1)
     fresh = MeshMorph(faces, pose0, pose1, method="lsq")
     for b in batches:
         np.testing.assert_array_equal(b.positions[0], fresh(float(b.times[0])))
+
+
+def test_an_lsq_job_with_a_factor_bound_to_its_thread_solves_its_first_frame_where_it_was_built(monkeypatch):
+    """SuperLU's factor must be freed on the thread that built it: its job's first frame is solved
+    while the job is built, not on a thread that could hold the morph last."""
+    monkeypatch.setattr(lsq, "CHOLMOD", False)
+    faces, pose0, pose1 = _bumpy_sphere(13)
+    threads = []
+    monkeypatch.setattr(MeshMorph, "solved", lambda self, t, walked, real=MeshMorph.solved: threads.append(
+        threading.current_thread().name) or real(self, t, walked))
+    job = mesh_job(MeshSpec(faces, pose0, pose1, method="lsq"), Timing(frames=6), "ndjson")
+    assert job.morph.solver.thread_bound and job.checked[0.2].done()
+    assert threads == [threading.current_thread().name]
+    fresh = MeshMorph(faces, pose0, pose1, method="lsq")
+    np.testing.assert_allclose(job.checked[0.2].result(), fresh(0.2), atol=1e-9)
 
 
 @pytest.mark.parametrize("t", [0.0, 0.35, 1.0])
@@ -218,8 +239,8 @@ def test_the_anchored_frame_the_check_inspects_is_near_the_decoded_frame(t):
 def test_a_non_lsq_mesh_job_answers_the_frame_its_check_decoded_without_decoding_it_again():
     faces, pose0, pose1 = _bumpy_sphere(13)
     job = mesh_job(MeshSpec(faces, pose0, pose1, method="averaging"), Timing(frames=4), "ndjson")
-    assert sorted(job.checked) == [pytest.approx(1 / 3)] and job.walked == {}
-    checked = dict(job.checked)
+    assert sorted(job.checked) == [pytest.approx(1 / 3)] and job.checked[1 / 3].done()
+    checked = {t: future.result() for t, future in job.checked.items()}
     decodes = []
     job.morph.__dict__["_decode"] = lambda t, decode=job.morph._decode: decodes.append(t) or decode(t)
     batches = list(job.batches())
@@ -233,7 +254,7 @@ def test_a_non_lsq_mesh_job_answers_the_frame_its_check_decoded_without_decoding
 def test_a_job_of_the_two_ends_alone_decodes_nothing():
     faces, pose0, pose1 = _bumpy_sphere(14)
     job = mesh_job(MeshSpec(faces, pose0, pose1, method="lsq"), Timing(times=(1.0, 0.0)), "ndjson")
-    assert job.walked == {} and job.checked == {}
+    assert job.checked == {}
     job.morph.__dict__["_place_lsq"] = lambda t: pytest.fail(f"walked {t}")
     frames = [b.positions[0] for b in job.batches()]
     np.testing.assert_array_equal(frames[0], pose1)
