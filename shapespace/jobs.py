@@ -80,6 +80,9 @@ class MorphJob:
     """the first mesh frame the morph computes (n, 3, caller order), by t, decoded or being decoded: for 'lsq' the
     check's walk, solved on a thread of its own from the moment the job is built (while the header is made and
     sent); for the other methods the frame the check decoded. The stream answers it, not decodes it again"""
+    walks: dict[float, Future] = dataclass_field(default_factory=dict)
+    """'lsq' walks begun for the stream (`MeshMorph.frames`), by t: the frame after the checked one, walked on the
+    early solve's thread once that solve is done (so the two do not compete for a core)"""
 
     @property
     def interpolation(self) -> str:
@@ -171,9 +174,10 @@ class MorphJob:
         Each `next` decodes one step, so a caller can run each step on a worker thread and stop
         between steps (a client gone)."""
         if self.kind == "mesh":  # one frame a step; the frame the check decoded is reused
-            decoded = self.morph.frames(np.asarray([t for t in self.times.tolist() if t not in self.checked]))
+            decoded = self.morph.frames(np.asarray([t for t in self.times.tolist() if t not in self.checked]),
+                                        self.walks)
             for k, t in enumerate(self.times.tolist()):
-                early = self.checked.pop(t, None)
+                early = self.checked.get(t)
                 frame = next(decoded) if early is None else early.result()
                 yield Batch(k, self.times[k:k + 1], self._checked(frame[None]), None)
             return
@@ -415,25 +419,31 @@ def _check_first_computed(job: MorphJob, pose0: np.ndarray, pose1: np.ndarray) -
         smaller = pose0 if _extent(pose0) <= _extent(pose1) else pose1
         _refuse_unsound(frame[None], (smaller,), ("pose0" if smaller is pose0 else "pose1",))
     if morph.method == "lsq":
-        job.checked[t] = _solve_early(morph, t, walked[t])
+        after = next((u for u in computed[1:] if u != t), None)
+        job.checked[t] = _solve_early(morph, t, walked[t], after, job.walks)
     else:
         job.checked[t] = Future()
         job.checked[t].set_result(frame)
 
 
-def _solve_early(morph: MeshMorph, t: float, walked: tuple) -> Future:
+def _solve_early(morph: MeshMorph, t: float, walked: tuple, after: float | None,
+                 walks: dict[float, Future]) -> Future:
     """The 'lsq' frame at t from its walk (`MeshMorph.solved`), solved on a thread of its own that
-    ends with the solve: it starts as the job is built, so the stream's first computed frame is
-    ready while the header is encoded and sent (the solve runs without the GIL). A factor that
-    must be freed where it was built (SuperLU) is solved here instead: that thread could hold the
-    morph last, were the job dropped meanwhile."""
+    then walks the frame `after` it (into `walks`, for the stream) and ends: it starts as the job
+    is built, so the stream's first computed frame is ready while the header is encoded and sent
+    (the solve runs without the GIL), and the next walk runs while that frame is sent. A factor
+    that must be freed where it was built (SuperLU) is solved here instead, and nothing walked
+    ahead: that thread could hold the morph last, were the job dropped meanwhile."""
     if morph.solver.thread_bound:
         done: Future = Future()
         done.set_result(morph.solved(t, walked))
         return done
     pool = ThreadPoolExecutor(1, thread_name_prefix="shapespace-solve")
     try:
-        return pool.submit(morph.solved, t, walked)
+        solving = pool.submit(morph.solved, t, walked)
+        if after is not None:
+            walks[after] = pool.submit(morph.walk_one, after)
+        return solving
     finally:
         pool.shutdown(wait=False)
 

@@ -613,32 +613,35 @@ class MeshMorph:
         return np.mean([space.decode(self.point_at(t, i), self.method, candidates=self.candidates, fallback=linear,
                                      offsets=off) for i, (space, off) in enumerate(zip(self.spaces, offsets))], axis=0)
 
-    def frames(self, times) -> Iterator[np.ndarray]:
+    def frames(self, times, walks: dict[float, Future] | None = None) -> Iterator[np.ndarray]:
         """Each frame (n, 3) at `times` in turn, in the caller's vertex order, equal to `self(t)`.
 
         For 'lsq' the decoding is two stages: the tree walk and the fit's right-hand side
-        (compiled kernels that release the GIL), then the least-squares solve. The next frame's
-        first stage runs on a helper thread while this frame is solved, so a stream of frames
-        uses two cores. The ends (t = 0, 1) are the poses themselves (`input_at`), neither walked
-        nor solved."""
+        (compiled kernels that release the GIL), then the least-squares solve. From the first
+        frame between the ends on, the next frame's first stage runs on a helper thread while
+        this frame is solved, so a stream of frames uses two cores. The ends (t = 0, 1) are the
+        poses themselves (`input_at`), neither walked nor solved. `walks` ({t: Future of
+        `walk(t)[t]`}) holds first stages begun elsewhere; each is taken out of it when used."""
         t, _ = validation.times(times)
         if self.method != "lsq":
             for tk in t:
                 yield self(float(tk))
             return
+        walks = {} if walks is None else walks
         inner = [tk for tk in t.tolist() if not self.is_end(tk)]
         mats, shift = self.alignment.motions(np.asarray(inner, dtype=np.float64))
         with ThreadPoolExecutor(1, thread_name_prefix="shapespace-walk") as walker:
             def ahead_of(i) -> Future:
-                return walker.submit(self._place_lsq, inner[i])
+                begun = walks.pop(inner[i], None)
+                return walker.submit(self._place_lsq, inner[i]) if begun is None else begun
 
-            ahead = ahead_of(0) if inner else None
+            ahead = None
             i = 0
             for tk in t.tolist():
                 if self.is_end(tk):
                     yield self.input_at(tk)
                     continue
-                placed = ahead.result()
+                placed = (ahead_of(0) if ahead is None else ahead).result()
                 if i + 1 < len(inner):
                     ahead = ahead_of(i + 1)
                 frame = self._decode_lsq(tk, placed)[None]
@@ -651,6 +654,10 @@ class MeshMorph:
         without their walk)."""
         t, _ = validation.times(times)
         return {tk: self._place_lsq(tk) for tk in t.tolist()}
+
+    def walk_one(self, t: float) -> tuple:
+        """`walk([t])[t]`: the first decoding stage of 'lsq' at scalar t."""
+        return self._place_lsq(t)
 
     def solved(self, t: float, walked: tuple) -> np.ndarray:
         """The 'lsq' frame (n, 3) at scalar t in the caller's vertex order from its walk `walked`

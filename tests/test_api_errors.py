@@ -187,8 +187,8 @@ def test_unexpected_failure_is_a_500_without_traceback(client, monkeypatch):
 def test_failure_after_the_first_byte_ends_with_an_error_record(client, decode_stream, monkeypatch, fmt):
     real = MeshMorph.frames
 
-    def failing(self, times):  # frames fail from t = 0.5 (the check decodes only t = 0.25 first)
-        for t, frame in zip(times, real(self, times)):
+    def failing(self, times, walks=None):  # frames fail from t = 0.5 (the check decodes only t = 0.25 first)
+        for t, frame in zip(times, real(self, times, walks)):
             if 0.4 < t < 1.0:
                 raise RuntimeError("the decoded frame has non-finite coordinates")
             yield frame

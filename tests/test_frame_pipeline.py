@@ -190,6 +190,8 @@ def test_an_lsq_mesh_job_solves_the_walk_its_check_made_at_once_and_neither_walk
     assert sorted(job.checked) == [pytest.approx(0.2)]
     early = job.checked[0.2].result()  # solved as the job was built, on a thread of its own
     assert [name.split("_")[0] for name in threads] == ["shapespace-solve"]
+    assert sorted(job.walks) == [pytest.approx(0.4)]
+    job.walks[0.4].result()  # then the next frame walked there
     walks, solves = [], []
     job.morph.__dict__["_place_lsq"] = lambda t, place=job.morph._place_lsq: walks.append(t) or place(t)
     solver = job.morph.solver
@@ -197,9 +199,9 @@ def test_an_lsq_mesh_job_solves_the_walk_its_check_made_at_once_and_neither_walk
     batches = list(job.batches())
     del solver.__dict__["solve_prepared"]
     assert [b.start for b in batches] == list(range(6))
-    assert walks == pytest.approx([0.4, 0.6, 0.8])  # 0.2 was walked by the check, the ends are the poses
-    assert len(solves) == 3
-    assert job.checked == {}  # the frame let go once answered
+    # 0.2 was walked by the check and 0.4 right after its solve, on that thread; the ends are the poses
+    assert walks == pytest.approx([0.6, 0.8])
+    assert len(solves) == 3 and job.walks == {}  # the walk begun ahead was taken
     np.testing.assert_array_equal(batches[1].positions[0], early)
     np.testing.assert_array_equal(batches[0].positions[0], pose0)
     np.testing.assert_array_equal(batches[-1].positions[0], pose1)
@@ -249,6 +251,18 @@ def test_a_non_lsq_mesh_job_answers_the_frame_its_check_decoded_without_decoding
     np.testing.assert_array_equal(batches[1].positions[0], checked[1 / 3])
     np.testing.assert_array_equal(batches[0].positions[0], pose0)
     np.testing.assert_array_equal(batches[-1].positions[0], pose1)
+
+
+@pytest.mark.parametrize("method", ["lsq", "averaging"])
+def test_a_job_answers_a_repeated_checked_time_every_time(method):
+    faces, pose0, pose1 = _bumpy_sphere(15)
+    times = (0.0, 0.3, 0.3, 0.6, 0.3, 1.0)
+    job = mesh_job(MeshSpec(faces, pose0, pose1, method=method), Timing(times=times), "ndjson")
+    frames = [b.positions[0] for b in job.batches()]
+    fresh = MeshMorph(faces, pose0, pose1, method=method)
+    assert len(frames) == len(times)
+    for t, frame in zip(times, frames):
+        np.testing.assert_array_equal(frame, fresh(t))
 
 
 def test_a_job_of_the_two_ends_alone_decodes_nothing():
