@@ -48,16 +48,15 @@ def faces(value, n_vertices: int) -> np.ndarray:
             raise InputShapeError(f"faces[{i}] holds a non-integer index: {arr[i].tolist()}", field="faces", index=i)
     elif arr.dtype.kind not in "iu":
         raise InputShapeError(f"faces must hold integer indices, got dtype {arr.dtype}", field="faces")
-    arr = arr.astype(np.int64)
-    bad = (arr < 0) | (arr >= n_vertices)
-    if bad.any():
-        i = int(np.argwhere(bad)[0, 0])
+    arr = np.ascontiguousarray(arr, dtype=np.int64)  # int64 faces as given: no copy
+    if arr.min() < 0 or arr.max() >= n_vertices:
+        i = int(np.argwhere((arr < 0) | (arr >= n_vertices))[0, 0])
         raise IndexRangeError(
             f"faces[{i}] = {arr[i].tolist()} refers to a vertex outside [0, {n_vertices})",
             field="faces",
             index=i,
         )
-    return np.ascontiguousarray(arr)
+    return arr
 
 
 def parents(value) -> np.ndarray:
