@@ -55,10 +55,13 @@ WELD_DEFAULT = True
 weld at 1e-9 of the bounding-box diagonal merges nothing else."""
 
 
-LANE_FACES = 50_000
-"""From this many faces a morph prepares in two lanes (`MeshMorph`); below it one thread is
-faster. Medians of alternating builds: 166,000 vertices 220 ms against 279 ms cached and 511
-against 548 ms cold; 10,000 vertices 13.2 against 11.5 ms cached and 27.5 against 23.1 ms cold."""
+LANE_FACES = 5_000
+"""From this many faces a morph prepares in two lanes (`MeshMorph`) unless a factorisation is
+running, which has the other core; below it one thread is faster. Medians of alternating
+`lsq` builds, two lanes against one: cached (no factorisation) 244.5 against 326.7 ms at
+331,200 faces, 11.2 against 14.7 ms at 19,800, 3.3 against 3.6 ms at 4,900; cold, with the
+factorisation on a thread of its own, 505.4 against 484.3 ms, 24.5 against 20.4 ms and 7.7
+against 5.6 ms."""
 
 
 class _Inline:
@@ -362,8 +365,8 @@ class MeshMorph:
         shared = key = None
         # two lanes: pose1's shading, the connectivity (on a miss), the spanning forest and its
         # schedule (compiled, without the GIL) on a helper thread; pose0's shading, the repairs,
-        # the alignment, pose1's aligned normals and both poses' hinge angles (which need the
-        # graph, not the tree) here
+        # the alignment, pose1's aligned normals, both poses' hinge angles (which need the
+        # graph, not the tree) and edge lengths here
         with (ThreadPoolExecutor(1, thread_name_prefix="shapespace-prepare") if faces_w.shape[0] >= LANE_FACES
               else _Inline()) as helper:
             other = helper.submit(topology.face_shading, faces_w, p1)
@@ -376,13 +379,15 @@ class MeshMorph:
                 shared = cache.get(key)
                 self.cache_status = "miss" if shared is None else "hit"
             factoring = self._factor_early(method, faces_w, repair.valid, p0.shape[0], shared)
+            # a factorisation running has the other core: the forest is then built here too
+            lane = helper if factoring is None else _Inline()
             try:
                 if shared is None:
-                    connected = helper.submit(topology.connectivity, faces_w, repair.valid)
+                    connected = lane.submit(topology.connectivity, faces_w, repair.valid)
                 else:
                     connected = Future()
                     connected.set_result((shared.edges, shared.face_edges, shared.graph))
-                building = helper.submit(lambda: MeshSpace(
+                building = lane.submit(lambda: MeshSpace(
                     faces_w, (p0, p1), roots, repair=repair, connectivity=connected.result(),
                     is_polygon=None if shared is None else shared.is_polygon, normals=[each[0] for each in shading]))
                 placed = topology.placed_vertices(faces_w, repair.valid, p0.shape[0])

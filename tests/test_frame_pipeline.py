@@ -13,6 +13,7 @@ from hypothesis import strategies as st
 
 import shapespace.mesh as mesh_module
 from shapespace import NonFiniteError, kernels, lsq, topology
+from shapespace.cache import TopologyCache
 from shapespace.jobs import mesh_job
 from shapespace.lsq import LeastSquaresSolver
 from shapespace.mesh import MeshMorph, MeshSpace
@@ -295,24 +296,41 @@ def test_a_mesh_job_whose_first_computed_frame_is_unsound_is_refused_before_any_
 
 @pytest.mark.parametrize("lane_faces", [0, 10**9])
 def test_the_two_lane_preparation_builds_the_morph_one_thread_builds(monkeypatch, lane_faces):
-    """From `LANE_FACES` faces the connectivity and the spanning forests are built on a helper
-    thread while the caller's computes each pose's hinge angles once for every walk; below,
-    everything on the caller's: the same morph either way."""
+    """From `LANE_FACES` faces, with no factorisation running (a cached topology), the spanning
+    forests are built on a helper thread while the caller's computes each pose's hinge angles
+    once for every walk; below, everything on the caller's: the same morph either way."""
     faces, pose0, pose1 = _bumpy_sphere(16)
-    alone = MeshMorph(faces, pose0, pose1, method="lsq", first_edges=2)
-    threads = {"forest": [], "hinges": [], "connectivity": []}
-    for name, key in (("spanning_forest", "forest"), ("edge_hinge_angles", "hinges"), ("connectivity", "connectivity")):
+    cache = TopologyCache(1 << 30)
+    alone = MeshMorph(faces, pose0, pose1, method="lsq", first_edges=2, cache=cache)
+    threads = {"forest": [], "hinges": []}
+    for name, key in (("spanning_forest", "forest"), ("edge_hinge_angles", "hinges")):
         monkeypatch.setattr(topology, name, lambda *a, real=getattr(topology, name), key=key, **k: threads[key].append(
             threading.current_thread().name) or real(*a, **k))
     monkeypatch.setattr(mesh_module, "LANE_FACES", lane_faces)
-    built = MeshMorph(faces, pose0, pose1, method="lsq", first_edges=2)
+    built = MeshMorph(faces, pose0, pose1, method="lsq", first_edges=2, cache=cache)
+    assert built.cache_status == "hit"
     helper = "shapespace-prepare" if lane_faces == 0 else "MainThread"
-    assert [name.split("_")[0] for name in threads["connectivity"]] == [helper]
     # the first forest's; the two walks from farthest roots are built here afterwards
     assert [name.split("_")[0] for name in threads["forest"]] == [helper, "MainThread", "MainThread"]
     assert threads["hinges"] == ["MainThread"] * 2  # once per pose, for both walks
     for t in (0.3, 0.7):
         np.testing.assert_array_equal(built(t), alone(t))
+
+
+def test_a_morph_whose_factorisation_runs_builds_its_forest_on_the_callers_thread(monkeypatch):
+    """A cold 'lsq' morph factorises on a thread of its own, which has the other core: its forest
+    and connectivity are built on the caller's thread, whatever the size."""
+    faces, pose0, pose1 = _bumpy_sphere(16)
+    threads = []
+    for name in ("spanning_forest", "connectivity"):
+        monkeypatch.setattr(topology, name, lambda *a, real=getattr(topology, name), **k: threads.append(
+            threading.current_thread().name) or real(*a, **k))
+    monkeypatch.setattr(mesh_module, "LANE_FACES", 0)
+    cold = MeshMorph(faces, pose0, pose1, method="lsq", cache=TopologyCache(1 << 30))
+    assert cold.cache_status == "miss" and threads == ["MainThread", "MainThread"]
+    threads.clear()
+    MeshMorph(faces, pose0, pose1, method="averaging")  # nothing to factorise: the helper lane
+    assert [name.split("_")[0] for name in threads] == ["shapespace-prepare"] * 2
 
 
 def test_rigid_move_kernel_is_the_affine_map():
