@@ -463,21 +463,20 @@ def renumbered_rows(numbers, faces, rows):
 
 
 @njit(cache=True, nogil=True)
-def hinge_motion(edge_angles0, edge_angles1, edges, arc_face, arc_parent, arc_u, arc_euw):
-    """Per tree arc (A,): (the signed angle in pose0 of the rotation about the shared edge
-    u -> w that takes the parent face's unit normal to the child's, in (-pi, pi], its change to
-    pose1 the shorter way round, in [-pi, pi)); 0 and 0 at the root arcs (arc_parent < 0).
+def hinge_motion(edge_angles0, edge_angles1, edges, arc_face, arc_parent, arc_u, arc_euw, angle0, change,
+                 start, stop):
+    """Per tree arc a in start..stop - 1, into angle0[a] and change[a]: the signed angle in pose0
+    of the rotation about the shared edge u -> w that takes the parent face's unit normal to the
+    child's, in (-pi, pi], and its change to pose1 the shorter way round, in [-pi, pi); 0 and 0
+    at the root arcs (arc_parent < 0), which the outputs must hold already.
 
     Each angle is its edge's in `edge_angles0` / `edge_angles1` (`edge_hinge_angles`), negated
     once for a parent numbered above its child and once for u not the edge's first vertex:
     exact, as negation is (the cross product and the axis change sign, and atan2 is odd in its
     first argument). The change is numpy's mod(a1 - a0 + pi, 2 pi) - pi, to the bit (fmod is
     exact; a remainder below 0 takes 2 pi, one of 0 is +0)."""
-    n_arcs = arc_face.shape[0]
-    angle0 = np.zeros(n_arcs)
-    change = np.zeros(n_arcs)
     turn = 2.0 * np.pi
-    for a in range(n_arcs):
+    for a in range(start, stop):
         p = arc_parent[a]
         if p < 0:
             continue
@@ -495,19 +494,16 @@ def hinge_motion(edge_angles0, edge_angles1, edges, arc_face, arc_parent, arc_u,
         else:
             rest = 0.0
         change[a] = rest - np.pi
-    return angle0, change
 
 
 @njit(cache=True, nogil=True)
-def arc_angle_changes(arcs, normals0, normals1):
-    """Per arc (arcs (a, 2) faces): |the unsigned angle between its two faces' unit normals in
-    normals0 (m, 3) - the same in normals1|, both poses in one pass over the arcs."""
-    n_arcs = arcs.shape[0]
-    out = np.empty(n_arcs)
-    for a in range(n_arcs):
+def arc_angle_changes(arcs, normals0, normals1, out, start, stop):
+    """Per arc a in start..stop - 1 (arcs (a, 2) faces), into out[a]: |the unsigned angle between
+    its two faces' unit normals in normals0 (m, 3) - the same in normals1|, both poses in one
+    pass over the arcs; two threads may fill two ranges at once."""
+    for a in range(start, stop):
         f, g = arcs[a, 0], arcs[a, 1]
         out[a] = abs(_unsigned_angle(normals0, f, g) - _unsigned_angle(normals1, f, g))
-    return out
 
 
 @njit(cache=True, nogil=True, inline="always")
@@ -538,17 +534,17 @@ def rigid_move(frames, mats, center, shift):
 
 
 @njit(cache=True, nogil=True)
-def walk_schedule(faces, face_edges, order, parent):
-    """Per tree arc in depth-first `order` (root faces have parent -1), as (A,) int64 arrays:
-    the parent face (-1 at a root); the corner slots (cu, cw, cx) in the child face of the
-    shared vertices u, w and of the placed vertex x (a root face places corner 2 from the edge
-    of corners 0, 1); the slots (pu, pw) of u and w in the parent face (a root: in itself); the
-    vertices u, w, x; and the edges u-w, u-x, w-x (the child's edges opposite x, w and u). The
-    shared edge is the child's first edge that the parent also has; u follows x in the child's
-    corner order. Returns (parent, cu, cw, cx, pu, pw, u, w, x, e_uw, e_ux, e_wx)."""
-    n_arcs = order.shape[0]
-    out = np.empty((12, n_arcs), dtype=np.int64)
-    for a in range(n_arcs):
+def walk_schedule(faces, face_edges, order, parent, position, out, start, stop):
+    """Per tree arc a in start..stop - 1 of depth-first `order` (root faces have parent -1), into
+    the columns of out (13, A) int64: the parent face (-1 at a root); the corner slots (cu, cw,
+    cx) in the child face of the shared vertices u, w and of the placed vertex x (a root face
+    places corner 2 from the edge of corners 0, 1); the slots (pu, pw) of u and w in the parent
+    face (a root: in itself); the vertices u, w, x; the edges u-w, u-x, w-x (the child's edges
+    opposite x, w and u); and the parent's arc, its face's `position` (m,) in the order (-1 at a
+    root). The shared edge is the child's first edge that the parent also has; u follows x in the
+    child's corner order. Rows: (parent, cu, cw, cx, pu, pw, u, w, x, e_uw, e_ux, e_wx,
+    parent arc). Arcs are independent, so two threads may fill two ranges at once."""
+    for a in range(start, stop):
         f = order[a]
         p = parent[f]
         cx = 2
@@ -588,7 +584,7 @@ def walk_schedule(faces, face_edges, order, parent):
         out[9, a] = face_edges[f, cx]
         out[10, a] = face_edges[f, cw]
         out[11, a] = face_edges[f, cu]
-    return out
+        out[12, a] = position[p] if p >= 0 else -1
 
 
 @njit(cache=True, nogil=True)

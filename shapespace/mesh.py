@@ -29,7 +29,7 @@ graph, non-manifold edges cut. Vertices no valid face holds move linearly.
 
 from __future__ import annotations
 
-from collections.abc import Iterator
+from collections.abc import Callable, Iterator
 from concurrent.futures import Future, ThreadPoolExecutor
 from dataclasses import dataclass
 from functools import cached_property
@@ -62,6 +62,18 @@ running, which has the other core; below it one thread is faster. Medians of alt
 331,200 faces, 11.2 against 14.7 ms at 19,800, 3.3 against 3.6 ms at 4,900; cold, with the
 factorisation on a thread of its own, 505.4 against 484.3 ms, 24.5 against 20.4 ms and 7.7
 against 5.6 ms."""
+
+
+def _halves(lane) -> Callable[[Callable[[int, int], None], int], None]:
+    """How to run fill(start, stop) over range(count) on two lanes: the second half on `lane`
+    (a helper thread's executor, or `_Inline`), the first here, at once. For kernels whose
+    entries are independent (each writes its own rows), so the result is the same bit for bit."""
+    def run(fill: Callable[[int, int], None], count: int) -> None:
+        half = count // 2
+        other = lane.submit(fill, half, count)
+        fill(0, half)
+        other.result()
+    return run
 
 
 class _Inline:
@@ -125,11 +137,15 @@ class MeshSpace:
         (`topology.connectivity`, or a cached `shapespace.cache.Topology`'s), when known
     is_polygon : whether they are a triangulated polygon, when known (a cached topology's)
     normals : the faces' unit normals (m, 3) in each pose (`topology.face_normals`), when known
+    weights, forest : the spanning forest's arc weights (`topology.dihedral_change`) and the
+        forest of them with these roots (`topology.spanning_forest`), when built already
+    lane : an executor (a helper thread's) that fills half of the walk schedule at once
     """
 
     def __init__(self, faces: np.ndarray, poses: tuple[np.ndarray, ...], roots: np.ndarray | None = None, *,
                  repair: topology.Repair | None = None, connectivity: tuple | None = None,
-                 is_polygon: bool | None = None, normals: list[np.ndarray] | None = None):
+                 is_polygon: bool | None = None, normals: list[np.ndarray] | None = None,
+                 weights: np.ndarray | None = None, forest: topology.SpanningForest | None = None, lane=None):
         self.faces = faces
         self.n_vertices = poses[0].shape[0]
         self.repair = topology.repair_faces(faces, poses) if repair is None else repair
@@ -138,12 +154,15 @@ class MeshSpace:
                                                    else connectivity)
         if is_polygon is not None:
             self.__dict__["is_polygon"] = is_polygon
-        if normals is None:
-            normals = [topology.face_normals(faces, p)[0] for p in poses]
-        self._weights = (topology.dihedral_change(self.graph.arcs, normals[0], normals[-1])
-                         if len(poses) > 1 else np.zeros(self.graph.arcs.shape[0]))
-        self.forest = topology.spanning_forest(faces.shape[0], self.valid, self.graph, self._weights, roots)
-        self._schedule()
+        if weights is None:
+            if normals is None:
+                normals = [topology.face_normals(faces, p)[0] for p in poses]
+            weights = (topology.dihedral_change(self.graph.arcs, normals[0], normals[-1])
+                       if len(poses) > 1 else np.zeros(self.graph.arcs.shape[0]))
+        self._weights = weights
+        self.forest = (topology.spanning_forest(faces.shape[0], self.valid, self.graph, weights, roots)
+                       if forest is None else forest)
+        self._schedule(lane)
 
     def with_roots(self, roots: np.ndarray) -> "MeshSpace":
         """The same space walked from other root faces (one per dual component), sharing the
@@ -172,19 +191,24 @@ class MeshSpace:
                 dist = np.minimum(dist, np.linalg.norm(pts - pts[i], axis=1))
         return list(picks)
 
-    def _schedule(self) -> None:
+    def _schedule(self, lane=None) -> None:
         """Per tree arc (root faces included): the face, its shared vertices u, w, the placed
-        vertex x, their corner slots, the parent's slots of u and w, and the three edge ids."""
-        f = self.faces
-        order = self.forest.order
-        (self.arc_parent, self.arc_cu, self.arc_cw, self.arc_cx, self.parent_cu, self.parent_cw,
-         self.arc_u, self.arc_w, self.arc_x, self.arc_euw, self.arc_eux, self.arc_ewx) = kernels.walk_schedule(
-            np.ascontiguousarray(f, dtype=np.int64), np.ascontiguousarray(self.face_edges, dtype=np.int64),
-            order, self.forest.parent)
-        self.arc_face = order
+        vertex x, their corner slots, the parent's face and arc, the parent's slots of u and w,
+        and the three edge ids; half of them on `lane` (an executor) when given."""
+        f = np.ascontiguousarray(self.faces, dtype=np.int64)
+        face_edges = np.ascontiguousarray(self.face_edges, dtype=np.int64)
+        order, parent = self.forest.order, self.forest.parent
         position = np.empty(f.shape[0], dtype=np.int64)
         position[order] = np.arange(order.size)
-        self.arc_parent_arc = np.where(self.arc_parent >= 0, position[np.maximum(self.arc_parent, 0)], -1)
+        rows = np.empty((13, order.size), dtype=np.int64)
+
+        def fill(start: int, stop: int) -> None:
+            kernels.walk_schedule(f, face_edges, order, parent, position, rows, start, stop)
+
+        _halves(lane or _Inline())(fill, order.size)
+        (self.arc_parent, self.arc_cu, self.arc_cw, self.arc_cx, self.parent_cu, self.parent_cw,
+         self.arc_u, self.arc_w, self.arc_x, self.arc_euw, self.arc_eux, self.arc_ewx, self.arc_parent_arc) = rows
+        self.arc_face = order
         roots = self.forest.roots
         self.root_u = f[roots, 0]
         self.root_w = f[roots, 1]
@@ -249,12 +273,20 @@ class MeshSpace:
             normals = topology.face_normals(self.faces, pose)[0]
         return self.hinge_motion(*[topology.edge_hinge_angles(self.graph, self.edges, normals, pose)] * 2)[0]
 
-    def hinge_motion(self, edge_angles0: np.ndarray, edge_angles1: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+    def hinge_motion(self, edge_angles0: np.ndarray, edge_angles1: np.ndarray,
+                     lane=None) -> tuple[np.ndarray, np.ndarray]:
         """Per tree arc (A,): pose0's `dihedrals` and their change to pose1's, the shorter way
         round (in [-pi, pi)), from each pose's hinge angle per edge (E,)
-        (`topology.edge_hinge_angles`, which every walk of one graph shares); one pass."""
-        return kernels.hinge_motion(edge_angles0, edge_angles1, self.edges, self.arc_face, self.arc_parent,
-                                    self.arc_u, self.arc_euw)
+        (`topology.edge_hinge_angles`, which every walk of one graph shares); one pass, half of
+        it on `lane` (an executor) when given."""
+        angle0, change = np.zeros(self.arc_face.size), np.zeros(self.arc_face.size)
+
+        def fill(start: int, stop: int) -> None:
+            kernels.hinge_motion(edge_angles0, edge_angles1, self.edges, self.arc_face, self.arc_parent, self.arc_u,
+                                 self.arc_euw, angle0, change, start, stop)
+
+        _halves(lane or _Inline())(fill, angle0.size)
+        return angle0, change
 
     def place_hinged(self, first_vertices: np.ndarray, first_directions: np.ndarray, root_normals: np.ndarray,
                      lengths: np.ndarray, angles: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
@@ -363,10 +395,11 @@ class MeshMorph:
                            else (self.pose0, self.pose1, self.faces))
         self.cache_status: str | None = None
         shared = key = None
-        # two lanes: pose1's shading, the connectivity (on a miss), the spanning forest and its
-        # schedule (compiled, without the GIL) on a helper thread; pose0's shading, the repairs,
-        # the alignment, pose1's aligned normals, both poses' hinge angles (which need the
-        # graph, not the tree) and edge lengths here
+        # two lanes: pose1's shading and the spanning forest (compiled, without the GIL) on a
+        # helper thread; pose0's shading, the repairs, the connectivity (on a miss), the
+        # alignment, pose1's aligned normals, both poses' hinge angles (which need the graph, not
+        # the tree) and edge lengths here; the forest's weights, its walk schedule and the tree's
+        # hinge motion half on each
         with (ThreadPoolExecutor(1, thread_name_prefix="shapespace-prepare") if faces_w.shape[0] >= LANE_FACES
               else _Inline()) as helper:
             other = helper.submit(topology.face_shading, faces_w, p1)
@@ -382,14 +415,10 @@ class MeshMorph:
             # a factorisation running has the other core: the forest is then built here too
             lane = helper if factoring is None else _Inline()
             try:
-                if shared is None:
-                    connected = lane.submit(topology.connectivity, faces_w, repair.valid)
-                else:
-                    connected = Future()
-                    connected.set_result((shared.edges, shared.face_edges, shared.graph))
-                building = lane.submit(lambda: MeshSpace(
-                    faces_w, (p0, p1), roots, repair=repair, connectivity=connected.result(),
-                    is_polygon=None if shared is None else shared.is_polygon, normals=[each[0] for each in shading]))
+                edges, face_edges, graph = (topology.connectivity(faces_w, repair.valid) if shared is None
+                                            else (shared.edges, shared.face_edges, shared.graph))
+                weights = topology.dihedral_change(graph.arcs, shading[0][0], shading[1][0], _halves(lane))
+                forest = lane.submit(topology.spanning_forest, faces_w.shape[0], repair.valid, graph, weights, roots)
                 placed = topology.placed_vertices(faces_w, repair.valid, p0.shape[0])
                 if align:
                     some = placed.any() and not placed.all()  # else all points (no copies of every vertex)
@@ -399,11 +428,12 @@ class MeshMorph:
                     self.alignment = RigidAlignment.identity("screw")
                 self._p0, self._p1 = p0, self.alignment.apply(p1)
                 normals1 = topology.face_normals(faces_w, self._p1)[0]
-                edges, _, graph = connected.result()
                 hinges = [topology.edge_hinge_angles(graph, edges, normals, pose)
                           for normals, pose in ((shading[0][0], self._p0), (normals1, self._p1))]
                 lengths = [topology.edge_lengths(edges, pose) for pose in (self._p0, self._p1)]
-                self.space = building.result()
+                self.space = MeshSpace(faces_w, (p0, p1), roots, repair=repair, connectivity=(edges, face_edges, graph),
+                                       is_polygon=None if shared is None else shared.is_polygon, weights=weights,
+                                       forest=forest.result(), lane=lane)
                 self.space.__dict__["placed"] = placed
                 self.spaces = [self.space] if first_edges == 1 else [
                     self.space.with_roots(r) for r in self.space.farthest_roots(p0, int(first_edges))]
@@ -415,7 +445,7 @@ class MeshMorph:
                     self._offsets = [np.concatenate([[0], np.cumsum(space.candidate_counts(budget))]).astype(np.int64)
                                      for space in self.spaces]
                 self._roots = [self._root_motion(space) for space in self.spaces]
-                self._hinges = [self._hinge_motion(space, *hinges) for space in self.spaces]
+                self._hinges = [self._hinge_motion(space, *hinges, lane) for space in self.spaces]
                 if self.method == "lsq":
                     if shared is not None and shared.solver is not None:
                         self.__dict__["solver"] = shared.solver
@@ -565,12 +595,12 @@ class MeshMorph:
         r0, r1 = frame(self._p0), frame(self._p1)
         return self._p0[space.root_u], self._p1[space.root_u], r0, (r1 * r0.inv()).as_rotvec()
 
-    def _hinge_motion(self, space: MeshSpace, edge_angles0: np.ndarray,
-                      edge_angles1: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+    def _hinge_motion(self, space: MeshSpace, edge_angles0: np.ndarray, edge_angles1: np.ndarray,
+                      lane) -> tuple[np.ndarray, np.ndarray]:
         """Per tree arc of `space` (A,): the dihedral angle at t = 0 and its change to t = 1,
         the shorter way round (in [-pi, pi)), from each pose's hinge angle per edge (E,)
-        (`topology.edge_hinge_angles`)."""
-        a0, change = space.hinge_motion(edge_angles0, edge_angles1)
+        (`topology.edge_hinge_angles`), half of them on `lane`."""
+        a0, change = space.hinge_motion(edge_angles0, edge_angles1, lane)
         # a half turn is as short one way as the other: turn every such hinge the same way
         # about its edge oriented along a fixed direction, so parallel hinges (a fold by pi
         # crossed by the tree at several arcs) agree

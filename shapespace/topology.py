@@ -7,6 +7,7 @@ depends on the faces (and, for the spanning tree weights, on the two poses) but 
 
 from __future__ import annotations
 
+from collections.abc import Callable
 from dataclasses import dataclass
 
 import numpy as np
@@ -155,11 +156,25 @@ def edge_hinge_angles(graph: DualGraph, edges: np.ndarray, normals: np.ndarray, 
     return out
 
 
-def dihedral_change(arcs: np.ndarray, normals0: np.ndarray, normals1: np.ndarray) -> np.ndarray:
-    """|angle(n_f, n_g) in pose0 - the same in pose1| per arc; invariant to each face's winding."""
-    return kernels.arc_angle_changes(np.ascontiguousarray(arcs, dtype=np.int64),
-                                     np.ascontiguousarray(normals0, dtype=np.float64),
-                                     np.ascontiguousarray(normals1, dtype=np.float64))
+def dihedral_change(arcs: np.ndarray, normals0: np.ndarray, normals1: np.ndarray,
+                    halves: Callable[[Callable[[int, int], None], int], None] | None = None) -> np.ndarray:
+    """|angle(n_f, n_g) in pose0 - the same in pose1| per arc; invariant to each face's winding.
+    `halves(fill, count)`: how to run fill(start, stop) over range(count) (two threads, each a
+    half), when given."""
+    arcs = np.ascontiguousarray(arcs, dtype=np.int64)
+    normals0 = np.ascontiguousarray(normals0, dtype=np.float64)
+    normals1 = np.ascontiguousarray(normals1, dtype=np.float64)
+    out = np.empty(arcs.shape[0])
+
+    def fill(start: int, stop: int) -> None:
+        kernels.arc_angle_changes(arcs, normals0, normals1, out, start, stop)
+
+    (halves or _whole)(fill, arcs.shape[0])
+    return out
+
+
+def _whole(fill: Callable[[int, int], None], count: int) -> None:
+    fill(0, count)
 
 
 @dataclass(frozen=True)

@@ -5,6 +5,7 @@ from __future__ import annotations
 
 import math
 import threading
+from concurrent.futures import ThreadPoolExecutor
 
 import numpy as np
 import pytest
@@ -120,7 +121,9 @@ def test_hinge_motion_kernel_wraps_the_change_as_numpys_mod(pairs):
     a1 = np.array([p[1] for p in pairs] + [p[0] for p in pairs])
     k = a0.size
     edges = np.stack([np.arange(k), np.arange(k) + 1], axis=1)
-    angle0, change = kernels.hinge_motion(a0, a1, edges, np.arange(k) + 1, np.arange(k), np.arange(k), np.arange(k))
+    angle0, change = np.zeros(k), np.zeros(k)
+    kernels.hinge_motion(a0, a1, edges, np.arange(k) + 1, np.arange(k), np.arange(k), np.arange(k), angle0, change,
+                         0, k)
     np.testing.assert_array_equal(angle0, a0)
     expected = np.mod(a1 - a0 + np.pi, 2.0 * np.pi) - np.pi
     assert np.array_equal(change, expected) and np.array_equal(np.signbit(change), np.signbit(expected))
@@ -317,6 +320,28 @@ def test_the_two_lane_preparation_builds_the_morph_one_thread_builds(monkeypatch
         np.testing.assert_array_equal(built(t), alone(t))
 
 
+@pytest.mark.parametrize("seed", [16, 17])
+def test_what_two_lanes_fill_in_halves_is_what_one_fills(seed):
+    """The forest's weights, the walk schedule and the hinge motion, each half on a helper thread
+    and half here (`_halves`), equal the one-thread arrays bit for bit (odd and even counts)."""
+    faces, pose0, pose1 = _bumpy_sphere(seed)
+    faces = faces[: faces.shape[0] - seed % 2]
+    normals = [topology.face_normals(faces, p)[0] for p in (pose0, pose1)]
+    one = MeshSpace(faces, (pose0, pose1))
+    with ThreadPoolExecutor(1) as lane:
+        halves = mesh_module._halves(lane)
+        weights = topology.dihedral_change(one.graph.arcs, *normals, halves)
+        two = MeshSpace(faces, (pose0, pose1), weights=weights, lane=lane)
+        angles = [topology.edge_hinge_angles(one.graph, one.edges, n, p) for n, p in zip(normals, (pose0, pose1))]
+        motion = two.hinge_motion(*angles, lane)
+    np.testing.assert_array_equal(weights, one._weights)
+    for name in ("arc_face", "arc_parent", "arc_parent_arc", "arc_cu", "arc_cw", "arc_cx", "parent_cu", "parent_cw",
+                 "arc_u", "arc_w", "arc_x", "arc_euw", "arc_eux", "arc_ewx"):
+        np.testing.assert_array_equal(getattr(two, name), getattr(one, name))
+    for mine, theirs in zip(motion, one.hinge_motion(*angles)):
+        np.testing.assert_array_equal(mine, theirs)
+
+
 def test_a_morph_whose_factorisation_runs_builds_its_forest_on_the_callers_thread(monkeypatch):
     """A cold 'lsq' morph factorises on a thread of its own, which has the other core: its forest
     and connectivity are built on the caller's thread, whatever the size."""
@@ -329,8 +354,8 @@ def test_a_morph_whose_factorisation_runs_builds_its_forest_on_the_callers_threa
     cold = MeshMorph(faces, pose0, pose1, method="lsq", cache=TopologyCache(1 << 30))
     assert cold.cache_status == "miss" and threads == ["MainThread", "MainThread"]
     threads.clear()
-    MeshMorph(faces, pose0, pose1, method="averaging")  # nothing to factorise: the helper lane
-    assert [name.split("_")[0] for name in threads] == ["shapespace-prepare"] * 2
+    MeshMorph(faces, pose0, pose1, method="averaging")  # nothing to factorise: the forest on the helper lane
+    assert [name.split("_")[0] for name in threads] == ["MainThread", "shapespace-prepare"]
 
 
 def test_rigid_move_kernel_is_the_affine_map():
