@@ -234,10 +234,12 @@ class MeshSpace:
                lengths: np.ndarray | None = None) -> MeshPoint:
         """The shape-space point of an (n, 3) pose; `normals`: its faces' unit normals (m, 3)
         (`topology.face_normals`), `lengths`: its edge lengths (E,) (`topology.edge_lengths`), when
-        known."""
+        known (the point holds them: a copy of the normals only when faces left out are zeroed)."""
         lengths = topology.edge_lengths(self.edges, pose) if lengths is None else lengths
-        normals = topology.face_normals(self.faces, pose)[0] if normals is None else normals.copy()
-        normals[~self.valid] = 0.0
+        normals = topology.face_normals(self.faces, pose)[0] if normals is None else normals
+        if not self.valid.all():
+            normals = normals.copy()
+            normals[~self.valid] = 0.0
         first = pose[self.root_u]
         direction, _ = normalize(pose[self.root_w] - first)
         return MeshPoint(first, direction, lengths, normals)
