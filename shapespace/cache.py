@@ -53,12 +53,24 @@ DEFAULT_BYTES = 256 * MIB
 def topology_key(faces: np.ndarray, valid: np.ndarray, n_vertices: int, method: str, options: dict[str, Any]) -> str:
     """SHA-256 (hex) of the welded faces (m, 3), the valid-face mask (m,), the welded vertex
     count, the method and the options: everything the pose-independent precomputation reads."""
-    h = hashlib.sha256()
-    faces = np.ascontiguousarray(faces, dtype=np.int64)
-    h.update(repr((faces.shape, int(n_vertices), method, sorted(options.items()), lsq.default_backend())).encode())
-    h.update(faces.tobytes())
-    h.update(np.packbits(np.asarray(valid, dtype=bool)).tobytes())
-    return h.hexdigest()
+    return TopologyKey(faces, n_vertices, method, options).with_valid(valid)
+
+
+class TopologyKey:
+    """`topology_key` in two steps: the faces hashed first (the bulk of it, 8 bytes an index),
+    while the poses' repairs are still being found; then the valid mask they give."""
+
+    def __init__(self, faces: np.ndarray, n_vertices: int, method: str, options: dict[str, Any]):
+        faces = np.ascontiguousarray(faces, dtype=np.int64)
+        self._hash = hashlib.sha256(repr((faces.shape, int(n_vertices), method, sorted(options.items()),
+                                          lsq.default_backend())).encode())
+        self._hash.update(faces.tobytes())
+
+    def with_valid(self, valid: np.ndarray) -> str:
+        """The key (hex) of these faces with the valid-face mask (m,)."""
+        h = self._hash.copy()
+        h.update(np.packbits(np.asarray(valid, dtype=bool)).tobytes())
+        return h.hexdigest()
 
 
 def _nbytes(value: Any) -> int:

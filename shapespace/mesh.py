@@ -39,7 +39,7 @@ from scipy.spatial.transform import Rotation
 
 from . import kernels, lsq, topology, validation
 from .alignment import RigidAlignment
-from .cache import Topology, TopologyCache, topology_key
+from .cache import Topology, TopologyCache, TopologyKey
 from .errors import BudgetExceededError, TopologyError
 from .lsq import LeastSquaresSolver, rest_triangles
 from .methods import BUDGET, CANDIDATES, FIRST_EDGES, ITERATIONS
@@ -405,12 +405,17 @@ class MeshMorph:
         with (ThreadPoolExecutor(1, thread_name_prefix="shapespace-prepare") if faces_w.shape[0] >= LANE_FACES
               else _Inline()) as helper:
             other = helper.submit(topology.face_shading, faces_w, p1)
-            shading = [topology.face_shading(faces_w, p0), other.result()]  # (normals, doubled areas, edges' squares)
-            repair = topology.repair_faces(faces_w, (p0, p1), shading=shading)
-            if cache is not None and cache.enabled:
-                key = topology_key(faces_w, repair.valid, p0.shape[0], method,
-                                   {"candidates": candidates, "budget": budget, "iterations": self.iterations,
-                                    "first_edges": first_edges})
+            duplicates = helper.submit(topology.duplicate_faces, faces_w)
+            shading = [topology.face_shading(faces_w, p0)]  # (normals, doubled areas, edges' squares)
+            caching = cache is not None and cache.enabled
+            if caching:  # the faces hashed while the helper finds the duplicates
+                keyed = TopologyKey(faces_w, p0.shape[0], method, {"candidates": candidates, "budget": budget,
+                                                                   "iterations": self.iterations,
+                                                                   "first_edges": first_edges})
+            shading.append(other.result())
+            repair = topology.repair_faces(faces_w, (p0, p1), shading=shading, duplicates=duplicates.result())
+            if caching:
+                key = keyed.with_valid(repair.valid)
                 shared = cache.get(key)
                 self.cache_status = "miss" if shared is None else "hit"
             factoring = self._factor_early(method, faces_w, repair.valid, p0.shape[0], shared)

@@ -79,18 +79,25 @@ class Repair:
         return ~(self.duplicate | self.degenerate)
 
 
-def repair_faces(faces: np.ndarray, poses: tuple[np.ndarray, ...], rel_area: float = 1e-12, *,
-                 shading: tuple[tuple, ...] | None = None) -> Repair:
-    """Find duplicate faces and degenerate ones (repeated index, zero area in any pose: a doubled
-    area at most `rel_area` times the mean squared edge length); `shading`: each pose's
-    `face_shading`, when the caller has it.
+def duplicate_faces(faces: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+    """(each face's ids sorted (m, 3), duplicate (m,) bool: an earlier face has the same ids) of
+    faces (m, 3): the pose-independent half of `repair_faces`.
 
     One compiled kernel sorts each face's ids and buckets the faces by the smallest: O(m + n) at
     any vertex count (numpy's row sort and unique over packed keys took four times as long at
     166,000 vertices, and needed a slower row-wise unique from 2,000,000 on, where keys overflow).
     """
     faces = np.ascontiguousarray(faces, dtype=np.int64)
-    key, duplicate = kernels.duplicate_faces(faces, int(faces.max()) + 1 if faces.size else 0)
+    return kernels.duplicate_faces(faces, int(faces.max()) + 1 if faces.size else 0)
+
+
+def repair_faces(faces: np.ndarray, poses: tuple[np.ndarray, ...], rel_area: float = 1e-12, *,
+                 shading: tuple[tuple, ...] | None = None, duplicates: tuple | None = None) -> Repair:
+    """Find duplicate faces and degenerate ones (repeated index, zero area in any pose: a doubled
+    area at most `rel_area` times the mean squared edge length); `shading`: each pose's
+    `face_shading`, `duplicates`: the faces' `duplicate_faces`, when the caller has them."""
+    faces = np.ascontiguousarray(faces, dtype=np.int64)
+    key, duplicate = duplicate_faces(faces) if duplicates is None else duplicates
     repeated = (key[:, 0] == key[:, 1]) | (key[:, 1] == key[:, 2])
     degenerate = repeated.copy()
     for k, pose in enumerate(poses):

@@ -10,7 +10,7 @@ import numpy as np
 import pytest
 
 from shapespace import lsq
-from shapespace.cache import TopologyCache, process_cache, topology_key
+from shapespace.cache import TopologyCache, TopologyKey, process_cache, topology_key
 from shapespace.mesh import MeshMorph
 from tests.conftest import parse_f32, parse_ndjson
 from tests.shapes import icosphere
@@ -87,6 +87,15 @@ def test_key_reads_faces_mask_count_method_and_options():
               topology_key(faces, valid, 4, "auto", {"iterations": 0}),
               topology_key(faces, valid, 4, "lsq", {"iterations": 1})}
     assert base not in others and len(others) == 5
+
+
+def test_a_key_hashed_in_two_steps_is_the_key():
+    """`TopologyKey` hashes the faces before the repairs know the valid mask: its key for each mask
+    is `topology_key`'s, and asking for one mask leaves it able to give another."""
+    faces = np.array([[0, 1, 2], [0, 2, 3], [1, 3, 2]])
+    keyed = TopologyKey(faces, 4, "lsq", {"iterations": 0})
+    for valid in (np.array([True, True, True]), np.array([True, False, True]), np.array([True, True, True])):
+        assert keyed.with_valid(valid) == topology_key(faces, valid, 4, "lsq", {"iterations": 0})
 
 
 def test_lru_by_bytes_and_zero_disables():
