@@ -52,6 +52,25 @@ def test_raw_float64_poses_morph_as_their_json(client):
     np.testing.assert_array_equal(upload_frames(client, files), json_frames(client, FACES, POSE0, POSE1))
 
 
+def test_large_parts_stay_in_memory_and_never_roll_over_to_disk(client, monkeypatch):
+    """The body is read whole before the form is parsed, so a part past Starlette's default spool
+    size of 1 MB is not written to a temporary file and read back (app.routes sets the spool size)."""
+    import tempfile
+
+    def no_disk(self):
+        raise AssertionError("a multipart part rolled over to a temporary file on disk")
+
+    monkeypatch.setattr(tempfile.SpooledTemporaryFile, "rollover", no_disk)
+    verts, faces = grid_sheet(300, 300)  # 90,000 vertices: a 2.1 MB float64 pose part
+    pose0 = np.asarray(verts, dtype=np.float64)
+    pose1 = np.asarray(fold(verts, 0.5, 1.0), dtype=np.float64)
+    assert pose0.nbytes > 2 * (1 << 20)
+    files = {"faces": ("faces.npy", npy(np.asarray(faces, dtype=np.int32))), "pose0": ("a.npy", npy(pose0)),
+             "pose1": ("b.npy", npy(pose1))}
+    r = client.post("/v1/meshes/morph", files=files, data={"frames": "2", "format": "f32"})
+    assert r.status_code == 200, r.text[:500]
+
+
 @pytest.mark.parametrize("part, data, words", [
     ("pose0", ("a.f32", b"\x00" * 10), "not whole rows"),
     ("pose0", ("a.npy", npy(np.zeros((4, 2)))), "shape (rows, 3)"),

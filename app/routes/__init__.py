@@ -19,6 +19,7 @@ from __future__ import annotations
 
 import hmac
 import re
+import sys
 from dataclasses import replace
 from collections.abc import Awaitable, Callable
 from typing import Annotated, Any
@@ -30,7 +31,7 @@ from fastapi.responses import Response
 from pydantic import BaseModel
 from starlette.datastructures import UploadFile
 from starlette.exceptions import HTTPException
-from starlette.formparsers import MultiPartException
+from starlette.formparsers import MultiPartException, MultiPartParser
 
 from app import admission, schemas
 from app.problems import PROBLEM_MEDIA_TYPE, Problem, field_error, invalid
@@ -41,6 +42,12 @@ from shapespace.io.inputs import MAX_RESOURCES, Upload, is_archive, unpack_archi
 from shapespace.errors import LimitExceededError
 from shapespace.io.registry import INPUTS, OUTPUTS
 from shapespace.jobs import MorphJob
+
+# A multipart body is read whole into memory first (`read_body`, within max_body_bytes), so its
+# file parts are kept in memory too: past Starlette's default of 1 MB they were spooled to
+# temporary files on disk and read back, 15 to 25 ms of a 166,000-vertex upload's 8 MB
+# (tests/test_binary_inputs.py holds that no part rolls over to disk).
+MultiPartParser.spool_max_size = sys.maxsize
 
 MAX_FORM_FIELDS = 32
 MAX_FORM_FILES = 8
