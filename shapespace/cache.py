@@ -64,7 +64,7 @@ class TopologyKey:
         faces = np.ascontiguousarray(faces, dtype=np.int64)
         self._hash = hashlib.sha256(repr((faces.shape, int(n_vertices), method, sorted(options.items()),
                                           lsq.default_backend())).encode())
-        self._hash.update(faces.tobytes())
+        self._hash.update(faces.reshape(-1).view(np.uint8))  # the bytes themselves, not a copy
 
     def with_valid(self, valid: np.ndarray) -> str:
         """The key (hex) of these faces with the valid-face mask (m,)."""

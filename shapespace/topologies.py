@@ -50,7 +50,7 @@ def topology_id(faces: Any) -> str:
     F = np.ascontiguousarray(np.asarray(faces), dtype="<i8")
     if F.ndim != 2 or F.shape[1] != 3:
         raise InputShapeError(f"faces must have shape (m, 3), got {F.shape}", field="faces")
-    return PREFIX + hashlib.sha256(F.tobytes()).hexdigest()
+    return PREFIX + hashlib.sha256(F.reshape(-1).view(np.uint8)).hexdigest()  # the bytes themselves, not a copy
 
 
 def is_topology_id(value: str) -> bool:
