@@ -383,12 +383,13 @@ def _check_not_collapsed(job: MorphJob, pose0: np.ndarray, pose1: np.ndarray | N
     streamed as a 200 of wrong frames.
 
     A skeleton morph is checked on both end frames. A mesh morph answers its ends with the poses
-    themselves (`MeshMorph.input_at`), so it is checked on the first frame it computes (the first
-    time of the answer that is not 0 or 1; none: nothing to check): 'lsq' on that frame's walk
-    before the solve (`MeshMorph.anchored`), which is then solved at once on a thread of its own
-    (`_solve_early`), other methods on the decoded frame; the stream answers either. A frame between the poses collapses when it
-    spans less than 1e-6 of the smaller pose; 'linear' is not held to that (its frame half way
-    between a shape and its point reflection is a point)."""
+    themselves (`MeshMorph.input_at`), so it is checked on the first frame it computes (the
+    first time of the answer that is not 0 or 1; none: nothing to check): 'lsq' on that frame's
+    walk before the solve (`MeshMorph.anchored`), which is then solved at once on a thread of
+    its own (`_solve_early`), other methods on the decoded frame; the stream answers either. A
+    frame between the poses collapses when it spans less than 1e-6 of the smaller pose; 'linear'
+    is not held to that (its frame half way between a shape and its point reflection is a
+    point)."""
     if len(pose0) < 2:
         return
     if job.kind == "mesh":
