@@ -78,7 +78,8 @@ def _halves(lane) -> Callable[[Callable[[int, int], None], int], None]:
 
 class _Inline:
     """An executor that runs each call at once on the caller's thread: the helper lane of a
-    small mesh, where a thread costs more than it saves."""
+    small mesh, where a thread costs more than it saves, and of a morph whose factorisation has
+    the other core (`LANE_FACES`)."""
 
     def __enter__(self) -> "_Inline":
         return self
