@@ -11,6 +11,7 @@ function here is synchronous CPU work for a worker thread.
 from __future__ import annotations
 
 from collections.abc import Callable
+from concurrent.futures import ThreadPoolExecutor
 from dataclasses import replace
 from typing import Any
 
@@ -264,9 +265,16 @@ def mesh_job_from_upload(fields: dict[str, str], files: dict[str, Upload], accep
     known = stored_faces(form.topology, settings) if form.topology is not None and "faces" not in files else None
     spec = replace(read_input("mesh", files, form.model_dump(), settings.job_limits, faces=known),
                    method=form.method, align=form.align, weld=form.weld, options=_options(form))
-    key = faces_key(spec.faces, form.topology) if "faces" in files else None
-    job = jobs.mesh_job(spec, _timing(form), fmt, settings.job_limits, on_decode,
-                        process_cache(settings.topology_cache_bytes))
+    if "faces" not in files or form.topology is not None:  # a mismatch is refused before the build
+        key = faces_key(spec.faces, form.topology) if "faces" in files else None
+        job = jobs.mesh_job(spec, _timing(form), fmt, settings.job_limits, on_decode,
+                            process_cache(settings.topology_cache_bytes))
+    else:  # the id is only kept: hashed beside the build (hashlib releases the GIL), 8 ms at 166,000 vertices
+        with ThreadPoolExecutor(1, thread_name_prefix="shapespace-hash") as pool:
+            keyed = pool.submit(topology_id, spec.faces)
+            job = jobs.mesh_job(spec, _timing(form), fmt, settings.job_limits, on_decode,
+                                process_cache(settings.topology_cache_bytes))
+            key = keyed.result()
     _keep(spec.faces, key, settings)
     return job
 

@@ -19,7 +19,6 @@ SLERP S_t from the identity to the inverse alignment rotation:
 
 from __future__ import annotations
 
-import warnings
 from dataclasses import dataclass
 
 import numpy as np
@@ -28,6 +27,25 @@ from scipy.spatial.transform import Rotation, Slerp
 from . import kernels
 
 MOTIONS = ("pivot", "screw")
+_COLLINEAR = 1e-12  # second singular value over the first below which the points are on one line
+
+
+def kabsch(covariance: np.ndarray) -> Rotation:
+    """The proper rotation R maximising trace(R^T B) for the cross-covariance B (3, 3) =
+    sum_i w_i a_i b_i^T (`kernels.cross_covariance`): the least-squares rotation of the b_i onto
+    the a_i (Kabsch), R = U diag(1, 1, det(U V^T)) V^T from B = U S V^T. What scipy's
+    `Rotation.align_vectors` computes, without its (n, 3) passes (20 ms at 166,000 points, the
+    covariance's pass 1 ms). Collinear points leave the turn about their line free: the shortest
+    arc from the b line onto the a line is taken (no spin about it); coincident points give the
+    identity."""
+    u, s, vt = np.linalg.svd(covariance)
+    if not s[0] > 0.0:
+        return Rotation.identity()
+    if s[1] <= _COLLINEAR * s[0]:
+        return Rotation.align_vectors(u[:, 0], vt[0])[0]
+    if np.linalg.det(u @ vt) < 0.0:
+        u[:, 2] = -u[:, 2]
+    return Rotation.from_matrix(u @ vt)
 
 
 @dataclass(frozen=True)
@@ -73,11 +91,10 @@ class RigidAlignment:
             c0, c1 = (np.asarray(p, dtype=np.float64).copy() for p in pivots)
         if pose0.shape[0] < 2:
             return cls(Rotation.identity(), c0, c1, motion)
-        with warnings.catch_warnings():
-            # collinear or coincident points: any of the optimal rotations will do
-            warnings.simplefilter("ignore", UserWarning)
-            rot, _ = Rotation.align_vectors(pose0 - c0, pose1 - c1, weights=w)
-        return cls(rot, c0, c1, motion)
+        return cls(kabsch(kernels.cross_covariance(np.ascontiguousarray(pose0, dtype=np.float64),
+                                                    np.ascontiguousarray(pose1, dtype=np.float64),
+                                                    np.ascontiguousarray(w, dtype=np.float64), c0, c1)),
+                   c0, c1, motion)
 
     def apply(self, pose1: np.ndarray) -> np.ndarray:
         """pose1 (n, 3) in the frame of pose0."""

@@ -6,7 +6,8 @@ What a mesh morph precomputes splits in two (profiled at 166,000 vertices, `tube
   the spanning forest (its weights are the dihedral changes between the poses) and its walk
   schedule, the hinge angles, the alignment and the two encodings (about 0.3 s together);
 - pose-independent, given the welded faces and the valid-face mask: the edge table, the dual
-  graph and its arcs in the forest's order, whether the mesh is a triangulated polygon, and for
+  graph and its arcs in the forest's order, which vertices a valid face places, whether the mesh
+  is a triangulated polygon, and for
   `lsq` the whole `LeastSquaresSolver`, its CHOLMOD factorisation included (0.25 s, on a thread
   of its own beside the pose-dependent part): this is what a `Topology` holds.
 
@@ -108,13 +109,14 @@ class Topology:
     face_edges: np.ndarray
     graph: Any  # topology.DualGraph
     is_polygon: bool
+    placed: np.ndarray  # (n,) bool, `topology.placed_vertices`
     solver: lsq.LeastSquaresSolver | None = None
     nbytes: int = field(default=0)
 
     def __post_init__(self) -> None:
         if not self.nbytes:
-            self.nbytes = (_nbytes(self.edges) + _nbytes(self.face_edges) + _nbytes(self.graph.arcs)
-                           + _nbytes(self.graph.arc_edges) + sum(_nbytes(a) for a in self.graph.entries)
+            self.nbytes = (_nbytes(self.edges) + _nbytes(self.face_edges) + _nbytes(self.placed)
+                           + _nbytes(self.graph.arcs) + _nbytes(self.graph.arc_edges) + sum(_nbytes(a) for a in self.graph.entries)
                            + (solver_bytes(self.solver) if self.solver else 0))
 
     @property

@@ -517,6 +517,28 @@ def _unsigned_angle(normals, f, g):
 
 
 @njit(cache=True, nogil=True)
+def cross_covariance(pose0, pose1, weights, center0, center1):
+    """The weighted cross-covariance (3, 3) sum_i w_i (pose0_i - center0) (pose1_i - center1)^T of
+    two (n, 3) poses, in one pass (without the (n, 3) differences): Kabsch's matrix, whose SVD
+    gives the best rotation of pose1 onto pose0 (`RigidAlignment.fit`)."""
+    out = np.zeros((3, 3))
+    for i in range(pose0.shape[0]):
+        w = weights[i]
+        a0, a1, a2 = pose0[i, 0] - center0[0], pose0[i, 1] - center0[1], pose0[i, 2] - center0[2]
+        b0, b1, b2 = w * (pose1[i, 0] - center1[0]), w * (pose1[i, 1] - center1[1]), w * (pose1[i, 2] - center1[2])
+        out[0, 0] += a0 * b0
+        out[0, 1] += a0 * b1
+        out[0, 2] += a0 * b2
+        out[1, 0] += a1 * b0
+        out[1, 1] += a1 * b1
+        out[1, 2] += a1 * b2
+        out[2, 0] += a2 * b0
+        out[2, 1] += a2 * b1
+        out[2, 2] += a2 * b2
+    return out
+
+
+@njit(cache=True, nogil=True)
 def rigid_move(frames, mats, center, shift):
     """frames (T, n, 3) moved by x -> mats[k] (x - center) + shift[k] (mats (T, 3, 3), center (3,),
     shift (T, 3)): numpy's stacked 3 x 3 products are ten times slower at 166,000 points."""

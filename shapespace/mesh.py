@@ -427,7 +427,8 @@ class MeshMorph:
                                             else (shared.edges, shared.face_edges, shared.graph))
                 weights = topology.dihedral_change(graph.arcs, shading[0][0], shading[1][0], _halves(lane))
                 forest = lane.submit(topology.spanning_forest, faces_w.shape[0], repair.valid, graph, weights, roots)
-                placed = topology.placed_vertices(faces_w, repair.valid, p0.shape[0])
+                placed = (topology.placed_vertices(faces_w, repair.valid, p0.shape[0]) if shared is None
+                          else shared.placed)
                 if align:
                     some = placed.any() and not placed.all()  # else all points (no copies of every vertex)
                     self.alignment = RigidAlignment.fit(p0[placed] if some else p0, p1[placed] if some else p1,
@@ -435,7 +436,7 @@ class MeshMorph:
                 else:
                     self.alignment = RigidAlignment.identity("screw")
                 self._p0, self._p1 = p0, self.alignment.apply(p1)
-                normals1 = topology.face_normals(faces_w, self._p1)[0]
+                normals1 = np.ascontiguousarray(self.alignment.rotation.apply(shading[1][0]))  # the aligned pose's
                 hinges = [topology.edge_hinge_angles(graph, edges, normals, pose)
                           for normals, pose in ((shading[0][0], self._p0), (normals1, self._p1))]
                 lengths = [topology.edge_lengths(edges, pose) for pose in (self._p0, self._p1)]
@@ -465,7 +466,7 @@ class MeshMorph:
                         self.solver
                 if key is not None and shared is None:
                     space = self.space
-                    cache.put(key, Topology(space.edges, space.face_edges, space.graph, space.is_polygon,
+                    cache.put(key, Topology(space.edges, space.face_edges, space.graph, space.is_polygon, placed,
                                             self.__dict__.get("solver")))
             finally:
                 if factoring is not None and not factoring.done():

@@ -110,7 +110,7 @@ def repair_faces(faces: np.ndarray, poses: tuple[np.ndarray, ...], rel_area: flo
 def placed_vertices(faces: np.ndarray, valid: np.ndarray, n_vertices: int) -> np.ndarray:
     """(n,) bool: the vertices that some valid face of faces (m, 3) holds (valid (m,) bool)."""
     out = np.zeros(n_vertices, dtype=bool)
-    out[faces[valid].ravel()] = True
+    out[(faces if valid.all() else faces[valid]).ravel()] = True  # no copy of the faces when all are valid
     return out
 
 

@@ -443,19 +443,25 @@ def test_equal_rows_are_found_whatever_the_hashes_say():
 
 def test_the_normals_a_morph_computes_once_are_the_ones_each_step_would_compute():
     """MeshMorph computes each pose's face normals once and hands them to the repairs, the
-    forest weights, the encoding and the hinge angles: the same arrays as computed by each."""
+    forest weights, the encoding and the hinge angles: the same arrays as computed by each. The
+    aligned pose1's normals are pose1's turned by the alignment: its own to rounding."""
     faces, pose0, pose1 = _bumpy_sphere(21)
     faces = np.concatenate([faces, [[0, 0, 1]]])  # a degenerate face: left out, its normal zeroed
     morph = MeshMorph(faces, pose0, pose1, method="lsq")
     space = morph.space
-    for mine, pose in ((morph.point0, morph._p0), (morph.point1, morph._p1)):
-        fresh = space.encode(pose)
-        np.testing.assert_array_equal(mine.normals, fresh.normals)
-        np.testing.assert_array_equal(mine.edge_lengths, fresh.edge_lengths)
+    fresh = space.encode(morph._p0)
+    np.testing.assert_array_equal(morph.point0.normals, fresh.normals)
+    np.testing.assert_array_equal(morph.point0.edge_lengths, fresh.edge_lengths)
+    turned = morph.alignment.rotation.apply(topology.face_normals(space.faces, morph.pose1[morph.keep])[0])
+    np.testing.assert_array_equal(morph.point1.normals, turned)
+    fresh = space.encode(morph._p1)
+    np.testing.assert_allclose(morph.point1.normals, fresh.normals, rtol=0, atol=1e-14)
+    np.testing.assert_array_equal(morph.point1.edge_lengths, fresh.edge_lengths)
+    assert not morph.point1.normals[-1].any()
     angle0, change = morph._hinges[0]
     np.testing.assert_array_equal(angle0, space.dihedrals(morph._p0))
-    np.testing.assert_array_equal(angle0 + change, angle0 + (np.mod(space.dihedrals(morph._p1) - angle0 + np.pi,
-                                                                       2 * np.pi) - np.pi))
+    np.testing.assert_allclose(angle0 + change, angle0 + (np.mod(space.dihedrals(morph._p1) - angle0 + np.pi,
+                                                                    2 * np.pi) - np.pi), rtol=0, atol=1e-12)
     repair = topology.repair_faces(space.faces, (morph._p0, morph.pose1[morph.keep]))
     np.testing.assert_array_equal(space.repair.valid, repair.valid)
     assert not space.repair.valid[-1]
