@@ -976,38 +976,76 @@ def edge_lengths(edges, vertices):
     return out
 
 
-@njit(cache=True, nogil=True)
-def grid_key(pose, tolerance, key, column):
-    """Write round((pose - pose.min(axis=0)) / tolerance) of an (n, 3) pose into columns
-    column..column + 2 of the (n, k) int64 `key`: the pose snapped to a grid anchored at its
-    minimum (numpy's round, half to even)."""
-    n = pose.shape[0]
-    for d in range(3):
-        low = np.inf
-        for v in range(n):
-            if pose[v, d] < low:
-                low = pose[v, d]
-        for v in range(n):
-            key[v, column + d] = np.int64(np.rint((pose[v, d] - low) / tolerance))
+@njit(cache=True, inline="always")
+def _mix(h, value):
+    """One splitmix64 step of a row hash (`grid_cells`) taking in the int64 `value`."""
+    h ^= np.uint64(value) + np.uint64(0x9E3779B97F4A7C15) + (h << np.uint64(6)) + (h >> np.uint64(2))
+    h ^= h >> np.uint64(30)
+    h *= np.uint64(0xBF58476D1CE4E5B9)
+    h ^= h >> np.uint64(27)
+    h *= np.uint64(0x94D049BB133111EB)
+    h ^= h >> np.uint64(31)
+    return h
 
 
 @njit(cache=True, nogil=True)
-def row_hashes(key):
-    """A 64-bit mix (splitmix64 steps) of each row of the (n, k) int64 `key`: equal rows have
-    equal hashes, so sorting by it brings equal rows together."""
-    n = key.shape[0]
-    out = np.empty(n, dtype=np.uint64)
+def grid_cells(pose0, pose1, tolerance, probe_limit):
+    """The grid cells of two (n, 3) poses and, for each vertex, the smallest index of a vertex in
+    the same cell in both: the weld's grouping (`topology.weld`), in one pass over the vertices.
+
+    A pose is snapped to a grid of cell `tolerance` anchored at its minimum: key[v, 3k + d] =
+    round((pose_k[v, d] - pose_k[:, d].min()) / tolerance) (numpy's round, half to even), into
+    key (n, 6) int64, with a 64-bit mix of each row into hashes (n,). Each vertex in turn looks
+    its row up in an open-addressing table (linear probing, at most half full) of the rows seen
+    so far: the first vertex of a row is the smallest of them.
+
+    Returns (key, hashes, first (n,), done). Rows that collide in the hash's low bits (an input
+    made to) lengthen the probes: past `probe_limit` probes in all the table gives up (done
+    False, first unfinished, key and hashes whole) and the caller groups by sorting
+    (`first_of_equal_rows`), so no input costs more than n log n."""
+    n = pose0.shape[0]
+    key = np.empty((n, 6), dtype=np.int64)
+    hashes = np.empty(n, dtype=np.uint64)
+    first = np.empty(n, dtype=np.int64)
+    low = np.empty(6)
+    for k in range(6):
+        low[k] = np.inf
+    for v in range(n):
+        for d in range(3):
+            if pose0[v, d] < low[d]:
+                low[d] = pose0[v, d]
+            if pose1[v, d] < low[3 + d]:
+                low[3 + d] = pose1[v, d]
+    size = 16
+    while size < 2 * n:
+        size *= 2
+    mask = np.uint64(size - 1)
+    table = np.full(size, -1, dtype=np.int64)
+    probes = 0
+    done = True
     for v in range(n):
         h = np.uint64(0x9E3779B97F4A7C15)
-        for c in range(key.shape[1]):
-            h ^= np.uint64(key[v, c]) + np.uint64(0x9E3779B97F4A7C15) + (h << np.uint64(6)) + (h >> np.uint64(2))
-            h ^= h >> np.uint64(30)
-            h *= np.uint64(0xBF58476D1CE4E5B9)
-            h ^= h >> np.uint64(27)
-            h *= np.uint64(0x94D049BB133111EB)
-            h ^= h >> np.uint64(31)
-        out[v] = h
-    return out
+        for d in range(3):
+            key[v, d] = np.int64(np.rint((pose0[v, d] - low[d]) / tolerance))
+            h = _mix(h, key[v, d])
+        for d in range(3):
+            key[v, 3 + d] = np.int64(np.rint((pose1[v, d] - low[3 + d]) / tolerance))
+            h = _mix(h, key[v, 3 + d])
+        hashes[v] = h
+        i = h & mask
+        while done:  # once given up, the rest of the rows and hashes only
+            u = table[i]
+            if u < 0:
+                table[i] = v
+                first[v] = v
+                break
+            if hashes[u] == h and _rows_equal(key, u, v):
+                first[v] = u
+                break
+            i = (i + np.uint64(1)) & mask
+            probes += 1
+            done = probes <= probe_limit
+    return key, hashes, first, done
 
 
 @njit(cache=True, inline="always")

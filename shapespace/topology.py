@@ -16,6 +16,8 @@ from scipy.sparse.csgraph import connected_components
 
 from . import kernels
 
+WELD_PROBES = 8  # table probes per vertex the weld allows before it groups by sorting (a made collision)
+
 
 def face_shading(faces: np.ndarray, vertices: np.ndarray) -> tuple[np.ndarray, np.ndarray, float]:
     """(unit normals (m, 3), doubled areas (m,), sum of the faces' squared edge lengths) by the
@@ -253,19 +255,20 @@ def is_triangulated_polygon(faces: np.ndarray, edges: np.ndarray, face_edges: np
 
 
 def weld(poses: tuple[np.ndarray, ...], tolerance: float) -> tuple[np.ndarray, np.ndarray]:
-    """Merge vertices that coincide (within `tolerance`) in every pose.
+    """Merge vertices that coincide (within `tolerance`) in every pose (one or two).
 
     Coordinates are snapped to a grid of cell `tolerance` anchored at each pose's minimum, so
-    the grid indices stay small whatever the coordinates' offset from the origin.
+    the grid indices stay small whatever the coordinates' offset from the origin; vertices in
+    the same cell in both poses are grouped by a hash table (`kernels.grid_cells`), or by
+    sorting when its probes pass WELD_PROBES per vertex.
 
     Returns (keep, inverse): keep (k,) the caller's index of each welded vertex (its first
     occurrence) and inverse (n,) the welded index of each caller vertex, so that
     welded = pose[keep] and pose ~= welded[inverse].
     """
-    key = np.empty((poses[0].shape[0], 3 * len(poses)), dtype=np.int64)
-    for k, pose in enumerate(poses):
-        kernels.grid_key(np.ascontiguousarray(pose, dtype=np.float64), float(tolerance), key, 3 * k)
-    hashes = kernels.row_hashes(key)
-    first = kernels.first_of_equal_rows(key, hashes, kernels.stable_order(hashes))
+    pose0, pose1 = (np.ascontiguousarray(p, dtype=np.float64) for p in (poses[0], poses[-1]))
+    key, hashes, first, done = kernels.grid_cells(pose0, pose1, float(tolerance), WELD_PROBES * len(pose0))
+    if not done:  # rows made to collide in the table: grouped by sorting instead
+        first = kernels.first_of_equal_rows(key, hashes, kernels.stable_order(hashes))
     kept = first == np.arange(first.size)
     return np.flatnonzero(kept), (np.cumsum(kept) - 1)[first]

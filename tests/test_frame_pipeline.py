@@ -6,6 +6,7 @@ from __future__ import annotations
 import math
 import threading
 from concurrent.futures import ThreadPoolExecutor
+from unittest import mock
 
 import numpy as np
 import pytest
@@ -411,22 +412,41 @@ def _weld_by_unique(poses, tolerance):
     return keep[order], rank[inverse.ravel()]
 
 
+@pytest.mark.parametrize("probes", [topology.WELD_PROBES, 0])  # 0: grouped by sorting at the first collision
 @settings(max_examples=60, deadline=None)
 @given(st.integers(0, 2**32 - 1), st.sampled_from([1e-9, 0.4, 1.0]), st.integers(1, 3))
-def test_weld_merges_exactly_the_vertices_that_coincide_in_every_pose(seed, tolerance, spread):
-    from shapespace.topology import weld
-
+def test_weld_merges_exactly_the_vertices_that_coincide_in_every_pose(probes, seed, tolerance, spread):
     rng = np.random.default_rng(seed)
     n = int(rng.integers(1, 300))
     pose0 = rng.integers(0, spread + 1, size=(n, 3)).astype(np.float64)  # many exact coincidences
     pose1 = rng.integers(0, spread + 1, size=(n, 3)).astype(np.float64) * 2.5 - 7.0
     if seed % 3 == 0:
         pose0[:, 0] = 4.0  # every vertex on one plane: one long run of a shared coordinate
-    keep, inverse = weld((pose0, pose1), tolerance)
+    with mock.patch.object(topology, "WELD_PROBES", probes):
+        keep, inverse = topology.weld((pose0, pose1), tolerance)
     expected_keep, expected_inverse = _weld_by_unique((pose0, pose1), tolerance)
     np.testing.assert_array_equal(keep, expected_keep)
     np.testing.assert_array_equal(inverse, expected_inverse)
     np.testing.assert_array_equal(keep[inverse[keep]], keep)
+
+
+def test_the_weld_table_gives_up_past_its_probe_allowance_and_sorting_finishes_the_same():
+    """`kernels.grid_cells` stops at its probe limit (an input made to collide in the table's
+    low hash bits would otherwise cost n^2); `topology.weld` then groups by sorting, alike."""
+    rng = np.random.default_rng(11)
+    pose0 = rng.integers(0, 40, size=(2000, 3)).astype(np.float64)
+    pose1 = pose0 * 2.0
+    key, hashes, _, done = kernels.grid_cells(pose0, pose1, 1.0, 0)
+    assert not done
+    whole_key, whole_hashes, first, done = kernels.grid_cells(pose0, pose1, 1.0, 10**9)
+    assert done
+    np.testing.assert_array_equal(key, whole_key)  # the rows and hashes are whole when the table gave up
+    np.testing.assert_array_equal(hashes, whole_hashes)
+    np.testing.assert_array_equal(kernels.first_of_equal_rows(key, hashes, kernels.stable_order(hashes)), first)
+    with mock.patch.object(topology, "WELD_PROBES", 0):
+        sorted_weld = topology.weld((pose0, pose1), 1.0)
+    for got, want in zip(sorted_weld, _weld_by_unique((pose0, pose1), 1.0)):
+        np.testing.assert_array_equal(got, want)
 
 
 def test_equal_rows_are_found_whatever_the_hashes_say():
