@@ -25,6 +25,7 @@ from __future__ import annotations
 
 import asyncio
 import contextlib
+import logging
 import os
 import shutil
 import tempfile
@@ -42,7 +43,7 @@ from starlette.datastructures import Headers
 from starlette.types import ASGIApp, Message, Receive, Scope, Send
 from uvicorn.protocols.http.h11_impl import H11Protocol
 
-from app import observability, problems
+from app import memory, observability, problems
 from app.admission import Admission, AdmissionMiddleware
 from app.routes import OPENAPI_MODELS, UPLOAD_SCHEMAS, health, meshes, pages, skeletons
 from app.settings import Settings
@@ -216,8 +217,13 @@ def _upload_schema(form, files: dict[str, str]) -> dict[str, Any]:
 
 @contextlib.asynccontextmanager
 async def lifespan(app: FastAPI) -> AsyncIterator[None]:
-    """Start the kernel warm-up off the event loop (`health.warm_up_worker`): /healthz answers at
-    once, /readyz once the kernels are compiled."""
+    """Tune the allocator to keep freed memory (`app.memory`, unless `retain_memory` is off: before
+    any thread of the worker's), then start the kernel warm-up off the event loop
+    (`health.warm_up_worker`): /healthz answers at once, /readyz once the kernels are compiled."""
+    if app.state.settings.retain_memory:
+        retained = memory.retain_freed_memory()
+        logging.getLogger("app").info("freed memory kept for reuse: %s", "yes" if retained else
+                                      "no (not glibc's malloc)")
     task = asyncio.create_task(health.warm_up_worker(app))
     try:
         yield

@@ -84,6 +84,10 @@ class Settings(BaseSettings):
         64 * MIB, description="bytes of faces each worker keeps by topology id (`PUT /v1/meshes/topologies`, and "
         "the faces of every mesh morph or encode), so later requests may send `topology` instead of `faces`; least "
         "recently used out (an evicted id is a 404: send the faces again; 0: none kept)")
+    retain_memory: bool = Field(
+        True, description="keep the memory a worker frees for its next requests (glibc's malloc: one arena, no mmap, "
+        "no trimming), so that a large morph does not page-fault its arrays in again; the resident size stays at its "
+        "peak")
     access_log: bool = Field(True, description="one JSON line per request on stderr")
     metrics_enabled: bool = Field(True, description="`GET /metrics` (Prometheus)")
 
