@@ -673,12 +673,17 @@ def _stable_order(values):
 
 @njit(cache=True, nogil=True)
 def stable_order(keys):
-    """np.argsort(keys, kind="stable") of uint64 keys (n,) by an LSD radix sort, 11 bits a pass;
-    a pass whose digit is the same for every key is skipped (the exponent's bits, for weights
-    within one binade or two)."""
+    """np.argsort(keys, kind="stable") of uint64 keys (n,) by an LSD radix sort, 11 bits a pass,
+    of the keys less their minimum (the same order); a pass whose digit is the same for every
+    key is skipped: the leading bits the keys share (the exponent's, for weights within one
+    binade or two: 5 passes, not 6, for the forest's weights in [1, 1 + pi])."""
     n = keys.shape[0]
     order = np.arange(n)
-    sorted_keys = keys.copy()
+    low = keys[0] if n else np.uint64(0)
+    for i in range(n):
+        if keys[i] < low:
+            low = keys[i]
+    sorted_keys = keys - low
     spare_order = np.empty(n, dtype=np.int64)
     spare_keys = np.empty(n, dtype=np.uint64)
     count = np.empty(2049, dtype=np.int64)
