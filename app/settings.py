@@ -83,7 +83,8 @@ class Settings(BaseSettings):
     topology_store_bytes: Annotated[int, Field(ge=0)] = Field(
         64 * MIB, description="bytes of faces each worker keeps by topology id (`PUT /v1/meshes/topologies`, and "
         "the faces of every mesh morph or encode), so later requests may send `topology` instead of `faces`; least "
-        "recently used out (an evicted id is a 404: send the faces again; 0: none kept)")
+        "recently used out (an evicted id is a 404: send the faces again; 0: none kept); as many bytes again of their "
+        "JSON text for stream headers")
     retain_memory: bool = Field(
         True, description="keep the memory a worker frees for its next requests (glibc's malloc: one arena, no mmap, "
         "no trimming), so that a large morph does not page-fault its arrays in again; the resident size stays at its "

@@ -142,7 +142,7 @@ async def respond(job: MorphJob, request: Request, stats: Stats) -> Response:
     entry = output(job.format)
     if not entry.document:
         encoder = entry.encoder()
-        header = encoder.header(job.header())
+        header = encoder.header(job.header(), job.header_written())
         return FrameStreamResponse(frame_stream(job, encoder, header, stats), media_type=entry.media_type,
                                    headers={**STREAM_HEADERS, **cache_header(job)})
     frames = np.empty((job.times.size, job.count, 3))

@@ -19,13 +19,14 @@ import numpy as np
 from pydantic import BaseModel, ValidationError
 
 from app import schemas
+from app.faces_text import process_texts
 from app.problems import Problem, field_error, from_validation, invalid
 from app.settings import Settings
 from shapespace import jobs
 from shapespace.cache import process_cache
 from shapespace.errors import ChoiceError, LimitExceededError, MissingInputError
 from shapespace.io.inputs import Upload, max_faces, read_faces_file, read_input
-from shapespace.io.registry import DEFAULT_OUTPUT, media_types
+from shapespace.io.registry import DEFAULT_OUTPUT, media_types, output
 from shapespace.methods import OPTIONS
 from shapespace.specs import MeshSpec, SkeletonSpec, Timing
 from shapespace.topologies import FaceStore, check_faces, process_store, topology_id
@@ -246,14 +247,33 @@ def _mesh_spec(req: Any, faces: np.ndarray, pose1: list | None, method: str, opt
                     align=req.align, weld=req.weld, options=options)
 
 
+def _built_mesh_job(spec: MeshSpec, timing: Timing, fmt: str, settings: Settings, on_decode: OnDecode,
+                    key: str | None) -> tuple[jobs.MorphJob, str]:
+    """The job of `spec` and its faces' topology id (`key` when known), built while a thread of its
+    own hashes the faces (when `key` is None; hashlib releases the GIL: 8 ms at 166,000 vertices)
+    and, for a stream, writes them as the header's JSON text or finds it kept (`app.faces_text`)."""
+    stream = not output(fmt).document
+    texts = process_texts(settings.topology_store_bytes)
+
+    def beside() -> tuple[str, Any]:
+        known = topology_id(spec.faces) if key is None else key
+        return known, texts.text(known, spec.faces) if stream else None
+
+    with ThreadPoolExecutor(1, thread_name_prefix="shapespace-hash") as pool:
+        side = pool.submit(beside)
+        job = jobs.mesh_job(spec, timing, fmt, settings.job_limits, on_decode,
+                            process_cache(settings.topology_cache_bytes))
+        known, job.faces_text = side.result()
+    return job, known
+
+
 def mesh_job_from_json(body: bytes, accept: str | None, settings: Settings, on_decode: OnDecode = None
                        ) -> jobs.MorphJob:
     req = parse_json(schemas.MeshMorphRequest, body)
     fmt = choose_format(req.format, accept)
     faces, key = _request_faces(req, settings)
     spec = _mesh_spec(req, faces, req.pose1, req.method, _options(req))
-    job = jobs.mesh_job(spec, _timing(req), fmt, settings.job_limits, on_decode,
-                        process_cache(settings.topology_cache_bytes))
+    job, _ = _built_mesh_job(spec, _timing(req), fmt, settings, on_decode, key or req.topology)
     _keep(faces, key, settings)
     return job
 
@@ -262,20 +282,14 @@ def mesh_job_from_upload(fields: dict[str, str], files: dict[str, Upload], accep
                          settings: Settings, on_decode: OnDecode = None) -> jobs.MorphJob:
     form = parse_form(schemas.MeshUploadForm, fields)
     fmt = choose_format(form.format, accept)
-    known = stored_faces(form.topology, settings) if form.topology is not None and "faces" not in files else None
+    sent = "faces" in files
+    known = stored_faces(form.topology, settings) if form.topology is not None and not sent else None
     spec = replace(read_input("mesh", files, form.model_dump(), settings.job_limits, faces=known),
                    method=form.method, align=form.align, weld=form.weld, options=_options(form))
-    if "faces" not in files or form.topology is not None:  # a mismatch is refused before the build
-        key = faces_key(spec.faces, form.topology) if "faces" in files else None
-        job = jobs.mesh_job(spec, _timing(form), fmt, settings.job_limits, on_decode,
-                            process_cache(settings.topology_cache_bytes))
-    else:  # the id is only kept: hashed beside the build (hashlib releases the GIL), 8 ms at 166,000 vertices
-        with ThreadPoolExecutor(1, thread_name_prefix="shapespace-hash") as pool:
-            keyed = pool.submit(topology_id, spec.faces)
-            job = jobs.mesh_job(spec, _timing(form), fmt, settings.job_limits, on_decode,
-                                process_cache(settings.topology_cache_bytes))
-            key = keyed.result()
-    _keep(spec.faces, key, settings)
+    # faces sent with a topology: a mismatch is refused before the build; faces sent alone: hashed beside it
+    key = faces_key(spec.faces, form.topology) if sent and form.topology is not None else form.topology
+    job, key = _built_mesh_job(spec, _timing(form), fmt, settings, on_decode, key)
+    _keep(spec.faces, key if sent else None, settings)
     return job
 
 

@@ -80,6 +80,9 @@ class MorphJob:
     """the first mesh frame the morph computes (n, 3, caller order), by t, decoded or being decoded: for 'lsq' the
     check's walk, solved on a thread of its own from the moment the job is built (while the header is made and
     sent); for the other methods the frame the check decoded. The stream answers it, not decodes it again"""
+    faces_text: Any = None
+    """the mesh's faces as JSON text (an `orjson.Fragment`), when written beside the build: what a JSON header
+    writes for its `faces` (`header_written`)"""
     walks: dict[float, Future] = dataclass_field(default_factory=dict)
     """'lsq' walks begun for the stream (`MeshMorph.frames`), by t: the frame after the checked one, walked on the
     early solve's thread once that solve is done (so the two do not compete for a core)"""
@@ -144,6 +147,10 @@ class MorphJob:
             head["orientations"] = self.orientations
         head["diagnostics"] = {**self.morph.diagnostics, **(self.input_diagnostics or {})}
         return head
+
+    def header_written(self) -> dict[str, Any]:
+        """The header's values already written as JSON text, by key, for `Encoder.header`."""
+        return {} if self.faces_text is None else {"faces": self.faces_text}
 
     def decode(self, times: np.ndarray, previous: np.ndarray | None = None) -> tuple[np.ndarray, np.ndarray | None]:
         """Positions (T, n, 3) at `times` and, when the morph has them, orientations (T, n, 4)

@@ -76,7 +76,9 @@ def frame_text(index: int, t: float, positions: np.ndarray, header: dict, offset
 class OBJEncoder(Encoder):
     """The frames of one morph as the objects of one OBJ text (see the module docstring)."""
 
-    def header(self, head: dict) -> bytes:
+    def header(self, head: dict, written: dict | None = None) -> bytes:
+        """The header as an OBJ comment (its faces are each object's, from the array: `written`
+        is not needed here) and the texture coordinates' lines."""
         self.head = head
         self.count = int(head["count"])
         shown = {k: v for k, v in head.items() if k not in ("faces", UVS)}

@@ -51,11 +51,14 @@ def _json(value: Any) -> bytes:
     return orjson.dumps(value, option=orjson.OPT_SERIALIZE_NUMPY)
 
 
-def _header_json(head: dict) -> bytes:
+def _header_json(head: dict, written: dict | None = None) -> bytes:
     """The header record's JSON, its integer tables (a mesh's faces: a million integers at
-    332,000 triangles) written by `json_text.int_rows`, the same bytes in a third of the time."""
-    return _json({key: rows_fragment(value) if isinstance(value, np.ndarray) and value.ndim == 2
-                  and value.dtype.kind in "iu" and value.dtype != np.uint64 else value for key, value in head.items()})
+    332,000 triangles) written by `json_text.int_rows`, the same bytes in a third of the time,
+    unless `written` has them as JSON text already (an `orjson.Fragment` by key)."""
+    written = written or {}
+    return _json({key: written[key] if key in written else rows_fragment(value) if isinstance(value, np.ndarray)
+                  and value.ndim == 2 and value.dtype.kind in "iu" and value.dtype != np.uint64 else value
+                  for key, value in head.items()})
 
 
 def _padded(data: bytes) -> bytes:
@@ -73,8 +76,10 @@ class Encoder(ABC):
     """Bytes of the records of one stream format."""
 
     @abstractmethod
-    def header(self, head: dict) -> bytes:
-        """The header record (`MorphJob.header`)."""
+    def header(self, head: dict, written: dict | None = None) -> bytes:
+        """The header record (`MorphJob.header`); `written`: values of it already written as
+        JSON text, by key (`orjson.Fragment`s: a mesh's faces, `MorphJob.faces_text`), for the
+        formats whose header is JSON."""
 
     @abstractmethod
     def frame(self, index: int, t: float, positions: np.ndarray, orientations: np.ndarray | None = None) -> bytes:
@@ -93,8 +98,8 @@ class Encoder(ABC):
 class JSONEncoder(Encoder):
     """One JSON document, written incrementally: {"header": ..., "frames": [...]} (+ "error")."""
 
-    def header(self, head: dict) -> bytes:
-        return b'{"header":' + _header_json(head) + b',"frames":['
+    def header(self, head: dict, written: dict | None = None) -> bytes:
+        return b'{"header":' + _header_json(head, written) + b',"frames":['
 
     def frame(self, index: int, t: float, positions: np.ndarray, orientations: np.ndarray | None = None) -> bytes:
         record = _json(_frame_record({"index": index, "t": t}, positions, orientations))
@@ -110,8 +115,8 @@ class JSONEncoder(Encoder):
 class NDJSONEncoder(Encoder):
     """One JSON record per line: header, frames, then end or error."""
 
-    def header(self, head: dict) -> bytes:
-        return _header_json(head) + b"\n"
+    def header(self, head: dict, written: dict | None = None) -> bytes:
+        return _header_json(head, written) + b"\n"
 
     def frame(self, index: int, t: float, positions: np.ndarray, orientations: np.ndarray | None = None) -> bytes:
         return _json(_frame_record({"type": "frame", "index": index, "t": t}, positions, orientations)) + b"\n"
@@ -130,8 +135,8 @@ class SSEEncoder(NDJSONEncoder):
     def _event(name: str, line: bytes) -> bytes:
         return b"event: " + name.encode() + b"\ndata: " + line[:-1] + b"\n\n"
 
-    def header(self, head: dict) -> bytes:
-        return self._event("header", super().header(head))
+    def header(self, head: dict, written: dict | None = None) -> bytes:
+        return self._event("header", super().header(head, written))
 
     def frame(self, index: int, t: float, positions: np.ndarray, orientations: np.ndarray | None = None) -> bytes:
         line = super().frame(index, t, positions, orientations)
@@ -150,8 +155,8 @@ class F32Encoder(Encoder):
     MAGIC = b"SSF1"
     FRAME, END, ERROR = 1, 2, 3
 
-    def header(self, head: dict) -> bytes:
-        text = _padded(_header_json(head))
+    def header(self, head: dict, written: dict | None = None) -> bytes:
+        text = _padded(_header_json(head, written))
         return self.MAGIC + struct.pack("<I", len(text)) + text
 
     def frame(self, index: int, t: float, positions: np.ndarray, orientations: np.ndarray | None = None) -> bytes:
