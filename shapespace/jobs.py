@@ -392,8 +392,9 @@ def _check_not_collapsed(job: MorphJob, pose0: np.ndarray, pose1: np.ndarray | N
     A skeleton morph is checked on both end frames. A mesh morph answers its ends with the poses
     themselves (`MeshMorph.input_at`), so it is checked on the first frame it computes (the
     first time of the answer that is not 0 or 1; none: nothing to check): 'lsq' on that frame's
-    walk before the solve (`MeshMorph.anchored`), which is then solved at once on a thread of
-    its own (`_solve_early`), other methods on the decoded frame; the stream answers either. A
+    walk before the solve (`MeshMorph.anchored`), the solve started on a thread of its own
+    (`_solve_early`) as soon as the walk is done, while the walk is checked (refused, its result
+    is dropped), other methods on the decoded frame; the stream answers either. A
     frame between the poses collapses when it spans less than 1e-6 of the smaller pose; 'linear'
     is not held to that (its frame half way between a shape and its point reflection is a
     point)."""
@@ -415,45 +416,67 @@ def _check_first_computed(job: MorphJob, pose0: np.ndarray, pose1: np.ndarray) -
     if not computed:
         return
     t = computed[0]
-    with np.errstate(all="ignore"):
-        if morph.method == "lsq":
-            walked = morph.walk([t])
-            frame = morph.anchored(t, walked[t])
+    solving = None
+    passed: Future = Future()  # the check's outcome, which the walk queued after the early solve waits for
+    try:
+        with np.errstate(all="ignore"):
+            if morph.method == "lsq":
+                walked = morph.walk([t])[t]
+                # solved from now on, while its walk is checked here: refused, its result is
+                # dropped and the next frame is not walked
+                solving = _solve_early(morph, t, walked, next((u for u in computed[1:] if u != t), None),
+                                       job.walks, passed)
+                frame = morph.anchored(t, walked)
+            else:
+                frame = morph(t)
+        if morph.method == "linear":
+            _refuse_unsound(frame[None], (), ())
         else:
-            frame = morph(t)
-    if morph.method == "linear":
-        _refuse_unsound(frame[None], (), ())
-    else:
-        smaller = pose0 if _extent(pose0) <= _extent(pose1) else pose1
-        _refuse_unsound(frame[None], (smaller,), ("pose0" if smaller is pose0 else "pose1",))
-    if morph.method == "lsq":
-        after = next((u for u in computed[1:] if u != t), None)
-        job.checked[t] = _solve_early(morph, t, walked[t], after, job.walks)
-    else:
-        job.checked[t] = Future()
-        job.checked[t].set_result(frame)
+            smaller = pose0 if _extent(pose0) <= _extent(pose1) else pose1
+            _refuse_unsound(frame[None], (smaller,), ("pose0" if smaller is pose0 else "pose1",))
+    except BaseException:
+        passed.set_result(False)
+        raise
+    passed.set_result(True)
+    if solving is None:
+        solving = Future()
+        solving.set_result(frame)
+    job.checked[t] = solving
 
 
 def _solve_early(morph: MeshMorph, t: float, walked: tuple, after: float | None,
-                 walks: dict[float, Future]) -> Future:
+                 walks: dict[float, Future], passed: Future) -> Future:
     """The 'lsq' frame at t from its walk (`MeshMorph.solved`), solved on a thread of its own that
-    then walks the frame `after` it (into `walks`, for the stream) and ends: it starts as the job
-    is built, so the stream's first computed frame is ready while the header is encoded and sent
-    (the solve runs without the GIL), and the next walk runs while that frame is sent. A factor
-    that must be freed where it was built (SuperLU) is solved here instead, and nothing walked
-    ahead: that thread could hold the morph last, were the job dropped meanwhile."""
+    then walks the frame `after` it (into `walks`, for the stream), once the check has `passed`
+    (a Future of True; False: not walked), and ends: it starts as soon as that walk is done, so
+    the stream's first computed frame is ready while the check ends and the header is encoded
+    and sent (the solve runs without the GIL), and the next walk runs while that frame is sent.
+    A factor that must be freed where it was built (SuperLU) is solved here instead, and nothing
+    walked ahead: that thread could hold the morph last, were the job dropped meanwhile."""
     if morph.solver.thread_bound:
         done: Future = Future()
         done.set_result(morph.solved(t, walked))
         return done
     pool = ThreadPoolExecutor(1, thread_name_prefix="shapespace-solve")
     try:
-        solving = pool.submit(morph.solved, t, walked)
+        solving = pool.submit(_quietly, morph.solved, t, walked)
         if after is not None:
-            walks[after] = pool.submit(morph.walk_one, after)
+            walks[after] = pool.submit(_walk_if, passed, morph.walk_one, after)
         return solving
     finally:
         pool.shutdown(wait=False)
+
+
+def _walk_if(passed: Future, walk: Callable[[float], tuple], t: float) -> tuple | None:
+    """walk(t) once the check has passed (`passed` True), else nothing (the job is refused)."""
+    return walk(t) if passed.result() else None
+
+
+def _quietly(fn: Callable[..., Any], *args) -> Any:
+    """fn(*args) with numpy's floating-point warnings off: a solve started before its walk is
+    checked may meet the non-finite numbers the check then refuses."""
+    with np.errstate(all="ignore"):
+        return fn(*args)
 
 
 def _alignment(alignment) -> dict[str, Any]:

@@ -13,6 +13,7 @@ import pytest
 from hypothesis import given, settings
 from hypothesis import strategies as st
 
+import shapespace.jobs as jobs_module
 import shapespace.mesh as mesh_module
 from shapespace import NonFiniteError, kernels, lsq, topology
 from shapespace.cache import TopologyCache
@@ -291,9 +292,18 @@ def test_a_mesh_job_whose_first_computed_frame_is_unsound_is_refused_before_any_
         return np.full(pose0.shape, np.nan) if broken == "nan" else np.zeros(pose0.shape)
 
     monkeypatch.setattr(MeshMorph, "anchored" if method == "lsq" else "_decode", unsound)
+    walked_ahead = []
+    monkeypatch.setattr(MeshMorph, "walk_one", lambda self, t, real=MeshMorph.walk_one: walked_ahead.append(t) or
+                        real(self, t))
+    real_solve_early = jobs_module._solve_early
+    solves = []
+    monkeypatch.setattr(jobs_module, "_solve_early", lambda *a: solves.append(real_solve_early(*a)) or solves[-1])
     with pytest.raises(NonFiniteError, match="non-finite" if broken == "nan" else "collapses pose0"):
         mesh_job(MeshSpec(faces, pose0, pose1, method=method), Timing(times=(0.0, 0.3, 0.6, 1.0)), "ndjson")
     assert seen == [0.3]
+    for solving in solves:  # lsq's solve started beside the check: let it end, then look
+        solving.exception()
+    assert len(solves) == (method == "lsq") and walked_ahead == []  # the walk queued after it never ran
     job = mesh_job(MeshSpec(faces, pose0, pose1, method=method), Timing(frames=2), "ndjson")  # the ends alone
     assert [b.positions[0].tolist() for b in job.batches()] == [pose0.tolist(), pose1.tolist()]
 
