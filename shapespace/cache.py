@@ -7,9 +7,9 @@ What a mesh morph precomputes splits in two (profiled at 166,000 vertices, `tube
   schedule, the hinge angles, the alignment and the two encodings (about 0.3 s together);
 - pose-independent, given the welded faces and the valid-face mask: the edge table, the dual
   graph and its arcs in the forest's order, which vertices a valid face places, whether the mesh
-  is a triangulated polygon, and for
-  `lsq` the whole `LeastSquaresSolver`, its CHOLMOD factorisation included (0.25 s, on a thread
-  of its own beside the pose-dependent part): this is what a `Topology` holds.
+  is a triangulated polygon, and for `lsq` the whole `LeastSquaresSolver`, its CHOLMOD
+  factorisation included (0.25 s, on a thread of its own beside the pose-dependent part): this
+  is what a `Topology` holds.
 
 The key (`topology_key`) is a SHA-256 of what that part depends on: the welded faces, the
 valid-face mask, the welded vertex count, the method and the options. A second morph of the same
@@ -116,7 +116,8 @@ class Topology:
     def __post_init__(self) -> None:
         if not self.nbytes:
             self.nbytes = (_nbytes(self.edges) + _nbytes(self.face_edges) + _nbytes(self.placed)
-                           + _nbytes(self.graph.arcs) + _nbytes(self.graph.arc_edges) + sum(_nbytes(a) for a in self.graph.entries)
+                           + _nbytes(self.graph.arcs) + _nbytes(self.graph.arc_edges)
+                           + sum(_nbytes(a) for a in self.graph.entries)
                            + (solver_bytes(self.solver) if self.solver else 0))
 
     @property

@@ -78,14 +78,15 @@ class MorphJob:
     glb/gltf (seam vertices split, `shapespace.io.texcoords`), ``vt`` of obj"""
     checked: dict[float, Future] = dataclass_field(default_factory=dict)
     """the first mesh frame the morph computes (n, 3, caller order), by t, decoded or being decoded: for 'lsq' the
-    check's walk, solved on a thread of its own from the moment the job is built (while the header is made and
-    sent); for the other methods the frame the check decoded. The stream answers it, not decodes it again"""
+    check's walk, solved on a thread of its own from the moment that walk is done (while it is checked and the
+    header is made and sent); for the other methods the frame the check decoded. The stream answers it, not
+    decodes it again"""
     faces_text: Any = None
     """the mesh's faces as JSON text (an `orjson.Fragment`), when written beside the build: what a JSON header
     writes for its `faces` (`header_written`)"""
     walks: dict[float, Future] = dataclass_field(default_factory=dict)
     """'lsq' walks begun for the stream (`MeshMorph.frames`), by t: the frame after the checked one, walked on the
-    early solve's thread once that solve is done (so the two do not compete for a core)"""
+    early solve's thread once that solve is done and the check has passed (so the two do not compete for a core)"""
 
     @property
     def interpolation(self) -> str:
