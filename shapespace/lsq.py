@@ -199,7 +199,10 @@ class LeastSquaresSolver:
         return np.zeros((self.used.size, 3)), np.zeros((self.used.size, 3))
 
     def prepared(self, rhs: np.ndarray, sums: np.ndarray, count: int) -> tuple[np.ndarray, np.ndarray]:
-        """`prepare`'s (right-hand side, anchors) from the accumulated sums of `count` placements."""
+        """`prepare`'s (right-hand side, anchors) from the accumulated sums of `count` placements
+        (one: the right-hand side as it is, which times 1.0 it would equal bit for bit)."""
+        if count == 1:
+            return rhs, sums * self._inverse_count[:, None]
         scale = 1.0 / count
         return rhs * scale, sums * (scale * self._inverse_count[:, None])
 
