@@ -436,7 +436,8 @@ class MeshMorph:
                 else:
                     self.alignment = RigidAlignment.identity("screw")
                 self._p0, self._p1 = p0, self.alignment.apply(p1)
-                normals1 = np.ascontiguousarray(self.alignment.rotation.apply(shading[1][0]))  # the aligned pose's
+                # the aligned pose1's normals: pose1's turned by the alignment (not recomputed)
+                normals1 = np.ascontiguousarray(self.alignment.rotation.apply(shading[1][0]))
                 hinges = [topology.edge_hinge_angles(graph, edges, normals, pose)
                           for normals, pose in ((shading[0][0], self._p0), (normals1, self._p1))]
                 lengths = [topology.edge_lengths(edges, pose) for pose in (self._p0, self._p1)]
