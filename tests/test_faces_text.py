@@ -3,8 +3,6 @@
 
 from __future__ import annotations
 
-import io
-
 import numpy as np
 import orjson
 from fastapi.testclient import TestClient
@@ -15,12 +13,7 @@ from app.settings import Settings
 from shapespace.io.json_text import int_rows
 from shapespace.topologies import topology_id
 from tests.shapes import icosphere
-
-
-def _npy(array: np.ndarray) -> bytes:
-    out = io.BytesIO()
-    np.save(out, array)
-    return out.getvalue()
+from tests.test_binary_inputs import npy
 
 
 def test_the_text_is_the_faces_json_whatever_their_integer_type_and_is_kept():
@@ -54,8 +47,8 @@ def test_a_streamed_header_lists_the_faces_it_was_sent_and_the_text_is_kept_for_
     with TestClient(create_app(settings)) as client:
         for scale in (1.0, 1.5):
             r = client.post("/v1/meshes/morph", files={
-                "faces": ("faces.npy", _npy(faces.astype(np.int32))),
-                "pose0": ("pose0.npy", _npy(vertices)), "pose1": ("pose1.npy", _npy(vertices * scale))},
+                "faces": ("faces.npy", npy(faces.astype(np.int32))),
+                "pose0": ("pose0.npy", npy(vertices)), "pose1": ("pose1.npy", npy(vertices * scale))},
                 data={"frames": "3", "format": "ndjson"})
             assert r.status_code == 200, r.text
             header = orjson.loads(r.content.split(b"\n", 1)[0])
