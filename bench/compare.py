@@ -21,7 +21,7 @@ from shapespace import MeshMorph
 from shapespace.alignment import RigidAlignment
 from shapespace.metrics import frame_report
 
-from . import peers
+from . import machine, peers
 from .cases import DATA, load, mesh_cases
 from .core import best_of as timed
 
@@ -107,6 +107,7 @@ def main() -> None:
     ap.add_argument("--no-peers", action="store_true", help="skip morphomatics even when installed")
     args = ap.parse_args()
     with_peers = not args.no_peers
+    print(f"Measured on: {machine.describe()}\n")
     print("### Methods x meshes, one frame at t = 0.5\n")
     if with_peers and not peers.available():
         print("(morphomatics is not installed: `pip install morphomatics` to add its rows)\n")

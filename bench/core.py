@@ -15,6 +15,7 @@ import numpy as np
 from shapespace import MeshMorph, SkeletonMorph, warmup
 from shapespace.metrics import frame_report
 
+from . import machine
 from .cases import mesh_cases, polygon_strip
 
 
@@ -104,6 +105,7 @@ def main() -> None:
     warmup.warm_up()  # load (or compile) the kernels first, so the first row does not pay for it
     cases = mesh_cases(large=not args.quick)
     small = {"tube-12": _tiny()}
+    print(f"Measured on: {machine.describe()}\n")
     print("### Meshes: one frame at t = 0.5\n")
     print("| mesh | vertices | method | encode (s) | frame (ms) | Q | RMS rel. edge error |")
     print("|---|---:|---|---:|---:|---:|---:|")

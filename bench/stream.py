@@ -31,6 +31,7 @@ import time
 import httpx
 import numpy as np
 
+from . import machine
 from .cases import tube
 from .load import Server
 
@@ -173,6 +174,7 @@ def main() -> None:
     cases = [("10,000 vertices", (100, 100), 60)]
     if not args.quick:
         cases.append(("166,000 vertices", (400, 415), 10))
+    print(f"Measured on: {machine.describe()}\n")
     print("| mesh | frames | format | upload | topology | first frame (s) | first in-between (s) | after upload (s) | "
           "parse (s) | all frames (s) | frames/s after the first | MB |")
     print("|---|---:|---|---|---|---:|---:|---:|---:|---:|---:|---:|")

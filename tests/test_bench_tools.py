@@ -1,8 +1,10 @@
 """The benchmarks' own instruments: bench.stream's frame clock reads every frame's t from a real
-stream however its bytes are chunked, and bench.assets prints its table from real GLB answers."""
+stream however its bytes are chunked, bench.assets prints its table from real GLB answers, and
+the line above each table names the CPU and the BLAS it was measured with."""
 
 from __future__ import annotations
 
+import os
 import subprocess
 import sys
 from pathlib import Path
@@ -44,3 +46,19 @@ def test_bench_assets_prints_what_each_glb_answer_keeps():
     assert "TEXCOORD_0" in skinned[4] and skinned[6:9] == ["1", "1", "1"] and skinned[11].endswith("shapespace-morph |")
     assert "Globe, shapespace-morph" in rows["morph-target glTF (.gltf + .bin)"][11]
     assert rows["OFF"][5] == "NORMAL, POSITION"
+
+
+def test_the_machine_line_names_the_cpu_and_the_blas(tmp_path, monkeypatch):
+    from bench import machine
+    from shapespace import lsq
+
+    info = tmp_path / "cpuinfo"
+    info.write_text("processor\t: 0\nvendor_id\t: AuthenticAMD\ncpu family\t: 26\nmodel\t\t: 2\n"
+                    "model name\t: AMD EPYC\n\nprocessor\t: 1\nmodel name\t: other\n")
+    assert machine.cpu(info) == "AMD EPYC (family 26, model 2)"
+    assert machine.cpu(tmp_path / "missing") == "unknown CPU"
+    monkeypatch.setenv("OPENBLAS_NUM_THREADS", "1")
+    line = machine.describe()
+    assert line.startswith(f"{os.cpu_count()} CPUs, ")
+    assert line.endswith(", OPENBLAS_NUM_THREADS=1")
+    assert (f"cholmod calling {lsq.BLAS}" if lsq.default_backend() == "cholmod" else "colamd") in line

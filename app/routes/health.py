@@ -25,7 +25,7 @@ from app import schemas
 from app.problems import Problem
 from app.routes import AUTH_RESPONSES, StatsDep, require_api_key
 from app.settings import SettingsDep
-from shapespace import __version__, warmup
+from shapespace import __version__, blas, lsq, warmup
 from shapespace.io.registry import upload_formats
 from shapespace.methods import METHODS
 
@@ -90,7 +90,20 @@ async def warm_up_worker(app: FastAPI) -> None:
         logging.getLogger("app").exception("kernel warm-up failed; /readyz stays 503")
         return
     state.done(seconds)
-    logging.getLogger("app").info("kernels ready in %.2f s; /readyz is 200", seconds)
+    log = logging.getLogger("app")
+    log.info("kernels ready in %.2f s; /readyz is 200; %s", seconds, solver_description())
+    if lsq.default_backend() == "cholmod" and lsq.BLAS == blas.BUNDLED:
+        log.warning("CHOLMOD calls the reference BLAS its wheel bundles: cold lsq factorisations take about 2.7 "
+                    "times as long as with the system's OpenBLAS (Debian: apt-get install libopenblas0-pthread)")
+
+
+def solver_description() -> str:
+    """What this worker's lsq factorisations run on, for its start-up log line: "lsq factorises
+    with cholmod calling libopenblas.so.0", or with colamd (scipy's SuperLU) without CHOLMOD."""
+    backend = lsq.default_backend()
+    if backend == "cholmod":
+        return f"lsq factorises with cholmod calling {lsq.BLAS}"
+    return f"lsq factorises with {backend} (scipy's SuperLU: sksparse-minimal is not installed)"
 
 
 class NotReady(Problem):
