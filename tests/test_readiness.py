@@ -232,8 +232,8 @@ def test_a_fresh_worker_is_ready_only_after_compiling_and_no_request_pays_for_it
 
 @pytest.mark.parametrize("library", ["libopenblas.so.0", "bundled"])
 def test_the_ready_line_says_which_blas_the_factorisations_call(monkeypatch, caplog, library):
-    """An operator reads in the worker's log what its cold factorisations run on, and is warned
-    when CHOLMOD calls its wheel's reference BLAS (about 2.7 times slower)."""
+    """An operator reads in the worker's log what its cold factorisations run on, and how to get
+    the faster BLAS when CHOLMOD calls its wheel's reference BLAS (about 2.7 times slower)."""
     import shapespace.blas
     import shapespace.lsq
 
@@ -245,8 +245,7 @@ def test_the_ready_line_says_which_blas_the_factorisations_call(monkeypatch, cap
     with TestClient(create_app(Settings()), raise_server_exceptions=False) as c:
         assert wait_ready(c).status_code == 200
     ready = [r for r in caplog.records if r.name == "app" and "kernels ready" in r.getMessage()]
-    assert len(ready) == 1 and f"lsq factorises with cholmod calling {name}" in ready[0].getMessage()
-    warned = [r for r in caplog.records if r.name == "app" and r.levelname == "WARNING" and "BLAS" in r.getMessage()]
-    assert len(warned) == (1 if library == "bundled" else 0)
-    if warned:
-        assert "libopenblas0-pthread" in warned[0].getMessage()
+    assert len(ready) == 1 and ready[0].levelname == "INFO"
+    line = ready[0].getMessage()
+    assert "lsq factorises with cholmod calling" in line and name in line
+    assert ("apt-get install libopenblas0-pthread" in line) == (library == "bundled"), line

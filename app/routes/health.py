@@ -90,20 +90,21 @@ async def warm_up_worker(app: FastAPI) -> None:
         logging.getLogger("app").exception("kernel warm-up failed; /readyz stays 503")
         return
     state.done(seconds)
-    log = logging.getLogger("app")
-    log.info("kernels ready in %.2f s; /readyz is 200; %s", seconds, solver_description())
-    if lsq.default_backend() == "cholmod" and lsq.BLAS == blas.BUNDLED:
-        log.warning("CHOLMOD calls the reference BLAS its wheel bundles: cold lsq factorisations take about 2.7 "
-                    "times as long as with the system's OpenBLAS (Debian: apt-get install libopenblas0-pthread)")
+    logging.getLogger("app").info("kernels ready in %.2f s; /readyz is 200; %s", seconds, solver_description())
 
 
 def solver_description() -> str:
-    """What this worker's lsq factorisations run on, for its start-up log line: "lsq factorises
-    with cholmod calling libopenblas.so.0", or with colamd (scipy's SuperLU) without CHOLMOD."""
+    """What this worker's lsq factorisations run on, for its ready line: "lsq factorises with
+    cholmod calling libopenblas.so.0"; with the reference BLAS the CHOLMOD wheel bundles, how to
+    get the faster one; or colamd (scipy's SuperLU) without CHOLMOD. Info, not a warning: the
+    worker is sound either way (and a warning is a request's, with its request id)."""
     backend = lsq.default_backend()
-    if backend == "cholmod":
-        return f"lsq factorises with cholmod calling {lsq.BLAS}"
-    return f"lsq factorises with {backend} (scipy's SuperLU: sksparse-minimal is not installed)"
+    if backend != "cholmod":
+        return f"lsq factorises with {backend} (scipy's SuperLU: sksparse-minimal is not installed)"
+    if lsq.BLAS == blas.BUNDLED:
+        return (f"lsq factorises with cholmod calling its {lsq.BLAS}: new meshes factorise about 2.7 times as "
+                "fast with the system's OpenBLAS (Debian: apt-get install libopenblas0-pthread)")
+    return f"lsq factorises with cholmod calling {lsq.BLAS}"
 
 
 class NotReady(Problem):
