@@ -70,3 +70,11 @@ def test_without_openblas_cholmod_calls_the_bundled_blas_and_still_solves():
     assert all("sksparse_minimal" in library and "libopenblas" not in library for library in bound.values()), bound
     assert f"BLAS: {blas.BUNDLED}" in stdout
     assert float(stdout.split("error:")[1]) < 1e-9
+
+
+def test_ci_installs_the_openblas_version_the_image_pins():
+    """.ci/run tests the image's configuration: the same Debian OpenBLAS, first by its version."""
+    pin = re.compile(r"libopenblas0-pthread=(\S+)")
+    image = pin.findall((ROOT / "docker" / "Dockerfile").read_text())
+    ci = pin.findall((ROOT / ".ci" / "run").read_text())
+    assert len(image) == 1 and ci == image, (image, ci)
