@@ -11,8 +11,9 @@ method's. Perturbing every input coordinate by 4e-16 of itself (two ulps) moved 
 2.36e-7, horse averaging's from 0.425 to 0.334) and none of the others': a tube is symmetric, so
 its forest weights tie everywhere and a rounding difference breaks a tie the other way (another
 spanning tree), and averaging's candidates drift along whichever tree it walks. Another CPU's
-arithmetic (numpy's vectorised transcendental functions differ in their last bits between
-instruction sets) could do the same.
+arithmetic could do the same (numpy runs some float64 functions in code chosen for the
+instruction set, which may round the last bit otherwise). Five other perturbations of up to ten
+ulps moved no figure this test compares.
 
 `bench.assets` runs in full in tests/test_bench_tools.py.
 """

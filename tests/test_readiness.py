@@ -230,16 +230,16 @@ def test_a_fresh_worker_is_ready_only_after_compiling_and_no_request_pays_for_it
         log.close()
 
 
-@pytest.mark.parametrize("library", ["libopenblas.so.0", "bundled"])
-def test_the_ready_line_says_which_blas_the_factorisations_call(monkeypatch, caplog, library):
+@pytest.mark.parametrize("backend, library", [("cholmod", "libopenblas.so.0"), ("cholmod", "bundled"),
+                                              ("colamd", None)])
+def test_the_ready_line_says_what_the_factorisations_call(monkeypatch, caplog, backend, library):
     """An operator reads in the worker's log what its cold factorisations run on, and how to get
     the faster BLAS when CHOLMOD calls its wheel's reference BLAS (about 2.7 times slower)."""
     import shapespace.blas
     import shapespace.lsq
 
-    if shapespace.lsq.default_backend() != "cholmod":
-        pytest.skip("sksparse-minimal is not installed: lsq factorises with SuperLU")
     name = shapespace.blas.BUNDLED if library == "bundled" else library
+    monkeypatch.setattr(shapespace.lsq, "default_backend", lambda: backend)
     monkeypatch.setattr(shapespace.lsq, "BLAS", name)
     caplog.set_level("INFO", logger="app")
     with TestClient(create_app(Settings()), raise_server_exceptions=False) as c:
@@ -247,5 +247,8 @@ def test_the_ready_line_says_which_blas_the_factorisations_call(monkeypatch, cap
     ready = [r for r in caplog.records if r.name == "app" and "kernels ready" in r.getMessage()]
     assert len(ready) == 1 and ready[0].levelname == "INFO"
     line = ready[0].getMessage()
-    assert "lsq factorises with cholmod calling" in line and name in line
+    if backend == "colamd":
+        assert "lsq factorises with colamd (scipy's SuperLU: sksparse-minimal is not installed)" in line
+    else:
+        assert f"lsq factorises with cholmod calling {'its ' if library == 'bundled' else ''}{name}" in line
     assert ("apt-get install libopenblas0-pthread" in line) == (library == "bundled"), line
