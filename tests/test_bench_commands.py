@@ -70,6 +70,11 @@ def tables(text: str) -> list[list[list[str]]]:
     return out
 
 
+README_TABLES: dict[tuple[str, ...], list[list[list[str]]]] = {}  # header -> the README's tables with it
+for _table in tables(README):
+    README_TABLES.setdefault(tuple(_table[0]), []).append(_table)
+
+
 def is_figure(column: str) -> bool:
     """A quality figure the code computes, the same on every machine (to rounding)."""
     return (column in {"Q", "RMS rel. edge error", "RMS normal error (deg)", "largest / median step", "default Q",
@@ -109,18 +114,15 @@ def test_a_benchmark_prints_the_readme_tables_with_the_same_figures(command):
     assert run.returncode == 0, run.stderr[-3000:]
     if command in MACHINE_LINE:
         assert run.stdout.startswith("Measured on: "), run.stdout[:200]
-    readme = {}
-    for table in tables(README):
-        readme.setdefault(tuple(table[0]), []).append(table)
     printed = tables(run.stdout)
     assert printed, run.stdout[:2000]
     compared = 0
     for table in printed:
         header = tuple(table[0])
-        assert header in readme, f"{command} prints a table the README does not have: {header}"
+        assert header in README_TABLES, f"{command} prints a table the README does not have: {header}"
         labels = [i for i, name in enumerate(header) if not is_figure(name) and not is_measured(name)]
         figures = [i for i, name in enumerate(header) if is_figure(name)]
-        known = {tuple(row[i] for i in labels): row for t in readme[header] for row in t[1:]}
+        known = {tuple(row[i] for i in labels): row for t in README_TABLES[header] for row in t[1:]}
         shown = EXCERPTS.get(header, lambda row: True)
         for row in filter(shown, table[1:]):
             key = tuple(row[i] for i in labels)
