@@ -14,10 +14,12 @@ _EPS = 1e-300
 
 
 @njit(cache=True)
-def skeleton_frames(times, root0, root1, len0, len1, dir_a, dir_tangent, dir_theta, bones, bone_parent, root,
-                    mats, center0, shift):
-    """Joint positions (T, n, 3) for each time: SLERP the bone directions, lerp lengths and
-    root, add bones in depth-first order, then apply the per-time rigid motion.
+def skeleton_frames(times, root0, root1, len0, len1, axis, angle, dir_a, dir_tangent, dir_theta, bones, bone_parent,
+                    root, mats, center0, shift):
+    """Joint positions (T, n, 3) for each time: turn each bone by its part's rotation, SLERPed
+    (angle t * angle[i] about the unit axis[i]), applied to the SLERP of what is left of the bone
+    (tangent form: dir_a, dir_tangent, dir_theta), lerp lengths and root, add bones in depth-first
+    order, then apply the per-time rigid motion (`shapespace.skeleton`, `shapespace.rigid_parts`).
 
     bones (b,) child joints in depth-first order, bone_parent (b,) their parents;
     mats (T, 3, 3) and shift (T, 3): x -> mats[t] (x - center0) + shift[t].
@@ -27,6 +29,7 @@ def skeleton_frames(times, root0, root1, len0, len1, dir_a, dir_tangent, dir_the
     n = n_b + 1
     out = np.empty((n_t, n, 3))
     local = np.empty((n, 3))
+    v = np.empty(3)
     for k in range(n_t):
         t = times[k]
         for c in range(3):
@@ -36,10 +39,22 @@ def skeleton_frames(times, root0, root1, len0, len1, dir_a, dir_tangent, dir_the
             ang = t * dir_theta[i]
             ca = np.cos(ang)
             sa = np.sin(ang)
-            j = bones[i]
-            p = bone_parent[i]
             for c in range(3):
-                local[j, c] = local[p, c] + length * (ca * dir_a[i, c] + sa * dir_tangent[i, c])
+                v[c] = ca * dir_a[i, c] + sa * dir_tangent[i, c]
+            # Rodrigues: v cos p + (u x v) sin p + u (u . v)(1 - cos p), u the part's axis, p = t * angle
+            p = t * angle[i]
+            cp = np.cos(p)
+            sp = np.sin(p)
+            ux, uy, uz = axis[i, 0], axis[i, 1], axis[i, 2]
+            dot = (ux * v[0] + uy * v[1] + uz * v[2]) * (1.0 - cp)
+            rx = v[0] * cp + (uy * v[2] - uz * v[1]) * sp + ux * dot
+            ry = v[1] * cp + (uz * v[0] - ux * v[2]) * sp + uy * dot
+            rz = v[2] * cp + (ux * v[1] - uy * v[0]) * sp + uz * dot
+            j = bones[i]
+            q = bone_parent[i]
+            local[j, 0] = local[q, 0] + length * rx
+            local[j, 1] = local[q, 1] + length * ry
+            local[j, 2] = local[q, 2] + length * rz
         m = mats[k]
         for j in range(n):
             x = local[j, 0] - center0[0]

@@ -17,8 +17,11 @@ from functools import cached_property
 
 import numpy as np
 
+from scipy.spatial.transform import Rotation
+
 from . import kernels, twist, validation
 from .alignment import RigidAlignment
+from .rigid_parts import RigidParts, find_rigid_parts
 from .sphere import DirectionSlerp, normalize, to_spherical
 
 DEFAULT_DIRECTION = np.array([0.0, 0.0, 1.0])
@@ -126,18 +129,55 @@ def _zero_length(lengths: np.ndarray) -> float:
     return 1e-12 * scale
 
 
+@dataclass(frozen=True, eq=False)
+class BonePaths:
+    """How each bone's direction moves from pose 0 to the aligned pose 1: turned with its rigid part
+    by the SLERP of the part's rotation (unit `axis` (b, 3) and `angle` (b,) radians, at t: t * angle),
+    applied to the SLERP `rest` from its pose-0 direction to what the part's rotation leaves of its
+    pose-1 direction (none for a rigid part, and none for a bone alone, whose part's rotation is its
+    least rotation: the paper's SLERP)."""
+
+    axis: np.ndarray
+    angle: np.ndarray
+    rest: DirectionSlerp
+
+    @classmethod
+    def build(cls, parts: RigidParts, d0: np.ndarray, d1: np.ndarray) -> "BonePaths":
+        """The paths of unit directions d0 (b, 3) onto d1 (b, 3), pose 1 aligned, `parts` turned to match."""
+        carriers = parts.carriers(d0, d1)
+        axis, angle = normalize(carriers)
+        left = np.ascontiguousarray(Rotation.from_rotvec(-carriers).apply(d1)) if d0.shape[0] else d1.copy()
+        alone = parts.size[parts.part] == 1
+        left[alone] = d0[alone]  # the least rotation carries a bone alone exactly: nothing is left
+        return cls(axis, angle, DirectionSlerp(d0, normalize(left)[0]))
+
+    def __call__(self, times: np.ndarray) -> np.ndarray:
+        """Unit directions (T, b, 3) at `times`."""
+        rest = self.rest(times)
+        turn = Rotation.from_rotvec((times[:, None, None] * (self.angle[:, None] * self.axis)[None]).reshape(-1, 3))
+        return turn.apply(rest.reshape(-1, 3)).reshape(rest.shape)
+
+
 class SkeletonMorph:
     """Isometric morph of a skeleton between two poses; built once, evaluated at any times.
+
+    Bone lengths are lerped (Theorem 2) and bone directions turn on the sphere; the bones that
+    leave one joint and move rigidly between the poses (a pelvis, a hand: `shapespace.rigid_parts`)
+    turn together by the SLERP of their rotation, so a rigid part stays rigid at every t. A bone
+    alone follows the paper's SLERP.
 
     Parameters
     ----------
     parents : (n,) int, parent joint of each joint, -1 for the one root
     pose0, pose1 : (n, 3) float, joint positions
     align : bool
-        Rigidly align pose1 onto pose0 before encoding (paper Section 3) by the best rotation
-        about the root, and map frames back along the interpolated rigid motion, so frame 0 is
-        pose0 and frame 1 is pose1 as given. The root follows the straight line between its
-        two positions either way (the rotation turns about it).
+        Rigidly align pose1 onto pose0 before encoding (paper Section 3) by a rotation about the
+        root, and map frames back along the interpolated rigid motion, so frame 0 is pose0 and
+        frame 1 is pose1 as given. The root follows the straight line between its two positions
+        either way (the rotation turns about it). The rotation is how the root turned: the root
+        joint's own rotation when joint rotations are given; else, of the root's rigid part's
+        rotation and the best fit of all joints (Kabsch), the one whose morph moves the joints
+        least (a best fit of a walk whose legs swap turns the figure half a turn).
     rotations0, rotations1 : (n, 4) float, optional
         World joint orientations (unit quaternions, xyzw) in both poses. When given,
         `orientations` interpolates them with swing and twist (see `shapespace.twist`).
@@ -150,35 +190,88 @@ class SkeletonMorph:
     """
 
     def __init__(self, parents, pose0, pose1, *, align: bool = True, rotations0=None, rotations1=None):
-        self.topology = SkeletonTopology.from_parents(parents)
-        n = self.topology.n_joints
+        self.topology = topo = SkeletonTopology.from_parents(parents)
+        n = topo.n_joints
         self.pose0 = validation.points("pose0", pose0)
         if self.pose0.shape[0] != n:
             raise validation.InputShapeError(
                 f"expected pose0 to have {n} joints (one per parent entry), got {self.pose0.shape[0]}", field="pose0"
             )
         self.pose1 = validation.points("pose1", pose1, n)
-        root = self.topology.root
-        self.alignment = (RigidAlignment.fit(self.pose0, self.pose1, pivots=(self.pose0[root], self.pose1[root]))
-                          if align else RigidAlignment.identity())
-        self.point0 = encode_skeleton(self.topology, self.pose0)
-        self.point1 = encode_skeleton(self.topology, self.alignment.apply(self.pose1))
-        d0, d1 = self.point0.directions.copy(), self.point1.directions.copy()
-        zero0 = self.point0.lengths == 0.0
-        zero1 = self.point1.lengths == 0.0
-        d0[zero0 & ~zero1] = d1[zero0 & ~zero1]
-        d1[zero1 & ~zero0] = d0[zero1 & ~zero0]
-        self.zero_length_bones = int((zero0 | zero1).sum())
-        self._slerp = DirectionSlerp(d0, d1)
         if (rotations0 is None) != (rotations1 is None):
             raise validation.InputShapeError("give joint rotations for both poses or for neither",
                                              field="rotations1" if rotations1 is None else "rotations0")
-        self._twist = None
+        q0 = q1 = None
         if rotations0 is not None:
             q0 = twist.quaternions("rotations0", rotations0, n)
-            q1 = self.alignment.rotation * twist.quaternions("rotations1", rotations1, n)
-            self._twist = twist.TwistInterpolator(q0, q1, twist.joint_bones(self.topology.parents, self.topology.bones),
-                                                  self._slerp)
+            q1 = twist.quaternions("rotations1", rotations1, n)
+        self.point0 = encode_skeleton(topo, self.pose0)
+        raw1 = encode_skeleton(topo, self.pose1)
+        d0, d1 = self.point0.directions.copy(), raw1.directions.copy()
+        zero0 = self.point0.lengths == 0.0
+        zero1 = raw1.lengths == 0.0
+        self.zero_length_bones = int((zero0 | zero1).sum())
+        self._lengths1 = raw1.lengths
+        self.parts = find_rigid_parts(topo.parents, topo.bones, d0, d1, self.point0.lengths, raw1.lengths)
+        root = topo.root
+        pivots = (self.pose0[root], self.pose1[root])
+        if not align:
+            candidates = {"none": RigidAlignment.identity()}
+        elif q0 is not None:
+            candidates = {"root_rotation": RigidAlignment(q0[root] * q1[root].inv(), *(p.copy() for p in pivots))}
+        else:
+            candidates = {"best_fit": RigidAlignment.fit(self.pose0, self.pose1, pivots=pivots)}
+            part = self._root_part()
+            if part is not None:
+                turn = Rotation.from_rotvec(self.parts.rotations[part]).inv()
+                if (turn * candidates["best_fit"].rotation.inv()).magnitude() > 1e-9:
+                    candidates["root_part"] = RigidAlignment(turn, *(p.copy() for p in pivots))
+        paths = {how: self._bone_paths(a, d0, d1, zero0, zero1) for how, a in candidates.items()}
+        self.aligned_by = min(candidates, key=lambda how: 0.0 if len(candidates) == 1 else _travel(
+            self._decode(np.linspace(0.0, 1.0, 9), candidates[how], paths[how])))
+        """how the alignment's rotation was chosen: none, root_rotation, root_part or best_fit (`align`)"""
+        self.alignment, self.paths = candidates[self.aligned_by], paths[self.aligned_by]
+        self.point1 = SkeletonPoint(self.alignment.apply(self.pose1[root][None])[0], raw1.lengths,
+                                    np.ascontiguousarray(self.alignment.rotation.apply(raw1.directions)) if n > 1
+                                    else raw1.directions)
+        """pose1's point, aligned"""
+        self._twist = None
+        if q0 is not None:
+            self._twist = twist.TwistInterpolator(
+                q0, self.alignment.rotation * q1, twist.joint_bones(topo.parents, topo.bones, self.parts),
+                self.paths)
+
+    def _root_part(self) -> int | None:
+        """The rigid part that says how the root turned: of the parts whose bones fix a rotation, the one
+        nearest the root (its anchor shallowest), the largest among those; None when no part is fixed."""
+        parts = self.parts
+        if not parts.fixed.any():
+            return None
+        depth = validation._depths(self.topology.parents)
+        fixed = np.flatnonzero(parts.fixed)
+        anchor_depth = np.full(parts.size.size, np.iinfo(np.int64).max)
+        np.minimum.at(anchor_depth, parts.part, depth[parts.anchor])
+        key = np.lexsort((-parts.size[fixed], anchor_depth[fixed]))
+        return int(fixed[key[0]])
+
+    def _bone_paths(self, alignment: RigidAlignment, d0, d1, zero0, zero1) -> BonePaths:
+        """The bone paths with pose 1 turned by `alignment`; a bone of zero length in one pose keeps the
+        other pose's direction."""
+        d1 = np.ascontiguousarray(alignment.rotation.apply(d1)) if d1.shape[0] else d1.copy()
+        a = d0.copy()
+        a[zero0 & ~zero1] = d1[zero0 & ~zero1]
+        d1[zero1 & ~zero0] = a[zero1 & ~zero0]
+        return BonePaths.build(self.parts.turned(alignment.rotation), a, d1)
+
+    def _decode(self, t: np.ndarray, alignment: RigidAlignment, paths: BonePaths) -> np.ndarray:
+        """Joint positions (T, n, 3) at times t (T,) of the morph with this alignment and these paths."""
+        topo, rest = self.topology, paths.rest
+        mats, shift = alignment.motions(t)
+        root1 = alignment.apply(self.pose1[topo.root][None])[0]
+        return kernels.skeleton_frames(
+            t, self.point0.root, root1, self.point0.lengths, self._lengths1, paths.axis, paths.angle, rest.a,
+            rest.tangent, rest.theta, topo.bones, topo.parents[topo.bones], topo.root, mats, alignment.center0, shift,
+        )
 
     @property
     def has_orientations(self) -> bool:
@@ -197,7 +290,8 @@ class SkeletonMorph:
     @property
     def diagnostics(self) -> dict:
         """What was repaired or special-cased while encoding."""
-        return {"joints": self.topology.n_joints, "zero_length_bones": self.zero_length_bones}
+        return {"joints": self.topology.n_joints, "zero_length_bones": self.zero_length_bones,
+                "rigid_parts": int((self.parts.size > 1).sum()), "alignment": self.aligned_by}
 
     def lengths(self, times) -> np.ndarray:
         """Target bone lengths (T, n-1) at the given times, in `topology.bones` order."""
@@ -207,14 +301,13 @@ class SkeletonMorph:
     def __call__(self, times) -> np.ndarray:
         """Joint positions at `times`: (T, n, 3) for 1-D times, (n, 3) for a scalar."""
         t, scalar = validation.times(times)
-        topo, slerp, a = self.topology, self._slerp, self.alignment
-        mats, shift = a.motions(t)
-        frames = kernels.skeleton_frames(
-            t, self.point0.root, self.point1.root, self.point0.lengths, self.point1.lengths,
-            slerp.a, slerp.tangent, slerp.theta, topo.bones, topo.parents[topo.bones], topo.root,
-            mats, a.center0, shift,
-        )
+        frames = self._decode(t, self.alignment, self.paths)
         return frames[0] if scalar else frames
+
+
+def _travel(frames: np.ndarray) -> float:
+    """How far the joints move through frames (T, n, 3): the summed lengths of their polylines."""
+    return float(np.linalg.norm(np.diff(frames, axis=0), axis=2).sum())
 
 
 def morph_skeleton(parents, pose0, pose1, times, *, align: bool = True) -> np.ndarray:

@@ -6,14 +6,17 @@ carry), each joint's orientation at t is built from three rotations:
 
     Q(t) = S(t) * T(t) * W(t) * Q0
 
-W(t) is the swing that carries the joint's bone from its t = 0 direction to its SLERPed
-direction d(t) (the same great-circle rotation the positions follow); T(t) the twist about
-d(t) by t * phi, phi the shortest-arc twist (hemisphere-checked, |phi| <= pi) that remains at
-t = 1; S(t) any residual swing, interpolated from the identity, which is the identity for
-rigs whose joint frames follow their bones. Q(0) = Q0 and Q(1) = Q1 exactly.
+W(t) is the rotation the joint's bone turns with in the positions (`skeleton.BonePaths`): the
+SLERP of its rigid part's rotation, which for a bone alone is the great-circle rotation of its
+direction; d(t) the bone's direction turned by it; T(t) the twist about d(t) by t * phi, phi
+the shortest-arc twist (hemisphere-checked, |phi| <= pi) that remains at t = 1; S(t) any
+residual swing, interpolated from the identity, which is the identity for rigs whose joint
+frames follow their bones. Q(0) = Q0 and Q(1) = Q1 exactly. A joint whose outgoing bones are a
+rigid part (a pelvis) so turns with them, and its twist and residual vanish for a rigid rig.
 
-The bone of a joint is the one to its only child, else the one from its parent; a root with
-several children (or none) has no bone, and its orientation is SLERPed.
+The bone of a joint is the first of the largest rigid part leaving it, else the one to its only
+child, else the one from its parent; a root with none has no bone, and its orientation is
+SLERPed.
 """
 
 from __future__ import annotations
@@ -23,11 +26,13 @@ from scipy.spatial.transform import Rotation
 
 from . import validation
 from .kinematics import continuous_quaternions
-from .sphere import DirectionSlerp, normalize
+from .rigid_parts import RigidParts
 
 
-def joint_bones(parents: np.ndarray, bones: np.ndarray) -> np.ndarray:
-    """(n,) index into `bones` of each joint's bone, -1 for a joint without one."""
+def joint_bones(parents: np.ndarray, bones: np.ndarray, parts: RigidParts) -> np.ndarray:
+    """(n,) index into `bones` of the bone each joint turns with, -1 for a joint without one: the first
+    bone of the largest rigid part that leaves the joint and fixes a rotation (`rigid_parts`), else the
+    bone to its only child, else the bone from its parent."""
     n = parents.shape[0]
     bone_of_child = np.full(n, -1, dtype=np.int64)
     bone_of_child[bones] = np.arange(bones.size)
@@ -36,7 +41,14 @@ def joint_bones(parents: np.ndarray, bones: np.ndarray) -> np.ndarray:
     single = child_count[parents[bones]] == 1
     only_child[parents[bones][single]] = bones[single]
     out = np.where(only_child >= 0, bone_of_child[np.maximum(only_child, 0)], bone_of_child)
-    return np.where((only_child >= 0) | (bone_of_child >= 0), out, -1)
+    out = np.where((only_child >= 0) | (bone_of_child >= 0), out, -1)
+    fixed = np.flatnonzero(parts.fixed[parts.part])  # bones in parts that fix a rotation
+    if fixed.size:  # per anchor, the largest part's first bone
+        order = fixed[np.lexsort((fixed, -parts.size[parts.part[fixed]]))]
+        anchor = parts.anchor[order]
+        _, first = np.unique(anchor, return_index=True)
+        out[anchor[first]] = order[first]
+    return out
 
 
 def quaternions(name: str, value, n: int) -> Rotation:
@@ -60,20 +72,19 @@ class TwistInterpolator:
     ----------
     q0, q1 : stacked Rotation (n,), world orientations, q1 already in pose0's frame
     bone : (n,) bone index per joint (`joint_bones`), -1 for none
-    slerp : the morph's DirectionSlerp of bone directions
+    paths : the morph's `BonePaths`: a joint swings by the rotation its bone turns with
     """
 
-    def __init__(self, q0: Rotation, q1: Rotation, bone: np.ndarray, slerp: DirectionSlerp):
+    def __init__(self, q0: Rotation, q1: Rotation, bone: np.ndarray, paths):
         self.q0 = q0
         self.bone = bone
         has = bone >= 0
         b = np.maximum(bone, 0)
-        a, tangent, theta = slerp.a[b], slerp.tangent[b], slerp.theta[b]
-        axis, _ = normalize(np.cross(a, tangent))
-        self.swing = np.where(has[:, None], axis * theta[:, None], 0.0)
-        self.a, self.tangent, self.theta = a, tangent, np.where(has, theta, 0.0)
-        d1 = np.cos(self.theta)[:, None] * a + np.sin(self.theta)[:, None] * tangent
-        residual = q1 * (Rotation.from_rotvec(self.swing) * q0).inv()
+        self.swing = np.where(has[:, None], paths.axis[b] * paths.angle[b][:, None], 0.0)
+        self.a = paths.rest.a[b]
+        swing = Rotation.from_rotvec(self.swing)
+        d1 = swing.apply(self.a)
+        residual = q1 * (swing * q0).inv()
         r = residual.as_quat()
         r = np.where(r[:, 3:] < 0, -r, r)
         phi = 2.0 * np.arctan2(np.einsum("ij,ij->i", r[:, :3], d1), r[:, 3])
@@ -86,10 +97,9 @@ class TwistInterpolator:
         maps each frame back out of pose0's frame (the interpolated alignment)."""
         n_t, n = times.size, self.bone.size
         t = times[:, None]
-        angle = t * self.theta[None]
-        d = np.cos(angle)[..., None] * self.a[None] + np.sin(angle)[..., None] * self.tangent[None]
         swing = Rotation.from_rotvec((t[..., None] * self.swing[None]).reshape(-1, 3))
-        twist = Rotation.from_rotvec(((t * self.phi[None])[..., None] * d).reshape(-1, 3))
+        d = swing.apply(np.tile(self.a, (n_t, 1)))
+        twist = Rotation.from_rotvec((t * self.phi[None]).reshape(-1)[:, None] * d)
         rest = Rotation.from_rotvec((t[..., None] * self.rest[None]).reshape(-1, 3))
         q0 = Rotation.concatenate([self.q0] * n_t) if n_t > 1 else self.q0
         q = rest * twist * swing * q0

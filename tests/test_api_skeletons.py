@@ -44,7 +44,7 @@ def test_skeleton_stream_matches_core(client, decode_stream, fmt):
     assert end == {"type": "end", "frames": 200}
     assert header["kind"] == "skeleton" and header["count"] == 150 and header["method"] is None
     assert header["parents"] == parents.tolist() and header["names"] == [f"joint_{i}" for i in range(150)]
-    assert header["diagnostics"] == {"joints": 150, "zero_length_bones": 0}
+    assert header["diagnostics"] == {"joints": 150, "zero_length_bones": 0, "rigid_parts": 0, "alignment": "best_fit"}
     assert header["orientations"] is False  # no rotations given: frames carry positions only
     assert b'"orientations":[' not in r.content
     times = np.linspace(0, 1, 200)
