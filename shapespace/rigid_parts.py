@@ -10,8 +10,9 @@ BVH does:
 - Bones are grouped by their anchor, the joint they leave, found through bones that have zero
   length in both poses (CMU's ``LHipJoint`` sits on the hips, its thigh leaves the hips).
 - Within an anchor, longest bone first, a bone joins the first part that carries it from pose 0
-  to pose 1 within `TOLERANCE` (the part's rotation once two of its bones are not collinear; the
-  angle to the part's line while they all are), else it starts a part of its own.
+  to pose 1 within `TOLERANCE`, else it starts a part of its own. A part's rotation is fixed
+  once two of its bones are `WELL_FIXED` apart; until then (two arms leaving a chest are nearly
+  opposite) it is fitted to the first bone, the one farthest off its line and the new one.
 - A part whose bones are not all on one line has the least-squares rotation of its bones
   (`alignment.kabsch`, weighted by length), exact for a rigid part; a part on one line, a single
   bone among them, has the least rotation of its first bone, so a joint with one child keeps the
@@ -37,6 +38,9 @@ TOLERANCE = 1e-4
 well above float32 keys' rounding (1e-6 on CesiumMan's pelvis), well below a visible bend"""
 COLLINEAR = 1e-3
 """sine of the angle below which two bone directions are on one line (they do not fix a rotation)"""
+WELL_FIXED = 0.2
+"""sine of the angle from which a part's first bone and another fix its rotation well (float32 keys' noise
+grows by 1 / sine about their line: the arms of CesiumMan's chest, 0.0016 apart from opposite, fix nothing)"""
 MAX_PARTS = 32
 """parts one joint's bones are compared with"""
 
@@ -146,33 +150,52 @@ def _off_line(directions: np.ndarray) -> bool:
 
 def _group(members: np.ndarray, d0: np.ndarray, d1: np.ndarray) -> list[tuple[int, list[int]]]:
     """Greedy parts of one joint's bones `members` (longest first): (label, bones) per part, the label
-    a bone of the part."""
-    parts: list[list[int]] = []
-    matrices: list[np.ndarray | None] = []  # a part's rotation once two of its bones fix it
+    a bone of the part. Each check costs one 3 x 3 fit, so a joint costs O(bones x MAX_PARTS)."""
+    parts: list[_Part] = []
     for i in members.tolist():
-        for k in range(min(len(parts), MAX_PARTS)):
-            if _fits(parts[k], matrices[k], i, d0, d1):
-                parts[k].append(i)
-                if matrices[k] is None and np.linalg.norm(np.cross(d0[parts[k][0]], d0[i])) > COLLINEAR:
-                    first = parts[k][0]
-                    matrices[k] = kabsch(np.outer(d1[first], d0[first]) + np.outer(d1[i], d0[i])).as_matrix()
+        for part in parts[:MAX_PARTS]:
+            if part.takes(i, d0, d1):
                 break
         else:
-            parts.append([i])
-            matrices.append(None)
-    return [(p[0], p) for p in parts]
+            parts.append(_Part([i]))
+    return [(p.bones[0], p.bones) for p in parts]
 
 
-def _fits(part: list[int], matrix: np.ndarray | None, i: int, d0: np.ndarray, d1: np.ndarray) -> bool:
-    """Bone i moves with the part: its rotation carries it, or (all on one line so far) it keeps its
-    angle to the part's line and, off that line, the two fix a rotation that carries every bone."""
-    if matrix is not None:
-        return bool(np.linalg.norm(matrix @ d0[i] - d1[i]) <= TOLERANCE)
-    first = part[0]
-    if abs(float(d0[first] @ d0[i]) - float(d1[first] @ d1[i])) > TOLERANCE:
-        return False
-    if np.linalg.norm(np.cross(d0[first], d0[i])) <= COLLINEAR:
+@dataclass(eq=False)
+class _Part:
+    """A part being grown: its bones, the one farthest off the first's line (`wide`, with the sine of
+    its angle to it) and, once that sine reaches `WELL_FIXED`, the rotation the two fix."""
+
+    bones: list[int]
+    wide: int | None = None
+    sine: float = 0.0
+    matrix: np.ndarray | None = None
+
+    def takes(self, i: int, d0: np.ndarray, d1: np.ndarray) -> bool:
+        """Add bone i if the part's rotation carries it within `TOLERANCE`: the fixed rotation; else,
+        while the part is near one line (its rotation about the line ill-fixed), the rotation fitted
+        to the first bone, the widest and i, which must carry all three; with nothing off the
+        line yet and i on it, i must keep its angle to the first bone."""
+        if self.matrix is not None:
+            if np.linalg.norm(self.matrix @ d0[i] - d1[i]) > TOLERANCE:
+                return False
+            self.bones.append(i)
+            return True
+        first = self.bones[0]
+        sine = float(np.linalg.norm(np.cross(d0[first], d0[i])))
+        basis = [first] + ([self.wide] if self.wide is not None else []) + [i]
+        if len(basis) == 2 and sine <= COLLINEAR:
+            if abs(float(d0[first] @ d0[i]) - float(d1[first] @ d1[i])) > TOLERANCE:
+                return False
+        else:
+            b = np.asarray(basis)
+            r = kabsch(d1[b].T @ d0[b]).as_matrix()
+            if (np.linalg.norm(d0[b] @ r.T - d1[b], axis=1) > TOLERANCE).any():
+                return False
+            if max(self.sine, sine) >= WELL_FIXED:
+                self.matrix = r
+        self.bones.append(i)
+        if sine > self.sine:
+            self.wide, self.sine = i, sine
         return True
-    r = kabsch(np.outer(d1[first], d0[first]) + np.outer(d1[i], d0[i])).as_matrix()
-    rest = np.asarray(part + [i])
-    return bool((np.linalg.norm(d0[rest] @ r.T - d1[rest], axis=1) <= TOLERANCE).all())
+

@@ -175,9 +175,12 @@ class SkeletonMorph:
         root, and map frames back along the interpolated rigid motion, so frame 0 is pose0 and
         frame 1 is pose1 as given. The root follows the straight line between its two positions
         either way (the rotation turns about it). The rotation is how the root turned: the root
-        joint's own rotation when joint rotations are given; else, of the root's rigid part's
-        rotation and the best fit of all joints (Kabsch), the one whose morph moves the joints
-        least (a best fit of a walk whose legs swap turns the figure half a turn).
+        joint's own rotation when joint rotations are given; else the rotation of the rigid part
+        nearest the root (a pelvis: `rigid_parts`); else, for a skeleton without one, the best
+        fit of all joints (Kabsch). A best fit is not used when the rig says more: on a walk whose
+        legs swap it turns the figure half a turn, and a fit of any other rotation composed with
+        the pelvis's own SLERP would turn the pelvis off its halfway rotation at t = 1/2.
+        `aligned_by` says which was used.
     rotations0, rotations1 : (n, 4) float, optional
         World joint orientations (unit quaternions, xyzw) in both poses. When given,
         `orientations` interpolates them with swing and twist (see `shapespace.twist`).
@@ -216,21 +219,16 @@ class SkeletonMorph:
         root = topo.root
         pivots = (self.pose0[root], self.pose1[root])
         if not align:
-            candidates = {"none": RigidAlignment.identity()}
+            self.aligned_by, rotation = "none", Rotation.identity()
         elif q0 is not None:
-            candidates = {"root_rotation": RigidAlignment(q0[root] * q1[root].inv(), *(p.copy() for p in pivots))}
+            self.aligned_by, rotation = "root_rotation", q0[root] * q1[root].inv()
+        elif (part := self._root_part()) is not None:
+            self.aligned_by, rotation = "root_part", Rotation.from_rotvec(self.parts.rotations[part]).inv()
         else:
-            candidates = {"best_fit": RigidAlignment.fit(self.pose0, self.pose1, pivots=pivots)}
-            part = self._root_part()
-            if part is not None:
-                turn = Rotation.from_rotvec(self.parts.rotations[part]).inv()
-                if (turn * candidates["best_fit"].rotation.inv()).magnitude() > 1e-9:
-                    candidates["root_part"] = RigidAlignment(turn, *(p.copy() for p in pivots))
-        paths = {how: self._bone_paths(a, d0, d1, zero0, zero1) for how, a in candidates.items()}
-        self.aligned_by = min(candidates, key=lambda how: 0.0 if len(candidates) == 1 else _travel(
-            self._decode(np.linspace(0.0, 1.0, 9), candidates[how], paths[how])))
+            self.aligned_by, rotation = "best_fit", RigidAlignment.fit(self.pose0, self.pose1, pivots=pivots).rotation
         """how the alignment's rotation was chosen: none, root_rotation, root_part or best_fit (`align`)"""
-        self.alignment, self.paths = candidates[self.aligned_by], paths[self.aligned_by]
+        self.alignment = RigidAlignment(rotation, *(p.copy() for p in pivots))
+        self.paths = self._bone_paths(self.alignment, d0, d1, zero0, zero1)
         self.point1 = SkeletonPoint(self.alignment.apply(self.pose1[root][None])[0], raw1.lengths,
                                     np.ascontiguousarray(self.alignment.rotation.apply(raw1.directions)) if n > 1
                                     else raw1.directions)
@@ -303,11 +301,6 @@ class SkeletonMorph:
         t, scalar = validation.times(times)
         frames = self._decode(t, self.alignment, self.paths)
         return frames[0] if scalar else frames
-
-
-def _travel(frames: np.ndarray) -> float:
-    """How far the joints move through frames (T, n, 3): the summed lengths of their polylines."""
-    return float(np.linalg.norm(np.diff(frames, axis=0), axis=2).sum())
 
 
 def morph_skeleton(parents, pose0, pose1, times, *, align: bool = True) -> np.ndarray:
