@@ -1267,3 +1267,138 @@ def duplicate_faces(faces, n_ids):
                 f, g = run[i], run[i - 1]
                 duplicate[f] = key[f, 1] == key[g, 1] and key[f, 2] == key[g, 2]
     return key, duplicate
+
+
+@njit(cache=True, nogil=True)
+def rigid_groups(order, starts, d0, d1, weight, tolerance, collinear, well_fixed, max_parts):
+    """The rigid parts of a skeleton's bones (`shapespace.rigid_parts`, whose docstring gives the rule).
+
+    order (k,) lists the bones to group, those of one anchor together, longest first; the bones of
+    anchor g are order[starts[g]:starts[g + 1]]. d0, d1 (b, 3) are unit bone directions in the two
+    poses, weight (b,) the bones' mean lengths. Returns part (b,), the first (longest) bone of each
+    bone's part (a bone not in order is its own), and, per first bone, fixed (b,) (the part has
+    bones off one line) and matrices (b, 3, 3), the part's weighted least-squares rotation
+    pose 0 -> pose 1 where fixed. A bone is tried against at most max_parts parts of its anchor;
+    the angle to a part's first bone, which any rotation carrying both within tolerance keeps to
+    2 tolerance, is checked before the 3 x 3 fit."""
+    b = d0.shape[0]
+    part = np.arange(b)
+    fixed = np.zeros(b, dtype=np.bool_)
+    matrices = np.zeros((b, 3, 3))
+    firsts = np.empty(order.size, dtype=np.int64)
+    wide = np.empty(order.size, dtype=np.int64)
+    sine = np.empty(order.size)
+    frozen = np.zeros(order.size, dtype=np.bool_)
+    held = np.zeros((order.size, 3, 3))
+    basis = np.empty(3, dtype=np.int64)
+    for g in range(starts.size - 1):
+        n_parts = 0
+        for a in range(starts[g], starts[g + 1]):
+            i = order[a]
+            joined = False
+            for p in range(min(n_parts, max_parts)):
+                f = firsts[p]
+                change = abs(_dot(d0, f, d0, i) - _dot(d1, f, d1, i))
+                if change > 2.0 * tolerance:
+                    continue
+                if frozen[p]:
+                    if _carry_error(held[p], d0, d1, i) > tolerance:
+                        continue
+                    part[i] = f
+                    joined = True
+                    break
+                s = _sine(d0, f, i)
+                if wide[p] < 0 and s <= collinear:
+                    if change > tolerance:
+                        continue
+                else:
+                    basis[0] = f
+                    count = 1
+                    if wide[p] >= 0:
+                        basis[count] = wide[p]
+                        count += 1
+                    basis[count] = i
+                    count += 1
+                    r = _kabsch(basis[:count], d0, d1, weight, False)
+                    worst = 0.0
+                    for c in range(count):
+                        worst = max(worst, _carry_error(r, d0, d1, basis[c]))
+                    if worst > tolerance:
+                        continue
+                    if max(sine[p], s) >= well_fixed:
+                        frozen[p] = True
+                        held[p] = r
+                part[i] = f
+                if s > sine[p]:
+                    wide[p], sine[p] = i, s
+                joined = True
+                break
+            if not joined:
+                firsts[n_parts], wide[n_parts], sine[n_parts], frozen[n_parts] = i, -1, 0.0, False
+                n_parts += 1
+        for p in range(n_parts):  # a part off one line gets the weighted fit of all its bones
+            f = firsts[p]
+            if sine[p] <= collinear:
+                continue
+            members = order[starts[g]:starts[g + 1]]
+            members = members[part[members] == f]
+            fixed[f] = True
+            matrices[f] = _kabsch(members, d0, d1, weight, True)
+    return part, fixed, matrices
+
+
+@njit(cache=True, nogil=True, inline="always")
+def _dot(u, i, v, j):
+    return u[i, 0] * v[j, 0] + u[i, 1] * v[j, 1] + u[i, 2] * v[j, 2]
+
+
+@njit(cache=True, nogil=True, inline="always")
+def _sine(d, i, j):
+    cx = d[i, 1] * d[j, 2] - d[i, 2] * d[j, 1]
+    cy = d[i, 2] * d[j, 0] - d[i, 0] * d[j, 2]
+    cz = d[i, 0] * d[j, 1] - d[i, 1] * d[j, 0]
+    return np.sqrt(cx * cx + cy * cy + cz * cz)
+
+
+@njit(cache=True, nogil=True, inline="always")
+def _carry_error(r, d0, d1, i):
+    """|r d0[i] - d1[i]|."""
+    e = 0.0
+    for row in range(3):
+        x = r[row, 0] * d0[i, 0] + r[row, 1] * d0[i, 1] + r[row, 2] * d0[i, 2] - d1[i, row]
+        e += x * x
+    return np.sqrt(e)
+
+
+@njit(cache=True, nogil=True)
+def _kabsch(bones, d0, d1, weight, weighted):
+    """The proper rotation (3, 3) that best carries d0[bones] onto d1[bones] (weights weight[bones] if
+    weighted, else equal):
+    `alignment.kabsch` of sum w d1 d0^T, the shortest arc between the lines when the bones are on one."""
+    cov = np.zeros((3, 3))
+    for i in bones:
+        w = weight[i] if weighted else 1.0
+        for r in range(3):
+            for c in range(3):
+                cov[r, c] += w * d1[i, r] * d0[i, c]
+    u, s, vt = np.linalg.svd(cov)
+    if not s[0] > 0.0:
+        return np.eye(3)
+    if s[1] <= 1e-12 * s[0]:
+        return _arc(vt[0], u[:, 0])
+    if np.linalg.det(u @ vt) < 0.0:
+        u[:, 2] = -u[:, 2]
+    return u @ vt
+
+
+@njit(cache=True, nogil=True)
+def _arc(a, b):
+    """The least rotation (3, 3) carrying unit a onto unit b; half a turn about a perpendicular of a when opposite."""
+    c = a[0] * b[0] + a[1] * b[1] + a[2] * b[2]
+    if 1.0 + c <= 1e-12:
+        p = np.array([0.0, -a[2], a[1]]) if abs(a[0]) < 0.9 else np.array([-a[1], a[0], 0.0])
+        p /= np.sqrt(p[0] * p[0] + p[1] * p[1] + p[2] * p[2])
+        return 2.0 * np.outer(p, p) - np.eye(3)
+    v = np.array([a[1] * b[2] - a[2] * b[1], a[2] * b[0] - a[0] * b[2], a[0] * b[1] - a[1] * b[0]])
+    k = np.array([[0.0, -v[2], v[1]], [v[2], 0.0, -v[0]], [-v[1], v[0], 0.0]])
+    return np.eye(3) + k + (k @ k) / (1.0 + c)

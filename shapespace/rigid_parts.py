@@ -14,7 +14,7 @@ BVH does:
   once two of its bones are `WELL_FIXED` apart; until then (two arms leaving a chest are nearly
   opposite) it is fitted to the first bone, the one farthest off its line and the new one.
 - A part whose bones are not all on one line has the least-squares rotation of its bones
-  (`alignment.kabsch`, weighted by length), exact for a rigid part; a part on one line, a single
+  (Kabsch, weighted by length), exact for a rigid part; a part on one line, a single
   bone among them, has the least rotation of its first bone, so a joint with one child keeps the
   paper's SLERP.
 
@@ -30,7 +30,7 @@ from dataclasses import dataclass
 import numpy as np
 from scipy.spatial.transform import Rotation
 
-from .alignment import kabsch
+from . import kernels
 from .sphere import normalize
 
 TOLERANCE = 1e-4
@@ -100,10 +100,7 @@ def least_rotations(a: np.ndarray, b: np.ndarray) -> np.ndarray:
 def anchors(parents: np.ndarray, bones: np.ndarray, zero: np.ndarray) -> np.ndarray:
     """(b,) the joint each bone leaves: its parent, or, through bones of zero length (`zero` (b,) bool,
     in both poses), the first ancestor they start from."""
-    n = parents.shape[0]
-    bone_of = np.full(n, -1, dtype=np.int64)
-    bone_of[bones] = np.arange(bones.size)
-    anchor_of = np.arange(n)  # where a joint sits: itself, or where its zero-length bone starts
+    anchor_of = np.arange(parents.shape[0])  # where a joint sits: itself, or where its zero-length bone starts
     for i, j in enumerate(bones.tolist()):  # depth-first order: a parent is settled before its children
         if zero[i]:
             anchor_of[j] = anchor_of[parents[j]]
@@ -113,89 +110,21 @@ def anchors(parents: np.ndarray, bones: np.ndarray, zero: np.ndarray) -> np.ndar
 def find_rigid_parts(parents: np.ndarray, bones: np.ndarray, d0: np.ndarray, d1: np.ndarray,
                      lengths0: np.ndarray, lengths1: np.ndarray) -> RigidParts:
     """The rigid parts (module docstring) of bones (b,) with unit directions d0, d1 (b, 3) and
-    lengths (b,) in the two poses; a bone of zero length in either pose is a part of its own."""
-    b = bones.size
+    lengths (b,) in the two poses; a bone of zero length in either pose is a part of its own.
+    One compiled pass (`kernels.rigid_groups`): each check is a 3 x 3 fit, a joint costs
+    O(bones x MAX_PARTS)."""
     zero0, zero1 = lengths0 == 0.0, lengths1 == 0.0
     anchor = anchors(parents, bones, zero0 & zero1)
-    part = np.arange(b, dtype=np.int64)
-    counts = np.bincount(anchor, minlength=parents.shape[0])
     weight = 0.5 * (lengths0 + lengths1)
-    rotations: dict[int, np.ndarray] = {}
-    for joint in np.flatnonzero(counts > 1).tolist():
-        members = np.flatnonzero((anchor == joint) & ~zero0 & ~zero1)
-        if members.size < 2:
-            continue
-        members = members[np.argsort(-weight[members], kind="stable")]
-        for label, group in _group(members, d0, d1):
-            part[group] = label
-            if label in rotations or len(group) < 2:
-                continue
-            pairs = d0[group], d1[group]
-            if _off_line(pairs[0]):
-                w = weight[group] / weight[group].sum()
-                rotations[label] = kabsch(np.einsum("k,ki,kj->ij", w, pairs[1], pairs[0])).as_rotvec()
-    labels, part = np.unique(part, return_inverse=True)
-    fixed = np.array([int(label) in rotations for label in labels], dtype=bool)
-    out = np.zeros((labels.size, 3))
-    for k, label in enumerate(labels.tolist()):
-        if label in rotations:
-            out[k] = rotations[label]
-    return RigidParts(part.astype(np.int64), anchor, out, fixed, np.bincount(part, minlength=labels.size))
-
-
-def _off_line(directions: np.ndarray) -> bool:
-    """True when the unit directions (k, 3) are not all on the line of the first."""
-    return bool((np.linalg.norm(np.cross(directions[0], directions), axis=1) > COLLINEAR).any())
-
-
-def _group(members: np.ndarray, d0: np.ndarray, d1: np.ndarray) -> list[tuple[int, list[int]]]:
-    """Greedy parts of one joint's bones `members` (longest first): (label, bones) per part, the label
-    a bone of the part. Each check costs one 3 x 3 fit, so a joint costs O(bones x MAX_PARTS)."""
-    parts: list[_Part] = []
-    for i in members.tolist():
-        for part in parts[:MAX_PARTS]:
-            if part.takes(i, d0, d1):
-                break
-        else:
-            parts.append(_Part([i]))
-    return [(p.bones[0], p.bones) for p in parts]
-
-
-@dataclass(eq=False)
-class _Part:
-    """A part being grown: its bones, the one farthest off the first's line (`wide`, with the sine of
-    its angle to it) and, once that sine reaches `WELL_FIXED`, the rotation the two fix."""
-
-    bones: list[int]
-    wide: int | None = None
-    sine: float = 0.0
-    matrix: np.ndarray | None = None
-
-    def takes(self, i: int, d0: np.ndarray, d1: np.ndarray) -> bool:
-        """Add bone i if the part's rotation carries it within `TOLERANCE`: the fixed rotation; else,
-        while the part is near one line (its rotation about the line ill-fixed), the rotation fitted
-        to the first bone, the widest and i, which must carry all three; with nothing off the
-        line yet and i on it, i must keep its angle to the first bone."""
-        if self.matrix is not None:
-            if np.linalg.norm(self.matrix @ d0[i] - d1[i]) > TOLERANCE:
-                return False
-            self.bones.append(i)
-            return True
-        first = self.bones[0]
-        sine = float(np.linalg.norm(np.cross(d0[first], d0[i])))
-        basis = [first] + ([self.wide] if self.wide is not None else []) + [i]
-        if len(basis) == 2 and sine <= COLLINEAR:
-            if abs(float(d0[first] @ d0[i]) - float(d1[first] @ d1[i])) > TOLERANCE:
-                return False
-        else:
-            b = np.asarray(basis)
-            r = kabsch(d1[b].T @ d0[b]).as_matrix()
-            if (np.linalg.norm(d0[b] @ r.T - d1[b], axis=1) > TOLERANCE).any():
-                return False
-            if max(self.sine, sine) >= WELL_FIXED:
-                self.matrix = r
-        self.bones.append(i)
-        if sine > self.sine:
-            self.wide, self.sine = i, sine
-        return True
-
+    grouped = np.flatnonzero(~zero0 & ~zero1)
+    grouped = grouped[np.lexsort((-weight[grouped], anchor[grouped]))]  # by anchor, longest first
+    starts = np.flatnonzero(np.r_[True, np.diff(anchor[grouped]) != 0, True]) if grouped.size else np.zeros(1, np.int64)
+    first, fixed_bone, matrices = kernels.rigid_groups(grouped, starts, np.ascontiguousarray(d0, dtype=np.float64),
+                                                       np.ascontiguousarray(d1, dtype=np.float64), weight, TOLERANCE,
+                                                       COLLINEAR, WELL_FIXED, MAX_PARTS)
+    labels, part = np.unique(first, return_inverse=True)
+    fixed = fixed_bone[labels]
+    rotations = np.zeros((labels.size, 3))
+    if fixed.any():
+        rotations[fixed] = Rotation.from_matrix(matrices[labels[fixed]]).as_rotvec()
+    return RigidParts(part.astype(np.int64), anchor, rotations, fixed, np.bincount(part, minlength=labels.size))

@@ -2,7 +2,7 @@
 
 The kernels are compiled with ``cache=True``: the first process that runs them writes machine
 code to numba's cache (``NUMBA_CACHE_DIR``), later processes load it. `warm_up` runs a tiny
-morph through every kernel (skeleton frames, the polygon, averaging and exponential walks, the
+morph through every kernel (a skeleton's rigid parts and frames, the polygon, averaging and exponential walks, the
 per-face walk and the refinement of ``lsq``) and writes the faces of a stream header, so a
 container built with ``python -m shapespace.warmup`` or a worker that calls it before it
 reports ready never makes a request pay the compile (about 14 s into an empty cache on the 2-core machine; loading a filled cache
@@ -29,6 +29,7 @@ _OCTAHEDRON = np.array([[1, 0, 0], [-1, 0, 0], [0, 1, 0], [0, -1, 0], [0, 0, 1],
 _FACES = np.array([[0, 2, 4], [2, 1, 4], [1, 3, 4], [3, 0, 4], [2, 0, 5], [1, 2, 5], [3, 1, 5], [0, 3, 5]])
 _FOLDED = _OCTAHEDRON * [1.0, 1.0, 0.5] + [[0.0, 0.0, 0.3 * x] for x in _OCTAHEDRON[:, 0]]
 _STRIP = np.array([[0, 1, 2], [2, 1, 3]])
+_FORK = (np.array([[0, 0, 0], [1, 0, 0], [0, 1, 0], [2, 0, 0.0]]), np.array([[0, 0, 0], [0, 1, 0], [-1, 0, 0], [0, 2, 0.0]]))
 _SHEET = np.array([[0, 0, 0], [1, 0, 0], [0, 1, 0], [1, 1, 0.0]])
 
 
@@ -36,7 +37,7 @@ def warm_up() -> float:
     """Run every kernel once on tiny inputs; returns the seconds it took (compile or cache load)."""
     start = time.perf_counter()
     times = np.array([0.0, 0.5, 1.0])
-    SkeletonMorph([-1, 0, 1], [[0, 0, 0], [1, 0, 0], [2, 0, 0]], [[0, 0, 0], [0, 1, 0], [0, 2, 0]])(times)
+    SkeletonMorph([-1, 0, 0, 1], *_FORK)(times)  # a joint with two bones: the rigid parts too
     MeshMorph(_STRIP, _SHEET, _SHEET + [[0, 0, 0], [0, 0, 0], [0, 0, 0], [0, 0, 0.5]], method="polygon")(times)
     for method, options in (("averaging", {}), ("exponential", {}), ("lsq", {"iterations": 1})):
         MeshMorph(_FACES, _OCTAHEDRON, _FOLDED, method=method, **options)(times)
