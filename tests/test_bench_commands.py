@@ -36,10 +36,12 @@ QUICK = {  # the README's command -> the arguments run here (the same tables, th
     "python -m bench.compare": ["--quick", "--no-peers"],
     "python -m bench.core": ["--quick"],
     "python -m bench.order": [],
+    "python -m bench.skeletons": [],
     "python -m bench.stream": ["--quick"],
 }
 ELSEWHERE = {"python -m bench.assets"}
-MACHINE_LINE = {"python -m bench.compare", "python -m bench.core", "python -m bench.stream"}
+MACHINE_LINE = {"python -m bench.compare", "python -m bench.core", "python -m bench.skeletons",
+                "python -m bench.stream"}
 ROUNDING = 1e-12  # figures both below this are rounding, not results
 # tables of which the README shows some rows: bench.core's first table there holds the polygons
 # alone (the other meshes' rows are bench.compare's, with more columns)
@@ -78,7 +80,8 @@ for _table in tables(README):
 def is_figure(column: str) -> bool:
     """A quality figure the code computes, the same on every machine (to rounding)."""
     return (column in {"Q", "RMS rel. edge error", "RMS normal error (deg)", "largest / median step", "default Q",
-                       "best peer", "peer Q", "default / peer Q", "RMS difference / mean edge length", "Q at t=0.5"}
+                       "best peer", "peer Q", "default / peer Q", "RMS difference / mean edge length", "Q at t=0.5",
+                       "rigid-angle change (deg)", "spin at t=1/2 (deg)", "bone-length error"}
             or column.startswith(("t = ", "K=")))
 
 
