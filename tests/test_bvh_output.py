@@ -89,8 +89,10 @@ def test_bvh_is_a_document_output_with_its_media_type():
     assert table["text/plain"] == "bvh" and table["application/octet-stream"] == "f32"
 
 
-def chain_with_branch(seed: int = 3) -> tuple[np.ndarray, list[str], np.ndarray, np.ndarray]:
-    """A rigid skeleton (same bone lengths in both poses) whose joint 2 has two non-zero children."""
+def chain_with_branch(seed: int = 3, rigid: bool = False) -> tuple[np.ndarray, list[str], np.ndarray, np.ndarray]:
+    """A rigid skeleton (same bone lengths in both poses) whose joints 0 and 2 have two non-zero
+    children; with `rigid`, each joint's children turn by one rotation between the poses (a pelvis,
+    a chest)."""
     rng = np.random.default_rng(seed)
     parents = np.array([-1, 0, 1, 2, 3, 2, 5, 0])
     names = ["hips", "spine", "chest", "arm_l", "hand_l", "arm_r", "hand_r", "leg"]
@@ -104,7 +106,10 @@ def chain_with_branch(seed: int = 3) -> tuple[np.ndarray, list[str], np.ndarray,
         return p
 
     pose0 = pose(Rotation.identity(len(parents)), np.zeros(3))
-    pose1 = pose(Rotation.from_rotvec(rng.normal(scale=0.8, size=(len(parents), 3))), np.array([1.0, 0.5, -2.0]))
+    turns = rng.normal(scale=0.8, size=(len(parents), 3))
+    if rigid:
+        turns[5], turns[7] = turns[3], turns[1]  # arm_r with arm_l, leg with spine
+    pose1 = pose(Rotation.from_rotvec(turns), np.array([1.0, 0.5, -2.0]))
     return parents, names, pose0, pose1
 
 
@@ -124,6 +129,25 @@ def test_json_skeleton_round_trips_through_bvh():
     offsets = dict(zip(oracle.names, np.asarray(oracle.offsets)))
     np.testing.assert_allclose(offsets["hand_l"], pose0[4] - pose0[3], rtol=0, atol=1e-12)
     np.testing.assert_allclose(offsets["hips"], pose0[0], rtol=0, atol=1e-12)
+
+
+def test_json_skeleton_whose_branches_move_rigidly_needs_no_position_channels():
+    """The morph turns a rigid chest and pelvis as one part, so the BVH carries them by their joints'
+    rotations alone, as a rig does, and still poses every frame where the morph has it (to the
+    rounding of an Euler round trip)."""
+    parents, names, pose0, pose1 = chain_with_branch(rigid=True)
+    job = skeleton_job(SkeletonSpec(parents, names, pose0, pose1), Timing(frames=9, fps=30), "bvh")
+    text = job.render()
+    positions, _ = frames_of(job)
+    clip = read_bvh(text, filename="out.bvh")
+    channels = dict(zip(clip.names, clip.channels))
+    assert all(len(channels[name]) == 3 for name in names[1:]), channels
+    mine, _ = bvh_poses(clip, list(range(clip.frame_count)))
+    theirs = np.stack([oracles.BVH(text.decode("utf-8")).pose(f)[0] for f in range(clip.frame_count)])
+    scale = float(np.ptp(positions.reshape(-1, 3), axis=0).max())
+    index = [names.index(name) for name in clip.names]
+    assert np.abs(mine - positions[:, index]).max() <= 1e-14 * scale  # 2.4e-16 measured
+    assert np.abs(theirs - positions[:, index]).max() <= 1e-14 * scale  # measured 2.4e-16
 
 
 def test_json_skeleton_with_stretching_bones_and_rotations():

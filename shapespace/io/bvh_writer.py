@@ -7,9 +7,11 @@ frame: every joint has ``Zrotation Yrotation Xrotation`` channels, the root also
 Yposition Zposition`` first, and the OFFSETs are the bones of the first frame (in the parent
 joint's frame when the morph has orientations). A JSON joint whose bone a rigid BVH cannot carry
 gets position channels too, so the file still poses every joint where the morph has it: a bone
-whose length changes between the poses, and every child but the first of a joint with several
-non-zero bones (the morph moves each bone on its own great circle, so sibling bones do not keep
-their angle).
+whose length changes between the poses, and a bone that does not move rigidly with its joint's
+first non-zero bone (and the siblings that do) over the frames. The morph turns the bones that
+leave one joint and keep their angles between the poses as one rigid part (`shapespace.rigid_parts`),
+so a pelvis or a hand is carried by its joint's rotation alone; a sibling that bends against the
+others needs its own position.
 
 Rotations: each joint's world rotation is the morph's orientation (identity, or the parent's,
 without orientations) turned by the least rotation that carries the OFFSETs of its children onto
@@ -35,6 +37,9 @@ from .streams import HEADER_OVERHEAD, TEXT_COORDINATE
 
 _POSITIONS = ("Xposition", "Yposition", "Zposition")
 _ROTATIONS = ("Zrotation", "Yrotation", "Xrotation")
+RIGID = 1e-9
+"""largest distance (on unit directions) at which a joint's bones count as moved by one rotation: the
+morph keeps a rigid part to rounding (1e-14), a bend the BVH could not carry is far larger"""
 KINDS = ("skeleton",)
 """the morph kinds the BVH output is for"""
 
@@ -98,11 +103,15 @@ def _built_hierarchy(parents: np.ndarray, names: list[str] | None, frames: np.nd
                              axis=2)
     scale = max(float(np.ptp(frames.reshape(-1, 3), axis=0).max()), 1e-300)
     stretched = np.abs(lengths - np.linalg.norm(offsets, axis=1)).max(axis=0) > 1e-12 * scale
-    moving = np.zeros(n, dtype=bool)  # carried by position channels, not by the parent's rotation
+    moving = stretched.copy()  # carried by position channels, not by the parent's rotation
     for j in range(n):
         nonzero = [c for c in children[j] if np.linalg.norm(offsets[c]) > 1e-12 * scale and not stretched[c]]
-        moving[nonzero[1:]] = True
-    moving |= stretched
+        carried = nonzero[:1]
+        for c in nonzero[1:]:
+            if _rigid(frames[:, carried + [c]] - frames[:, [j]], offsets[carried + [c]]):
+                carried.append(c)
+            else:
+                moving[c] = True
     safe = _safe_names(names, n)
     index = {j: i for i, j in enumerate(order)}
     channels = []
@@ -116,6 +125,18 @@ def _built_hierarchy(parents: np.ndarray, names: list[str] | None, frames: np.nd
     return Hierarchy([safe[j] for j in order], np.array([index[parents[j]] if parents[j] >= 0 else -1 for j in order],
                                                         dtype=np.int64),
                      offsets[order], tuple(channels), np.asarray(order, dtype=np.int64))
+
+
+def _rigid(bones: np.ndarray, offsets: np.ndarray) -> bool:
+    """True when one rotation per frame carries the directions of `offsets` (d, 3) onto those of
+    `bones` (k, d, 3) within `RIGID` (Kabsch per frame, stacked)."""
+    a = offsets / np.linalg.norm(offsets, axis=1, keepdims=True)
+    b = bones / np.linalg.norm(bones, axis=2, keepdims=True)
+    u, _, vt = np.linalg.svd(np.einsum("kdi,dj->kij", b, a))
+    flip = np.linalg.det(u @ vt) < 0.0
+    u[flip, :, 2] *= -1.0
+    carried = np.einsum("kij,dj->kdi", u @ vt, a)
+    return bool(np.linalg.norm(carried - b, axis=2).max() <= RIGID)
 
 
 def _swing(a: np.ndarray, b: np.ndarray) -> Rotation:
