@@ -24,7 +24,7 @@ from tests import oracles
 from tests.shapes import DATA
 
 BVH = DATA / "bvh" / "01_01.bvh"
-TOLERANCE = 1e-6
+TOLERANCE = 5e-14  # of the size; the readers pose the written frames to 8e-16 (01_01, a JSON chain)
 
 
 def frames_of(job) -> tuple[np.ndarray, np.ndarray | None]:
