@@ -3,7 +3,7 @@
 A morph request (``POST /v1/meshes/morph``, ``POST /v1/skeletons/morph``) or an encode
 request (``POST /v1/meshes/encode``, ``POST /v1/skeletons/encode``) takes a slot of its
 worker's `Admission` after its whole body has been read (within `body_timeout_seconds` and the
-body budget, see `app.routes.read_body`: a slow client never holds a slot), and holds it for
+body budget, see `app.routes.bodies.read_body`: a slow client never holds a slot), and holds it for
 the whole response: parsing and building the core morph, every decoded frame of a stream or of
 a glTF document, until the last byte is sent, the stream fails or the client goes away.
 `AdmissionMiddleware` releases the slot when the request's ASGI call returns, whatever ended it.

@@ -45,7 +45,8 @@ from uvicorn.protocols.http.h11_impl import H11Protocol
 
 from app import memory, observability, problems
 from app.admission import Admission, AdmissionMiddleware
-from app.routes import OPENAPI_MODELS, UPLOAD_SCHEMAS, health, meshes, pages, skeletons
+from app.routes import health, meshes, pages, skeletons
+from app.routes.openapi import OPENAPI_MODELS, UPLOAD_SCHEMAS
 from app.settings import Settings
 from shapespace import __version__
 
@@ -144,7 +145,7 @@ class HeaderTimeoutProtocol(H11Protocol):
     request's headers within `header_timeout_seconds` of connecting (or of the first byte of a
     later request on a keep-alive connection) is closed. uvicorn itself times only the idle
     time between requests (keep-alive), so a client trickling header bytes held a connection
-    forever. The body has its own timeout (`app.routes.read_body`)."""
+    forever. The body has its own timeout (`app.routes.bodies.read_body`)."""
 
     _header_timer: asyncio.TimerHandle | None = None
 

@@ -54,7 +54,7 @@ def test_raw_float64_poses_morph_as_their_json(client):
 
 def test_large_parts_stay_in_memory_and_never_roll_over_to_disk(client, monkeypatch):
     """The body is read whole before the form is parsed, so a part past Starlette's default spool
-    size of 1 MB is not written to a temporary file and read back (app.routes sets the spool size)."""
+    size of 1 MB is not written to a temporary file and read back (app.routes.bodies sets the spool size)."""
     import tempfile
 
     def no_disk(self):

@@ -12,7 +12,7 @@ import hmac
 
 import pytest
 
-import app.routes
+import app.routes.dependencies
 
 SKELETON = {"parents": [-1, 0], "pose0": [[0, 0, 0], [1, 0, 0]], "pose1": [[0, 0, 0], [0, 1, 0]], "frames": 3}
 MESH = {"faces": [[0, 1, 2], [0, 2, 3]], "pose0": [[0, 0, 0], [1, 0, 0], [1, 1, 0], [0, 1, 0]],
@@ -80,7 +80,7 @@ def test_every_key_is_compared_in_constant_time(make_client, monkeypatch):
         calls.append((a, b))
         return original(a, b)
 
-    monkeypatch.setattr(app.routes.hmac, "compare_digest", counting)
+    monkeypatch.setattr(app.routes.dependencies.hmac, "compare_digest", counting)
     c = make_client(api_keys=["alpha", "beta", "gamma"])
     assert c.post("/v1/skeletons/morph", json=SKELETON, headers={"Authorization": "Bearer alpha"}).status_code == 200
     assert [b for _, b in calls] == [b"alpha", b"beta", b"gamma"], "a match must not stop the comparisons"

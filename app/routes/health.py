@@ -23,7 +23,8 @@ from prometheus_client import Gauge
 
 from app import schemas
 from app.problems import Problem
-from app.routes import AUTH_RESPONSES, StatsDep, require_api_key
+from app.routes.dependencies import StatsDep, require_api_key
+from app.routes.openapi import AUTH_RESPONSES
 from app.settings import SettingsDep
 from shapespace import __version__, blas, lsq, warmup
 from shapespace.io.registry import upload_formats

@@ -1,8 +1,9 @@
 """Mesh resource: POST /v1/meshes/morph, POST /v1/meshes/encode, PUT /v1/meshes/topologies.
 
 A morph takes a JSON body (faces and two poses) or a multipart upload (two mesh files of one
-connectivity, or one glTF/GLB with morph targets). The `MeshJobDep` dependency parses and
-validates everything and builds the core `MeshMorph` before the route answers.
+connectivity, or one glTF/GLB with morph targets). The `MeshJobDep` dependency
+(`app.routes.dependencies`) parses and validates everything and builds the core `MeshMorph`
+before the route answers.
 
 PUT /v1/meshes/topologies stores faces under their content address (`shapespace.topologies`),
 so that morphs and encodes may name them (`topology`) instead of sending them; GET
@@ -18,32 +19,23 @@ from fastapi import APIRouter, Depends, Path, Request
 from fastapi.responses import Response
 
 from app import schemas, streaming, translate
-from app.problems import PROBLEM_MEDIA_TYPE
-from app.routes import (
+from app.routes.dependencies import MeshJobDep, StatsDep, admitted_body, encoding_response, require_api_key
+from app.routes.openapi import (
     AUTH_RESPONSES,
     ENCODE_RESPONSES,
     ERROR_RESPONSES,
     MORPH_RESPONSES,
-    StatsDep,
-    admitted_body,
-    encoding_response,
-    morph_job_dependency,
+    PROBLEM_CONTENT,
     request_body,
-    require_api_key,
-    upload_fields,
 )
 from app.settings import SettingsDep
-from shapespace.jobs import MorphJob
 from shapespace.topologies import ID_PATTERN
 
 router = APIRouter(prefix="/meshes", tags=["meshes"], dependencies=[Depends(require_api_key)])
 
 TOPOLOGIES = "/topologies"
 _UNKNOWN = {404: {"description": "No faces with this id on this worker (never sent here, or evicted): send the "
-                  "faces again", "content": {PROBLEM_MEDIA_TYPE: {"schema": {"$ref": "#/components/schemas/Problem"}}}}}
-
-MeshJobDep = Annotated[MorphJob, Depends(morph_job_dependency(
-    translate.mesh_job_from_json, translate.mesh_job_from_upload, tuple(upload_fields("mesh")), "mesh"))]
+                  "faces again", **PROBLEM_CONTENT}}
 
 
 @router.post("/morph", summary="Morph a triangle mesh between two poses",

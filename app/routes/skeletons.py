@@ -2,36 +2,21 @@
 
 A morph takes a JSON body (parents or named joints, two poses) or a multipart upload (a BVH
 clip with two frame numbers, or a skinned glTF/GLB with two times). The `SkeletonJobDep`
-dependency parses and validates everything and builds the core `SkeletonMorph` before the
-route answers.
+dependency (`app.routes.dependencies`) parses and validates everything and builds the core
+`SkeletonMorph` before the route answers.
 """
 
 from __future__ import annotations
-
-from typing import Annotated
 
 from fastapi import APIRouter, Depends, Request
 from fastapi.responses import Response
 
 from app import schemas, streaming, translate
-from app.routes import (
-    ENCODE_RESPONSES,
-    MORPH_RESPONSES,
-    StatsDep,
-    encoding_response,
-    morph_job_dependency,
-    request_body,
-    require_api_key,
-    upload_fields,
-)
+from app.routes.dependencies import SkeletonJobDep, StatsDep, encoding_response, require_api_key
+from app.routes.openapi import ENCODE_RESPONSES, MORPH_RESPONSES, request_body
 from app.settings import SettingsDep
-from shapespace.jobs import MorphJob
 
 router = APIRouter(prefix="/skeletons", tags=["skeletons"], dependencies=[Depends(require_api_key)])
-
-SkeletonJobDep = Annotated[MorphJob, Depends(morph_job_dependency(
-    translate.skeleton_job_from_json, translate.skeleton_job_from_upload, tuple(upload_fields("skeleton")),
-    "skeleton"))]
 
 
 @router.post("/morph", summary="Morph a skeleton between two poses",

@@ -4,6 +4,10 @@ A stream is lazy: the request goes out when the stream is entered (``with``), it
 `open`-ed; retries (refused connections, 503) happen then, before any frame is yielded. After
 that the stream is one-shot: frames are decoded as their bytes arrive and the response is
 closed at the end record, on any error, on `close`, and when a ``with`` block is left.
+
+A stream sends through its client, but knows it only by the two calls it makes (`Sender`,
+`AsyncSender`: send the prepared request, fetch its document): the client modules import the
+streams, never the other way round.
 """
 
 from __future__ import annotations
@@ -11,7 +15,7 @@ from __future__ import annotations
 import os
 from collections.abc import AsyncIterator, Iterator
 from pathlib import Path
-from typing import TYPE_CHECKING, Any
+from typing import Any, Protocol
 
 import httpx
 import numpy as np
@@ -20,11 +24,31 @@ from ._base import MEDIA_TYPES, MorphRequest, check_document_format, document_fo
 from ._errors import StreamError
 from ._wire import END, Frame, StreamReader
 
-if TYPE_CHECKING:
-    from ._async import AsyncClient
-    from ._client import Client
-
 __all__ = ["AsyncFrameStream", "FrameStream"]
+
+
+class Sender(Protocol):
+    """What a `FrameStream` needs of its client (`Client` has it)."""
+
+    def _send_request(self, request: MorphRequest, fmt: str | None, *, stream: bool = False,
+                      timeout: float | None = None) -> httpx.Response:
+        """Send `request` asking for `fmt` (with the client's retries); with ``stream=True`` the
+        body is left unread for the stream."""
+
+    def _document(self, request: MorphRequest, fmt: str, timeout: float | None = None) -> bytes:
+        """The same request's glTF document (`fmt` ``glb`` or ``gltf``), read whole."""
+
+
+class AsyncSender(Protocol):
+    """What an `AsyncFrameStream` needs of its client (`AsyncClient` has it): `Sender`'s calls,
+    as coroutines."""
+
+    async def _send_request(self, request: MorphRequest, fmt: str | None, *, stream: bool = False,
+                            timeout: float | None = None) -> httpx.Response:
+        """As `Sender._send_request`."""
+
+    async def _document(self, request: MorphRequest, fmt: str, timeout: float | None = None) -> bytes:
+        """As `Sender._document`."""
 
 
 def _check_content_type(response: httpx.Response, fmt: str) -> None:
@@ -115,7 +139,7 @@ class FrameStream(_StreamBase):
     `write`.
     """
 
-    def __init__(self, client: Client, request: MorphRequest):
+    def __init__(self, client: Sender, request: MorphRequest):
         super().__init__(request)
         self._client = client
         self._chunks: Iterator[bytes] | None = None
@@ -229,7 +253,7 @@ class AsyncFrameStream(_StreamBase):
     `collect`, `download` and `write` are coroutines. Ends short only with `StreamError`.
     """
 
-    def __init__(self, client: AsyncClient, request: MorphRequest):
+    def __init__(self, client: AsyncSender, request: MorphRequest):
         super().__init__(request)
         self._client = client
         self._chunks: AsyncIterator[bytes] | None = None
