@@ -253,7 +253,7 @@ class Metrics:
         self.slots = Gauge("shapespace_morph_slots", "Morph slots (max_concurrent_morphs, summed over workers)",
                            multiprocess_mode="livesum", registry=r)
 
-    # shapespace.cache.TopologyCache listener
+    # shapespace.cache.PrecomputeCache listener
     def topology_cache_event(self, name: str) -> None:
         self.topology_cache.labels(result=name).inc()
 

@@ -23,14 +23,13 @@ from collections.abc import AsyncIterator
 from typing import Any
 
 import anyio
-import numpy as np
 from fastapi import Request
 from fastapi.responses import Response, StreamingResponse
 
 from app.problems import Problem, problem_of
 from shapespace.io.registry import output
 from shapespace.io.streams import Encoder
-from shapespace.jobs import MorphJob
+from shapespace.jobs import Collected, MorphJob, stream_bytes
 
 log = logging.getLogger("app")
 
@@ -75,11 +74,7 @@ async def frame_stream(job: MorphJob, encoder: Encoder, header: bytes, stats: St
 
     def step() -> bytes | None:
         batch = next(batches, None)
-        if batch is None:
-            return None
-        return b"".join(encoder.frame(batch.start + i, float(t), batch.positions[i],
-                                      None if batch.rotations is None else batch.rotations[i])
-                        for i, t in enumerate(batch.times))
+        return None if batch is None else stream_bytes(encoder, batch)
 
     loop = asyncio.get_running_loop()
 
@@ -145,19 +140,16 @@ async def respond(job: MorphJob, request: Request, stats: Stats) -> Response:
         header = encoder.header(job.header(), job.header_written())
         return FrameStreamResponse(frame_stream(job, encoder, header, stats), media_type=entry.media_type,
                                    headers={**STREAM_HEADERS, **cache_header(job)})
-    frames = np.empty((job.times.size, job.count, 3))
-    rotations = np.empty((job.times.size, job.count, 4)) if job.orientations else None
+    collected = Collected(job)
     batches = job.batches()
     while not await request.is_disconnected():
         batch = await anyio.to_thread.run_sync(next, batches, None)
         if batch is None:
-            data = await anyio.to_thread.run_sync(job.document, frames, rotations)
+            data = await anyio.to_thread.run_sync(collected.document)
             stats.add("documents")
             return Response(data, media_type=entry.media_type,
                             headers={"Content-Disposition": f'attachment; filename="{job.name}.{job.format}"',
                                      **cache_header(job)})
-        frames[batch.start:batch.start + batch.times.size] = batch.positions
-        if rotations is not None:
-            rotations[batch.start:batch.start + batch.times.size] = batch.rotations
+        collected.add(batch)
     # Nobody reads this; 499 (nginx's "client closed request") keeps the access log honest.
     return Response(status_code=499)

@@ -18,14 +18,14 @@ a refused job costs no precomputation. What is left is per-frame work: `MorphJob
 from __future__ import annotations
 
 from collections.abc import Callable, Iterator
-from concurrent.futures import Future, ThreadPoolExecutor
+from concurrent.futures import Future
 from dataclasses import dataclass
 from dataclasses import field as dataclass_field
 from typing import Any
 
 import numpy as np
 
-from .cache import TopologyCache
+from .cache import PrecomputeCache
 from .errors import MissingInputError, NonFiniteError, OutputTooLargeError, ShapeSpaceError, WorkLimitError
 from .io.registry import check_kind, output
 from .kinematics import continuous_quaternions
@@ -77,16 +77,14 @@ class MorphJob:
     """(m, 3, 2) texture coordinates of the input mesh's face corners (`MeshSpec.corner_uvs`): TEXCOORD_0 of
     glb/gltf (seam vertices split, `shapespace.io.texcoords`), ``vt`` of obj"""
     checked: dict[float, Future] = dataclass_field(default_factory=dict)
-    """the first mesh frame the morph computes (n, 3, caller order), by t, decoded or being decoded: for 'lsq' the
-    check's walk, solved on a thread of its own from the moment that walk is done (while it is checked and the
-    header is made and sent); for the other methods the frame the check decoded. The stream answers it, not
-    decodes it again"""
+    """the first mesh frame the morph computes (n, 3, caller order), by t, decoded or being decoded: what the
+    decoder's `first_frame` answers (`FirstFrame.answer`). The stream answers it, not decodes it again"""
     faces_text: Any = None
     """the mesh's faces as JSON text (an `orjson.Fragment`), when written beside the build: what a JSON header
     writes for its `faces` (`header_written`)"""
     walks: dict[float, Future] = dataclass_field(default_factory=dict)
-    """'lsq' walks begun for the stream (`MeshMorph.frames`), by t: the frame after the checked one, walked on the
-    early solve's thread once that solve is done and the check has passed (so the two do not compete for a core)"""
+    """work the decoder began for the stream while the first frame was checked (`MeshMorph.first_frame`), by t:
+    handed back to `MeshMorph.frames`"""
 
     @property
     def interpolation(self) -> str:
@@ -204,10 +202,39 @@ class MorphJob:
 
     def render(self) -> bytes:
         """The document decoded and written in one call (for scripts and the command line)."""
-        batches = list(self.batches())
-        positions = np.concatenate([b.positions for b in batches])
-        rotations = np.concatenate([b.rotations for b in batches]) if self.orientations else None
-        return self.document(positions, rotations)
+        collected = Collected(self)
+        for batch in self.batches():
+            collected.add(batch)
+        return collected.document()
+
+
+class Collected:
+    """Every frame of a job, filled in batch by batch, then written as the job's document: the one
+    "drain, then write" of the service's documents and of `MorphJob.render`."""
+
+    def __init__(self, job: MorphJob):
+        self.job = job
+        self.frames = np.empty((job.times.size, job.count, 3))
+        self.rotations = np.empty((job.times.size, job.count, 4)) if job.orientations else None
+
+    def add(self, batch: Batch) -> None:
+        """Keep one batch's positions (and orientations) in their frames' rows."""
+        rows = slice(batch.start, batch.start + batch.times.size)
+        self.frames[rows] = batch.positions
+        if self.rotations is not None:
+            self.rotations[rows] = batch.rotations
+
+    def document(self) -> bytes:
+        """The document of every frame added (`MorphJob.document`)."""
+        return self.job.document(self.frames, self.rotations)
+
+
+def stream_bytes(encoder: Any, batch: Batch) -> bytes:
+    """One batch's frames as a stream encoder's bytes (`shapespace.io.streams.Encoder.frame` per frame):
+    the one place a batch becomes stream bytes, for the service's streams and the command line's."""
+    return b"".join(encoder.frame(batch.start + i, float(t), batch.positions[i],
+                                  None if batch.rotations is None else batch.rotations[i])
+                    for i, t in enumerate(batch.times))
 
 
 def check_output(fmt: str, kind: str, n: int, k: int, faces: int, limits: Limits, *, orientations: bool,
@@ -283,7 +310,7 @@ def _renamed(build: Callable[[], Any], rename: dict[str, str]) -> Any:
         raise
 
 
-def build_mesh(spec: MeshSpec, *, method: str | None = None, cache: TopologyCache | None = None) -> MeshMorph:
+def build_mesh(spec: MeshSpec, *, method: str | None = None, cache: PrecomputeCache | None = None) -> MeshMorph:
     """The core morph of a mesh spec (`method` overrides the spec's; encoding uses 'linear'),
     its pose-independent part looked up in and kept in `cache` when given."""
     options = resolve_options({k: v for k, v in spec.options.items() if v is not None})
@@ -305,7 +332,7 @@ def build_skeleton(spec: SkeletonSpec) -> SkeletonMorph:
 
 
 def mesh_job(spec: MeshSpec, timing: Timing, fmt: str, limits: Limits = Limits(),
-             on_decode: Callable[[int], None] | None = None, cache: TopologyCache | None = None) -> MorphJob:
+             on_decode: Callable[[int], None] | None = None, cache: PrecomputeCache | None = None) -> MorphJob:
     """A checked, built mesh morph that answers in `fmt` (a registered output); `cache`: the
     process's topology cache (`shapespace.cache`), None for none."""
     check_kind(fmt, "mesh")
@@ -392,13 +419,12 @@ def _check_not_collapsed(job: MorphJob, pose0: np.ndarray, pose1: np.ndarray | N
 
     A skeleton morph is checked on both end frames. A mesh morph answers its ends with the poses
     themselves (`MeshMorph.input_at`), so it is checked on the first frame it computes (the
-    first time of the answer that is not 0 or 1; none: nothing to check): 'lsq' on that frame's
-    walk before the solve (`MeshMorph.anchored`), the solve started on a thread of its own
-    (`_solve_early`) as soon as the walk is done, while the walk is checked (refused, its result
-    is dropped), other methods on the decoded frame; the stream answers either. A
-    frame between the poses collapses when it spans less than 1e-6 of the smaller pose; 'linear'
-    is not held to that (its frame half way between a shape and its point reflection is a
-    point)."""
+    first time of the answer that is not 0 or 1; none: nothing to check), as its decoder gives
+    it (`MeshMorph.first_frame`: for 'lsq' the frame of its walk before the solve, which runs
+    meanwhile; refused, the solve's result is dropped); the stream answers that frame. A frame
+    between the poses collapses when it spans less than 1e-6 of the smaller pose; a decoder whose
+    frames may collapse for sound poses ('linear': half way between a shape and its point
+    reflection) is not held to that."""
     if len(pose0) < 2:
         return
     if job.kind == "mesh":
@@ -411,73 +437,25 @@ def _check_not_collapsed(job: MorphJob, pose0: np.ndarray, pose1: np.ndarray | N
 
 
 def _check_first_computed(job: MorphJob, pose0: np.ndarray, pose1: np.ndarray) -> None:
-    """`_check_not_collapsed` for a mesh morph."""
+    """`_check_not_collapsed` for a mesh morph: the decoder gives the frame to check and what the
+    stream answers for it (`MeshMorph.first_frame`), and is told how the check ended."""
     morph = job.morph
     computed = [t for t in job.times.tolist() if not morph.is_end(t)]
     if not computed:
         return
     t = computed[0]
-    solving = None
-    passed: Future = Future()  # the check's outcome, which the walk queued after the early solve waits for
+    first = morph.first_frame(t, next((u for u in computed[1:] if u != t), None), job.walks)
     try:
-        with np.errstate(all="ignore"):
-            if morph.method == "lsq":
-                walked = morph.walk([t])[t]
-                # solved from now on, while its walk is checked here: refused, its result is
-                # dropped and the next frame is not walked
-                solving = _solve_early(morph, t, walked, next((u for u in computed[1:] if u != t), None),
-                                       job.walks, passed)
-                frame = morph.anchored(t, walked)
-            else:
-                frame = morph(t)
-        if morph.method == "linear":
-            _refuse_unsound(frame[None], (), ())
+        if morph.decoder.collapses:
+            _refuse_unsound(first.check[None], (), ())
         else:
             smaller = pose0 if _extent(pose0) <= _extent(pose1) else pose1
-            _refuse_unsound(frame[None], (smaller,), ("pose0" if smaller is pose0 else "pose1",))
+            _refuse_unsound(first.check[None], (smaller,), ("pose0" if smaller is pose0 else "pose1",))
     except BaseException:
-        passed.set_result(False)
+        first.settle(False)
         raise
-    passed.set_result(True)
-    if solving is None:
-        solving = Future()
-        solving.set_result(frame)
-    job.checked[t] = solving
-
-
-def _solve_early(morph: MeshMorph, t: float, walked: tuple, after: float | None,
-                 walks: dict[float, Future], passed: Future) -> Future:
-    """The 'lsq' frame at t from its walk (`MeshMorph.solved`), solved on a thread of its own that
-    then walks the frame `after` it (into `walks`, for the stream), once the check has `passed`
-    (a Future of True; False: not walked), and ends: it starts as soon as that walk is done, so
-    the stream's first computed frame is ready while the check ends and the header is encoded
-    and sent (the solve runs without the GIL), and the next walk runs while that frame is sent.
-    A factor that must be freed where it was built (SuperLU) is solved here instead, and nothing
-    walked ahead: that thread could hold the morph last, were the job dropped meanwhile."""
-    if morph.solver.thread_bound:
-        done: Future = Future()
-        done.set_result(morph.solved(t, walked))
-        return done
-    pool = ThreadPoolExecutor(1, thread_name_prefix="shapespace-solve")
-    try:
-        solving = pool.submit(_quietly, morph.solved, t, walked)
-        if after is not None:
-            walks[after] = pool.submit(_walk_if, passed, morph.walk_one, after)
-        return solving
-    finally:
-        pool.shutdown(wait=False)
-
-
-def _walk_if(passed: Future, walk: Callable[[float], tuple], t: float) -> tuple | None:
-    """walk(t) once the check has passed (`passed` True), else nothing (the job is refused)."""
-    return walk(t) if passed.result() else None
-
-
-def _quietly(fn: Callable[..., Any], *args) -> Any:
-    """fn(*args) with numpy's floating-point warnings off: a solve started before its walk is
-    checked may meet the non-finite numbers the check then refuses."""
-    with np.errstate(all="ignore"):
-        return fn(*args)
+    first.settle(True)
+    job.checked[t] = first.answer
 
 
 def _alignment(alignment) -> dict[str, Any]:

@@ -17,17 +17,13 @@ that its mean matches the mean of its vertices' placed copies.
 The factor (`Factor`) is CHOLMOD's Cholesky (the SuiteSparse that PyPI `sksparse-minimal`
 ships, called through ctypes by `shapespace.cholmod` so that it runs without the GIL):
 factorised supernodally with CHOLMOD's default choice of fill-reducing ordering, then turned
-into its simplicial form for the per-frame solves. At 166,000 vertices
-(bench.cases.tube(400, 415), one run on the 2-core machine) the factor takes 0.25 s with the
-system's OpenBLAS (`shapespace.blas`) and 0.69 s with the wheel's own reference BLAS, and a
-3-column solve 0.04 s; cholespy, the first choice, factorises only simplicially after a
-nested-dissection ordering, 1.8 s for the same matrix, and a solve of the supernodal factor
-itself takes 0.07 s. Where sksparse-minimal is not installed, scipy's SuperLU with the COLAMD
-ordering; SuperLU's minimum-degree orderings are not an option (MMD_AT_PLUS_A takes minutes at
-150k vertices). A factor is built and freed by the thread that owns its morph (scipy's SuperLU
-frees memory only on the thread that allocated it; see app/admission.py); the CHOLMOD factor
-has no such restriction (measured; a cached factor outlives its request, see
-shapespace/cache.py).
+into its simplicial form for the per-frame solves, which are faster with it. It factorises
+with the system's OpenBLAS where there is one (`shapespace.blas`), else with the wheel's
+reference BLAS; the README's tables give the times. Where sksparse-minimal is not installed,
+scipy's SuperLU with the COLAMD ordering (SuperLU's minimum-degree orderings are far too slow
+on large meshes). A SuperLU factor must be freed by the thread that built it (scipy's SuperLU
+frees memory only on the thread that allocated it; the `lsq` decoder and the topology cache
+keep it there); the CHOLMOD factor has no such restriction.
 
 Optional refinement (local/global, as-rigid-as-possible): fit each face's in-plane rotation
 of its target triangle to the current positions, rebuild the target edge vectors, re-solve.

@@ -1,6 +1,9 @@
 """The mesh methods and their options: one registry that every front end reads.
 
-`MeshMorph` checks its options here; the HTTP request schemas, the command line's flags, the
+A method is a decoder (`shapespace.decoders`) and one entry in `METHODS`; an option is one
+`Option` (`shapespace.options`) in `OPTIONS` and in the `options` of the decoders that read it.
+`MeshMorph` builds the decoder of its method and checks its options here; the topology cache's
+key, the HTTP request schemas, the command line's flags, the clients' option lists, the
 service's `/v1/info` and the documentation tables are built from `METHODS` and `OPTIONS`, so a
 method or an option added here is reachable everywhere without another list to update.
 
@@ -15,63 +18,32 @@ from __future__ import annotations
 from dataclasses import dataclass
 from typing import Any
 
-import numpy as np
-
+from .decoders.auto import Auto
+from .decoders.least_squares import LeastSquares
+from .decoders.linear import Linear
+from .decoders.walks import Averaging, Exponential, Polygon
 from .errors import InputShapeError, UnknownMethodError
+from .options import BUDGET, CANDIDATES, FIRST_EDGES, ITERATIONS, Option
 
-
-@dataclass(frozen=True)
-class Option:
-    """An integer option of one or more mesh methods: its name, default and closed range."""
-
-    name: str
-    default: int
-    minimum: int
-    maximum: int
-    help: str
-
-    def check(self, value: Any) -> int:
-        """`value` as an int, or InputShapeError naming the option and its range."""
-        if not isinstance(value, (int, np.integer)) or isinstance(value, bool) or not (
-                self.minimum <= value <= self.maximum):
-            raise InputShapeError(f"{self.name} must be an integer in [{self.minimum}, {self.maximum}], "
-                                  f"got {value!r}", field=self.name)
-        return int(value)
+__all__ = ["BUDGET", "CANDIDATES", "DEFAULT_METHOD", "FIRST_EDGES", "ITERATIONS", "METHODS", "OPTIONS", "Method",
+           "Option", "method", "resolve_options"]
 
 
 @dataclass(frozen=True)
 class Method:
-    """A mesh decoding method: its name, what it does, and the options it reads."""
+    """A mesh decoding method: its name, what it does, the options it reads and its decoder (a
+    `shapespace.decoders.base.Decoder` class, or `Auto`, which chooses one per mesh)."""
 
     name: str
     summary: str
-    options: tuple[Option, ...] = ()
+    options: tuple[Option, ...]
+    decoder: Any
 
-
-CANDIDATES = Option("candidates", 4, 1, 64,
-                    "averaging budget K: candidates kept per vertex and paired per arc (Section 6)")
-BUDGET = Option("budget", 2_000_000, 1, 10_000_000,
-                "most candidate coordinates the exponential algorithm may compute before it refuses the mesh")
-ITERATIONS = Option("iterations", 0, 0, 50,
-                    "local/global refinement iterations of the least-squares fit (0: the plain fit)")
-FIRST_EDGES = Option("first_edges", 1, 1, 64,
-                     "root faces per component, chosen by farthest-point sampling, whose decodings are averaged "
-                     "(the paper's remedy for order dependence)")
 
 OPTIONS: dict[str, Option] = {o.name: o for o in (CANDIDATES, BUDGET, ITERATIONS, FIRST_EDGES)}
 
-METHODS: dict[str, Method] = {m.name: m for m in (
-    Method("auto", "polygon for a triangulated polygon, else lsq", (ITERATIONS, FIRST_EDGES)),
-    Method("polygon", "Section 3: the dual graph is a tree, every edge length is exactly interpolated",
-           (FIRST_EDGES,)),
-    Method("lsq", "every face placed by the walk of the minimum spanning tree, then the vertex positions that "
-           "agree best with all placed faces (a sparse least-squares fit factorised once per morph)",
-           (ITERATIONS, FIRST_EDGES)),
-    Method("averaging", "Section 6, with the candidate budget K", (CANDIDATES, FIRST_EDGES)),
-    Method("exponential", "Section 5, every candidate pair, refused beyond an explicit budget",
-           (BUDGET, FIRST_EDGES)),
-    Method("linear", "plain vertex interpolation, the baseline"),
-)}
+METHODS: dict[str, Method] = {d.name: Method(d.name, d.summary, d.options, d) for d in (
+    Auto, Polygon, LeastSquares, Averaging, Exponential, Linear)}
 
 DEFAULT_METHOD = "auto"
 

@@ -20,8 +20,7 @@ HAND = DATA / "meshes" / "hand"
 
 def _decoded(morph: MeshMorph, t: float) -> np.ndarray:
     """The frame at an end decoded as at any other t (what `MeshMorph.input_at` stands for)."""
-    decode = morph._decode_lsq if morph.method == "lsq" else morph._decode
-    return morph._caller_order(morph.alignment.unalign(decode(t)[None], np.array([t])))[0]
+    return morph.caller_order(morph.alignment.unalign(morph.decoder.decode(t)[None], np.array([t])))[0]
 
 
 def _bumpy_pair(seed: int) -> tuple[np.ndarray, np.ndarray, np.ndarray]:

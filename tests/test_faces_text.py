@@ -7,7 +7,7 @@ import numpy as np
 import orjson
 from fastapi.testclient import TestClient
 
-from app.faces_text import FacesTexts, process_texts
+from app.faces_text import FacesJsonCache, process_texts
 from app.main import create_app
 from app.settings import Settings
 from shapespace.io.json_text import int_rows
@@ -18,7 +18,7 @@ from tests.test_binary_inputs import npy
 
 def test_the_text_is_the_faces_json_whatever_their_integer_type_and_is_kept():
     faces = np.array([[0, 1, 2], [2, 1, 3], [3, 4, 0]])
-    texts = FacesTexts(1 << 20)
+    texts = FacesJsonCache(1 << 20)
     small = faces.astype(np.int32)
     small.setflags(write=False)  # as an upload's array or a stored topology's
     first = texts.text("a", small)
@@ -29,11 +29,11 @@ def test_the_text_is_the_faces_json_whatever_their_integer_type_and_is_kept():
 def test_the_texts_stay_within_their_bound_least_recently_used_out():
     rows = [np.full((40, 3), k) for k in range(3)]
     size = len(int_rows(rows[0]))
-    texts = FacesTexts(2 * size)
+    texts = FacesJsonCache(2 * size)
     for k, faces in enumerate(rows):
         texts.text(str(k), faces)
     assert len(texts) == 2 and texts.bytes == 2 * size and texts.text("1", rows[1]) is texts.text("1", rows[1])
-    assert FacesTexts(size - 1).text("x", rows[0]) is not None  # too large to keep: written, not kept
+    assert FacesJsonCache(size - 1).text("x", rows[0]) is not None  # too large to keep: written, not kept
     texts.resize(size)
     assert len(texts) == 1 and texts.bytes == size
 

@@ -13,11 +13,13 @@ import pytest
 from hypothesis import given, settings
 from hypothesis import strategies as st
 
-import shapespace.jobs as jobs_module
 import shapespace.mesh as mesh_module
+from shapespace import mesh_space
 from shapespace import NonFiniteError, kernels, lsq, topology
-from shapespace.cache import TopologyCache
+from shapespace.cache import PrecomputeCache
 from shapespace.jobs import mesh_job
+from shapespace.decoders.least_squares import LeastSquares
+from shapespace.decoders.walks import Averaging
 from shapespace.lsq import LeastSquaresSolver
 from shapespace.mesh import MeshMorph, MeshSpace
 from shapespace.specs import MeshSpec, Timing
@@ -190,7 +192,7 @@ def test_frames_pipeline_can_stop_early():
 def test_an_lsq_mesh_job_solves_the_walk_its_check_made_at_once_and_neither_walks_nor_solves_the_ends(monkeypatch):
     faces, pose0, pose1 = _bumpy_sphere(13)
     threads = []
-    monkeypatch.setattr(MeshMorph, "solved", lambda self, t, walked, real=MeshMorph.solved: threads.append(
+    monkeypatch.setattr(LeastSquares, "solved", lambda self, t, walked, real=LeastSquares.solved: threads.append(
         threading.current_thread().name) or real(self, t, walked))
     job = mesh_job(MeshSpec(faces, pose0, pose1, method="lsq"), Timing(frames=6), "ndjson")
     assert sorted(job.checked) == [pytest.approx(0.2)]
@@ -199,7 +201,7 @@ def test_an_lsq_mesh_job_solves_the_walk_its_check_made_at_once_and_neither_walk
     assert sorted(job.walks) == [pytest.approx(0.4)]
     job.walks[0.4].result()  # then the next frame walked there
     walks, solves = [], []
-    job.morph.__dict__["_place_lsq"] = lambda t, place=job.morph._place_lsq: walks.append(t) or place(t)
+    job.morph.decoder.__dict__["walk_one"] = lambda t, place=job.morph.decoder.walk_one: walks.append(t) or place(t)
     solver = job.morph.solver
     solver.__dict__["solve_prepared"] = lambda p, solve=solver.solve_prepared: solves.append(1) or solve(p)
     batches = list(job.batches())
@@ -222,7 +224,7 @@ def test_an_lsq_job_with_a_factor_bound_to_its_thread_solves_its_first_frame_whe
     monkeypatch.setattr(lsq, "CHOLMOD", False)
     faces, pose0, pose1 = _bumpy_sphere(13)
     threads = []
-    monkeypatch.setattr(MeshMorph, "solved", lambda self, t, walked, real=MeshMorph.solved: threads.append(
+    monkeypatch.setattr(LeastSquares, "solved", lambda self, t, walked, real=LeastSquares.solved: threads.append(
         threading.current_thread().name) or real(self, t, walked))
     job = mesh_job(MeshSpec(faces, pose0, pose1, method="lsq"), Timing(frames=6), "ndjson")
     assert job.morph.solver.thread_bound and job.checked[0.2].done()
@@ -235,7 +237,7 @@ def test_an_lsq_job_with_a_factor_bound_to_its_thread_solves_its_first_frame_whe
 def test_the_anchored_frame_the_check_inspects_is_near_the_decoded_frame(t):
     faces, pose0, pose1 = _bumpy_sphere(12)
     morph = MeshMorph(faces, pose0, pose1, method="lsq")
-    anchored = morph.anchored(t, morph.walk([t])[t])
+    anchored = morph.decoder.anchored(t, morph.decoder.walk([t])[t])
     decoded = morph(t)
     scale = np.ptp(pose0, axis=0).max()
     # at the ends every placed copy is the pose's own vertex; between them, the copies differ
@@ -250,9 +252,9 @@ def test_a_non_lsq_mesh_job_answers_the_frame_its_check_decoded_without_decoding
     assert sorted(job.checked) == [pytest.approx(1 / 3)] and job.checked[1 / 3].done()
     checked = {t: future.result() for t, future in job.checked.items()}
     decodes = []
-    job.morph.__dict__["_decode"] = lambda t, decode=job.morph._decode: decodes.append(t) or decode(t)
+    job.morph.decoder.__dict__["decode"] = lambda t, decode=job.morph.decoder.decode: decodes.append(t) or decode(t)
     batches = list(job.batches())
-    del job.morph.__dict__["_decode"]
+    del job.morph.decoder.__dict__["decode"]
     assert decodes == [pytest.approx(2 / 3)]
     np.testing.assert_array_equal(batches[1].positions[0], checked[1 / 3])
     np.testing.assert_array_equal(batches[0].positions[0], pose0)
@@ -275,7 +277,7 @@ def test_a_job_of_the_two_ends_alone_decodes_nothing():
     faces, pose0, pose1 = _bumpy_sphere(14)
     job = mesh_job(MeshSpec(faces, pose0, pose1, method="lsq"), Timing(times=(1.0, 0.0)), "ndjson")
     assert job.checked == {}
-    job.morph.__dict__["_place_lsq"] = lambda t: pytest.fail(f"walked {t}")
+    job.morph.decoder.__dict__["walk_one"] = lambda t: pytest.fail(f"walked {t}")
     frames = [b.positions[0] for b in job.batches()]
     np.testing.assert_array_equal(frames[0], pose1)
     np.testing.assert_array_equal(frames[1], pose0)
@@ -291,19 +293,20 @@ def test_a_mesh_job_whose_first_computed_frame_is_unsound_is_refused_before_any_
         seen.append(t)
         return np.full(pose0.shape, np.nan) if broken == "nan" else np.zeros(pose0.shape)
 
-    monkeypatch.setattr(MeshMorph, "anchored" if method == "lsq" else "_decode", unsound)
+    monkeypatch.setattr(*((LeastSquares, "anchored") if method == "lsq" else (Averaging, "decode")), unsound)
     walked_ahead = []
-    monkeypatch.setattr(MeshMorph, "walk_one", lambda self, t, real=MeshMorph.walk_one: walked_ahead.append(t) or
+    monkeypatch.setattr(LeastSquares, "walk_one", lambda self, t, real=LeastSquares.walk_one: walked_ahead.append(t) or
                         real(self, t))
-    real_solve_early = jobs_module._solve_early
+    real_solve_early = LeastSquares._solve_early
     solves = []
-    monkeypatch.setattr(jobs_module, "_solve_early", lambda *a: solves.append(real_solve_early(*a)) or solves[-1])
+    monkeypatch.setattr(LeastSquares, "_solve_early", lambda *a: solves.append(real_solve_early(*a)) or solves[-1])
     with pytest.raises(NonFiniteError, match="non-finite" if broken == "nan" else "collapses pose0"):
         mesh_job(MeshSpec(faces, pose0, pose1, method=method), Timing(times=(0.0, 0.3, 0.6, 1.0)), "ndjson")
     assert seen == [0.3]
     for solving in solves:  # lsq's solve started beside the check: let it end, then look
         solving.exception()
-    assert len(solves) == (method == "lsq") and walked_ahead == []  # the walk queued after it never ran
+    # the check walked 0.3 itself; the walk of 0.6 queued after its solve never ran
+    assert len(solves) == (method == "lsq") and walked_ahead == ([0.3] if method == "lsq" else [])
     job = mesh_job(MeshSpec(faces, pose0, pose1, method=method), Timing(frames=2), "ndjson")  # the ends alone
     assert [b.positions[0].tolist() for b in job.batches()] == [pose0.tolist(), pose1.tolist()]
 
@@ -314,7 +317,7 @@ def test_the_two_lane_preparation_builds_the_morph_one_thread_builds(monkeypatch
     forests are built on a helper thread while the caller's computes each pose's hinge angles
     once for every walk; below, everything on the caller's: the same morph either way."""
     faces, pose0, pose1 = _bumpy_sphere(16)
-    cache = TopologyCache(1 << 30)
+    cache = PrecomputeCache(1 << 30)
     alone = MeshMorph(faces, pose0, pose1, method="lsq", first_edges=2, cache=cache)
     threads = {"forest": [], "hinges": []}
     for name, key in (("spanning_forest", "forest"), ("edge_hinge_angles", "hinges")):
@@ -334,13 +337,13 @@ def test_the_two_lane_preparation_builds_the_morph_one_thread_builds(monkeypatch
 @pytest.mark.parametrize("seed", [16, 17])
 def test_what_two_lanes_fill_in_halves_is_what_one_fills(seed):
     """The forest's weights, the walk schedule and the hinge motion, each half on a helper thread
-    and half here (`_halves`), equal the one-thread arrays bit for bit (odd and even counts)."""
+    and half here (`mesh_space.halves`), equal the one-thread arrays bit for bit (odd and even counts)."""
     faces, pose0, pose1 = _bumpy_sphere(seed)
     faces = faces[: faces.shape[0] - seed % 2]
     normals = [topology.face_normals(faces, p)[0] for p in (pose0, pose1)]
     one = MeshSpace(faces, (pose0, pose1))
     with ThreadPoolExecutor(1) as lane:
-        halves = mesh_module._halves(lane)
+        halves = mesh_space.halves(lane)
         weights = topology.dihedral_change(one.graph.arcs, *normals, halves)
         two = MeshSpace(faces, (pose0, pose1), weights=weights, lane=lane)
         angles = [topology.edge_hinge_angles(one.graph, one.edges, n, p) for n, p in zip(normals, (pose0, pose1))]
@@ -362,7 +365,7 @@ def test_a_morph_whose_factorisation_runs_builds_its_forest_on_the_callers_threa
         monkeypatch.setattr(topology, name, lambda *a, real=getattr(topology, name), **k: threads.append(
             threading.current_thread().name) or real(*a, **k))
     monkeypatch.setattr(mesh_module, "LANE_FACES", 0)
-    cold = MeshMorph(faces, pose0, pose1, method="lsq", cache=TopologyCache(1 << 30))
+    cold = MeshMorph(faces, pose0, pose1, method="lsq", cache=PrecomputeCache(1 << 30))
     assert cold.cache_status == "miss" and threads == ["MainThread", "MainThread"]
     threads.clear()
     MeshMorph(faces, pose0, pose1, method="averaging")  # nothing to factorise: the forest on the helper lane
@@ -479,23 +482,23 @@ def test_the_normals_a_morph_computes_once_are_the_ones_each_step_would_compute(
     faces = np.concatenate([faces, [[0, 0, 1]]])  # a degenerate face: left out, its normal zeroed
     morph = MeshMorph(faces, pose0, pose1, method="lsq")
     space = morph.space
-    fresh = space.encode(morph._p0)
+    fresh = space.encode(morph.start_pose)
     np.testing.assert_array_equal(morph.point0.normals, fresh.normals)
     np.testing.assert_array_equal(morph.point0.edge_lengths, fresh.edge_lengths)
     turned = morph.alignment.rotation.apply(topology.face_normals(space.faces, morph.pose1[morph.keep])[0])
     np.testing.assert_array_equal(morph.point1.normals, turned)
-    fresh = space.encode(morph._p1)
+    fresh = space.encode(morph.end_pose)
     np.testing.assert_allclose(morph.point1.normals, fresh.normals, rtol=0, atol=1e-14)
     np.testing.assert_array_equal(morph.point1.edge_lengths, fresh.edge_lengths)
     assert not morph.point1.normals[-1].any()
     angle0, change = morph._hinges[0]
-    np.testing.assert_array_equal(angle0, space.dihedrals(morph._p0))
-    np.testing.assert_allclose(angle0 + change, angle0 + (np.mod(space.dihedrals(morph._p1) - angle0 + np.pi,
+    np.testing.assert_array_equal(angle0, space.dihedrals(morph.start_pose))
+    np.testing.assert_allclose(angle0 + change, angle0 + (np.mod(space.dihedrals(morph.end_pose) - angle0 + np.pi,
                                                                     2 * np.pi) - np.pi), rtol=0, atol=1e-12)
-    repair = topology.repair_faces(space.faces, (morph._p0, morph.pose1[morph.keep]))
+    repair = topology.repair_faces(space.faces, (morph.start_pose, morph.pose1[morph.keep]))
     np.testing.assert_array_equal(space.repair.valid, repair.valid)
     assert not space.repair.valid[-1]
-    rebuilt = MeshSpace(space.faces, (morph._p0, morph.pose1[morph.keep]), repair=repair)
+    rebuilt = MeshSpace(space.faces, (morph.start_pose, morph.pose1[morph.keep]), repair=repair)
     np.testing.assert_array_equal(rebuilt.forest.order, space.forest.order)
 
 
@@ -509,7 +512,7 @@ def test_the_fused_walk_places_what_the_walk_places_and_sums_what_prepare_sums(f
     for t in (0.0, 0.3, 1.0):
         placed = [morph.placed_at(t, i) for i in range(len(morph.spaces))]
         rhs, anchors = morph.solver.prepare([corners for _, corners in placed])
-        (lengths, normals), (fused_rhs, fused_anchors) = morph._place_lsq(t)
+        (lengths, normals), (fused_rhs, fused_anchors) = morph.decoder.walk_one(t)
         scale = np.abs(rhs).max()
         np.testing.assert_allclose(fused_rhs, rhs, rtol=0, atol=1e-13 * scale)
         np.testing.assert_allclose(fused_anchors, anchors, rtol=0, atol=1e-13 * np.abs(anchors).max())

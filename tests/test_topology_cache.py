@@ -10,7 +10,7 @@ import numpy as np
 import pytest
 
 from shapespace import lsq
-from shapespace.cache import TopologyCache, TopologyKey, process_cache, topology_key
+from shapespace.cache import PrecomputeCache, TopologyKey, process_cache, topology_key
 from shapespace.mesh import MeshMorph
 from tests.conftest import parse_f32, parse_ndjson
 from tests.shapes import icosphere
@@ -29,7 +29,7 @@ def _poses(seed: int):
 
 
 def test_second_morph_of_the_same_connectivity_is_a_hit_with_exact_frames():
-    cache = TopologyCache(64 * 1024 * 1024)
+    cache = PrecomputeCache(64 * 1024 * 1024)
     faces, p0, p1 = _poses(0)
     first = MeshMorph(faces, p0, p1, cache=cache)
     assert first.cache_status == "miss" and len(cache) == 1 and cache.bytes > 0
@@ -47,7 +47,7 @@ def test_second_morph_of_the_same_connectivity_is_a_hit_with_exact_frames():
 
 @pytest.mark.parametrize("method", ["auto", "averaging", "lsq"])
 def test_hit_equals_cold_for_methods_and_options(method):
-    cache = TopologyCache(64 * 1024 * 1024)
+    cache = PrecomputeCache(64 * 1024 * 1024)
     faces, p0, p1 = _poses(2)
     MeshMorph(faces, p0, p1, method=method, first_edges=2, iterations=1, cache=cache)
     _, q0, q1 = _poses(3)
@@ -58,7 +58,7 @@ def test_hit_equals_cold_for_methods_and_options(method):
 
 
 def test_a_changed_face_a_changed_option_or_method_or_repair_is_a_miss():
-    cache = TopologyCache(64 * 1024 * 1024)
+    cache = PrecomputeCache(64 * 1024 * 1024)
     faces, p0, p1 = _poses(4)
     MeshMorph(faces, p0, p1, cache=cache)
     flipped = faces.copy()
@@ -100,11 +100,11 @@ def test_a_key_hashed_in_two_steps_is_the_key():
 
 def test_lru_by_bytes_and_zero_disables():
     faces, p0, p1 = _poses(5)
-    one = MeshMorph(faces, p0, p1, cache=TopologyCache(1 << 30))
-    size = TopologyCache(1 << 30)
+    one = MeshMorph(faces, p0, p1, cache=PrecomputeCache(1 << 30))
+    size = PrecomputeCache(1 << 30)
     MeshMorph(faces, p0, p1, cache=size)
     entry = size.bytes
-    cache = TopologyCache(int(2.5 * entry))
+    cache = PrecomputeCache(int(2.5 * entry))
     shapes = []
     for k in range(3):  # three connectivities: the same faces relabelled
         perm = np.random.default_rng(k).permutation(p0.shape[0])
@@ -117,11 +117,11 @@ def test_lru_by_bytes_and_zero_disables():
     assert cache.counts["evict"] == 1 and len(cache) == 2 and cache.bytes <= cache.max_bytes
     assert MeshMorph(*shapes[0], cache=cache).cache_status == "hit"
     assert MeshMorph(*shapes[1], cache=cache).cache_status == "miss"
-    off = TopologyCache(0)
+    off = PrecomputeCache(0)
     m = MeshMorph(faces, p0, p1, cache=off)
     assert m.cache_status is None and len(off) == 0 and off.counts["miss"] == 0
     np.testing.assert_array_equal(m(TIMES), one(TIMES))
-    tiny = TopologyCache(100)  # an entry over the whole bound is not kept
+    tiny = PrecomputeCache(100)  # an entry over the whole bound is not kept
     assert MeshMorph(faces, p0, p1, cache=tiny).cache_status == "miss" and len(tiny) == 0
 
 
@@ -143,7 +143,7 @@ def test_thread_bound_factors_are_built_and_freed_on_the_owning_thread(monkeypat
 
     monkeypatch.setattr(lsq.LeastSquaresSolver, "__init__", init)
     faces, p0, p1 = _poses(6)
-    cache = TopologyCache(1 << 30)
+    cache = PrecomputeCache(1 << 30)
     held = MeshMorph(faces, p0, p1, cache=cache)
     assert held.solver._factor.backend == "colamd"
     assert built == ["shapespace-topology-cache_0"]

@@ -1,0 +1,208 @@
+"""`lsq`: every face placed by the walk of the spanning forest, then the vertex positions that
+agree best with all placed faces (`shapespace.lsq`), with `iterations` local/global refinements.
+
+The decoder owns the whole pipeline of the method:
+
+- the factorisation of the least-squares system, which depends on the faces alone: taken from
+  the topology cache, or started on a thread of its own (`begin`) before the morph's shared
+  preparation, which it overlaps (CHOLMOD runs without the GIL), or built where the cache can
+  free it (`PrecomputeCache.build`) when the factor is bound to its thread (SuperLU);
+- each frame in two stages: the tree walk straight into the fit's right-hand side (compiled,
+  without the GIL), then the solve. In a stream (`frames`) the next frame's walk runs on a
+  helper thread while this frame is solved, so a stream uses two cores;
+- the first frame a job checks (`first_frame`): the check reads the walk's frame before the
+  solve (`anchored`: the solve cannot make a finite frame non-finite, its matrix depends on the
+  faces alone), while the solve runs on a thread of its own, which then walks the next frame
+  once the check has passed.
+
+A factor that must be freed on the thread that built it (SuperLU) is never solved or held on a
+thread of the decoder's own: such a thread could hold the morph last, were the job dropped.
+"""
+
+from __future__ import annotations
+
+from collections.abc import Callable, Iterator
+from concurrent.futures import Future, ThreadPoolExecutor
+from functools import cached_property
+from typing import Any
+
+import numpy as np
+
+from .. import lsq, validation
+from ..lsq import LeastSquaresSolver, rest_triangles
+from ..options import FIRST_EDGES, ITERATIONS
+from .base import Decoder, FirstFrame
+
+
+class LeastSquares(Decoder):
+    name = "lsq"
+    summary = ("every face placed by the walk of the minimum spanning tree, then the vertex positions that agree "
+               "best with all placed faces (a sparse least-squares fit factorised once per morph)")
+    options = (ITERATIONS, FIRST_EDGES)
+
+    @classmethod
+    def begin(cls, faces, valid, n_vertices, cached, options) -> Future | None:
+        """The factorisation of the welded faces (m, 3) with their valid mask (m,), started on a thread
+        of its own; None when the cache has it or the backend's factor must stay on its thread."""
+        if (cached is not None and cached.solver is not None) or lsq.Factor.backend_thread_bound(
+                lsq.default_backend()):
+            return None
+        pool = ThreadPoolExecutor(1, thread_name_prefix="shapespace-factor")
+        try:
+            return pool.submit(LeastSquaresSolver, faces, valid, n_vertices)
+        finally:
+            pool.shutdown(wait=False)  # its thread ends when the factorisation is done
+
+    def __init__(self, morph, options, begun=None, cached=None, cache=None):
+        super().__init__(morph, options, begun, cached, cache)
+        self.iterations = options["iterations"]
+        if cached is not None and cached.solver is not None:
+            self.solver = cached.solver
+        elif begun is not None:
+            self.solver = begun.result()
+        elif cache is not None:  # built where the cache can free it (shapespace/cache.py)
+            self.solver = cache.build(self._new_solver)
+        else:
+            self.solver = self._new_solver()
+
+    def _new_solver(self) -> LeastSquaresSolver:
+        space = self.morph.space
+        return LeastSquaresSolver(space.faces, space.valid, space.n_vertices)
+
+    def cached_part(self) -> LeastSquaresSolver:
+        return self.solver
+
+    def decode(self, t: float, walked: tuple | None = None) -> np.ndarray:
+        """Welded vertex positions (k, 3) at t by the least-squares reconstruction of the walk
+        `walked` (`walk_one(t)`, walked here when None), one frame at a time (a back-substitution
+        is fastest with the three coordinate columns alone)."""
+        solver, valid = self.solver, self.morph.space.valid
+        (lengths, normals), prepared = self.walk_one(t) if walked is None else walked
+        x = solver.solve_prepared(prepared)[None]
+        if self.iterations:
+            rest = rest_triangles(self.morph.space.face_edges[valid], lengths[None])
+            x = solver.refine(x, rest, normals[valid][None], self.iterations)
+        return self._with_linear(t, x[0])
+
+    def frames(self, times: np.ndarray, walks: dict[float, Future]) -> Iterator[np.ndarray]:
+        """Each frame (n, 3) in turn (`Decoder.frames`), the next frame walked on a helper thread
+        while this one is solved; the ends are the poses themselves, neither walked nor solved."""
+        m = self.morph
+        inner = [t for t in times.tolist() if not m.is_end(t)]
+        mats, shift = m.alignment.motions(np.asarray(inner, dtype=np.float64))
+        with ThreadPoolExecutor(1, thread_name_prefix="shapespace-walk") as walker:
+            def ahead_of(i) -> Future:
+                begun = walks.pop(inner[i], None)
+                return walker.submit(self.walk_one, inner[i]) if begun is None else begun
+
+            ahead = None
+            i = 0
+            for t in times.tolist():
+                if m.is_end(t):
+                    yield m.input_at(t)
+                    continue
+                walked = (ahead_of(0) if ahead is None else ahead).result()
+                if i + 1 < len(inner):
+                    ahead = ahead_of(i + 1)
+                frame = self.decode(t, walked)[None]
+                yield m.caller_order(m.alignment.move(frame, mats[i:i + 1], shift[i:i + 1]))[0]
+                i += 1
+
+    def walk(self, times) -> dict[float, tuple]:
+        """The first stage (`walk_one`) at each of `times`, {t: walk}; the ends are walked too."""
+        t, _ = validation.times(times)
+        return {tk: self.walk_one(tk) for tk in t.tolist()}
+
+    def walk_one(self, t: float) -> tuple:
+        """The walk of every space at scalar t, straight into the fit's right-hand side and anchors
+        (what `LeastSquaresSolver.prepare` returns): ((edge lengths (E,), the first space's face
+        normals (m, 3) when the refinement needs them, else None), (right-hand side, anchors))."""
+        m, solver = self.morph, self.solver
+        rhs, sums = solver.accumulators()
+        normals = None
+        for i, (space, arc_local) in enumerate(zip(m.spaces, self.arc_local)):
+            first, frame, lengths, angles = m.targets(t, i)
+            _, walked = space.place_fit(first, frame[:, :, 0], frame[:, :, 2], lengths, angles, arc_local, rhs, sums)
+            if i == 0 and self.iterations:
+                normals = np.zeros((space.faces.shape[0], 3))
+                normals[space.arc_face] = walked
+        return (lengths, normals), solver.prepared(rhs, sums, len(m.spaces))
+
+    @cached_property
+    def arc_local(self) -> list[np.ndarray]:
+        """Per space: its tree faces' vertices (A, 3) in walk order, in the solver's numbering."""
+        return [self.solver.local_vertices(space.faces, space.arc_face) for space in self.morph.spaces]
+
+    def solved(self, t: float, walked: tuple) -> np.ndarray:
+        """The frame (n, 3) at scalar t in the caller's vertex order from its walk `walked`
+        (`walk_one(t)`): the second stage of `frames`, equal to `morph(t)`."""
+        m = self.morph
+        mats, shift = m.alignment.motions(np.array([t], dtype=np.float64))
+        return m.caller_order(m.alignment.move(self.decode(t, walked)[None], mats, shift))[0]
+
+    def anchored(self, t: float, walked: tuple) -> np.ndarray:
+        """The frame (n, 3) at scalar t, in the caller's vertex order, before its solve: every used
+        vertex at the mean of its copies placed by the walk `walked`, the rest linear: the decoded
+        frame to rounding at the ends, and near it between them, where the solve reconciles the
+        copies. The solve cannot make a finite frame non-finite (its matrix depends on the faces
+        alone), so checking this frame checks the decoding."""
+        m = self.morph
+        out = self._with_linear(t, walked[1][1])
+        mats, shift = m.alignment.motions(np.array([t]))
+        return m.caller_order(m.alignment.move(out[None], mats, shift))[0]
+
+    def first_frame(self, t: float, after: float | None, walks: dict[float, Future]) -> FirstFrame:
+        """The walk at t, checked as `anchored`; its solve starts on a thread of its own as soon
+        as the walk is done, and that thread then walks `after` into `walks` once the check has
+        passed (`FirstFrame.settle`), so the stream's first computed frame is ready while the
+        check ends and the header is sent, and the next walk runs while that frame is sent."""
+        passed: Future = Future()
+        try:
+            with np.errstate(all="ignore"):
+                walked = self.walk_one(t)
+                answer = self._solve_early(t, walked, after, walks, passed)
+                check = self.anchored(t, walked)
+        except BaseException:
+            passed.set_result(False)
+            raise
+        return FirstFrame(check, answer, passed)
+
+    def _solve_early(self, t: float, walked: tuple, after: float | None, walks: dict[float, Future],
+                     passed: Future) -> Future:
+        """`solved(t, walked)` on a thread of its own that then walks `after` once `passed` is True;
+        solved here, with nothing walked ahead, for a thread-bound factor (module docstring)."""
+        if self.solver.thread_bound:
+            done: Future = Future()
+            done.set_result(self.solved(t, walked))
+            return done
+        pool = ThreadPoolExecutor(1, thread_name_prefix="shapespace-solve")
+        try:
+            solving = pool.submit(_quietly, self.solved, t, walked)
+            if after is not None:
+                walks[after] = pool.submit(_walk_if, passed, self.walk_one, after)
+            return solving
+        finally:
+            pool.shutdown(wait=False)
+
+    def _with_linear(self, t: float, used: np.ndarray) -> np.ndarray:
+        """Welded vertex positions (k, 3) at scalar t: the solver's used vertices at `used`
+        (nu, 3), the others (in no valid face) moving linearly; `used` itself when every vertex
+        is used."""
+        m = self.morph
+        if self.solver.used.size == m.start_pose.shape[0]:
+            return used
+        out = (1.0 - t) * m.start_pose + t * m.end_pose
+        out[self.solver.used] = used
+        return out
+
+
+def _walk_if(passed: Future, walk: Callable[[float], tuple], t: float) -> tuple | None:
+    """walk(t) once the check has passed (`passed` True), else nothing (the job is refused)."""
+    return walk(t) if passed.result() else None
+
+
+def _quietly(fn: Callable[..., Any], *args) -> Any:
+    """fn(*args) with numpy's floating-point warnings off: a solve started before its walk is
+    checked may meet the non-finite numbers the check then refuses."""
+    with np.errstate(all="ignore"):
+        return fn(*args)
