@@ -11,7 +11,6 @@ from __future__ import annotations
 
 import json
 import shutil
-import struct
 
 import numpy as np
 import pytest
@@ -25,6 +24,7 @@ from shapespace.io.registry import output
 from tests import gltf_validator
 from tests.conftest import PARSERS
 from tests.shapes import DATA, random_tree
+from tests.glb import accessor, glb_parts
 
 BVH = DATA / "bvh" / "01_01.bvh"
 CESIUM = DATA / "gltf" / "CesiumMan.glb"
@@ -263,21 +263,8 @@ def test_skinned_gltf_upload_has_orientations(client):
 # -- glTF output ------------------------------------------------------------------------------
 
 
-def glb_parts(data: bytes) -> tuple[dict, bytes]:
-    assert data[:4] == b"glTF"
-    json_len = struct.unpack_from("<I", data, 12)[0]
-    doc = json.loads(data[20:20 + json_len])
-    return doc, data[28 + json_len:]
 
 
-def accessor(doc: dict, blob: bytes, index: int) -> np.ndarray:
-    acc = doc["accessors"][index]
-    assert acc["componentType"] == 5126  # float32
-    width = {"SCALAR": 1, "VEC3": 3, "VEC4": 4}[acc["type"]]
-    view = doc["bufferViews"][acc["bufferView"]]
-    assert view.get("byteStride") in (None, 4 * width)
-    start = view.get("byteOffset", 0) + acc.get("byteOffset", 0)
-    return np.frombuffer(blob, dtype="<f4", count=acc["count"] * width, offset=start).reshape(acc["count"], width)
 
 
 def rotation_keys(doc: dict, blob: bytes, n: int) -> np.ndarray:

@@ -35,6 +35,7 @@ import numpy as np
 import pytest
 
 from shapespace.cli import main as shapespace
+from tests.glb import glb_json, glb_parts
 
 ROOT = Path(__file__).resolve().parents[1]
 DATA = ROOT / ".." / "shared" / "data"
@@ -182,14 +183,11 @@ def test_blender_moves_every_bone_with_the_skeleton_frames(played, name):
     assert np.abs(expected[-1] - expected[0]).max() > 100 * atol
 
 
-def glb_json(glb: bytes) -> dict:
-    return json.loads(glb[20:20 + struct.unpack_from("<I", glb, 12)[0]])
 
 
 def materials_and_image_sizes(glb: bytes) -> tuple[list[str], list[tuple[int, int]]]:
     """Material names and each image's (width, height) from its own PNG IHDR or JPEG SOF marker."""
-    doc = glb_json(glb)
-    blob = glb[20 + struct.unpack_from("<I", glb, 12)[0] + 8:]
+    doc, blob = glb_parts(glb)
     sizes = []
     for image in doc.get("images", []):
         view = doc["bufferViews"][image["bufferView"]]

@@ -11,7 +11,6 @@ from __future__ import annotations
 import asyncio
 import hashlib
 import json
-import struct
 import sys
 from pathlib import Path
 
@@ -29,6 +28,7 @@ except ImportError:  # not installed: use the checkout
     import shapespace_client
 
 from shapespace_client import TOPOLOGY_HEADER, AsyncClient, Client, topology_id  # noqa: E402
+from tests.glb import glb_json
 
 VERTS, FACES = grid_sheet(8, 8)
 FACES = np.asarray(FACES, dtype=np.int64)
@@ -157,10 +157,6 @@ def test_async_recovers_too_and_gives_up_on_ids_the_service_cannot_keep(small_st
 # -- timeline, interpolation, name --------------------------------------------------------------
 
 
-def glb_json(data: bytes) -> dict:
-    assert data[:4] == b"glTF"
-    (length,) = struct.unpack_from("<I", data, 12)
-    return json.loads(data[20:20 + length])
 
 
 def test_clip_fields_reach_the_header_and_the_document(server):

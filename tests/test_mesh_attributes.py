@@ -7,8 +7,6 @@ frames), TEXCOORD_0 the OBJ's vt; the Khronos validator must report no errors.
 
 from __future__ import annotations
 
-import json
-import struct
 
 import numpy as np
 import pytest
@@ -20,6 +18,7 @@ from shapespace.normals import vertex_normals
 from shapespace.specs import Limits, Timing
 from tests import gltf_validator
 from tests.shapes import DATA
+from tests.glb import accessor, glb_parts
 
 needs_node = pytest.mark.skipif(not gltf_validator.node_available(), reason="node is not on PATH")
 
@@ -40,20 +39,8 @@ def grid_obj(z: float, seam: bool = False) -> bytes:
     return ("\n".join(lines) + "\n").encode()
 
 
-def glb_json_and_bin(data: bytes) -> tuple[dict, bytes]:
-    assert data[:4] == b"glTF"
-    length = struct.unpack_from("<I", data, 12)[0]
-    doc = json.loads(data[20:20 + length])
-    binary = data[20 + length + 8:]
-    return doc, binary
 
 
-def accessor(doc: dict, blob: bytes, index: int) -> np.ndarray:
-    acc = doc["accessors"][index]
-    view = doc["bufferViews"][acc["bufferView"]]
-    width = {"VEC2": 2, "VEC3": 3}[acc["type"]]
-    start = view.get("byteOffset", 0) + acc.get("byteOffset", 0)
-    return np.frombuffer(blob, dtype="<f4", count=acc["count"] * width, offset=start).reshape(-1, width)
 
 
 def test_read_textured_mesh_reads_each_corners_vt():
@@ -94,7 +81,7 @@ def morph_glb(pose0: bytes, pose1: bytes, fmt: str = "glb", frames: int = 4):
 def test_glb_carries_normals_per_frame_and_uvs():
     spec, job, positions, data = morph_glb(grid_obj(0.2), grid_obj(1.5))
     assert spec.corner_uvs is not None
-    doc, blob = glb_json_and_bin(data)
+    doc, blob = glb_parts(data)
     primitive = doc["meshes"][0]["primitives"][0]
     base = accessor(doc, blob, primitive["attributes"]["NORMAL"])
     np.testing.assert_allclose(accessor(doc, blob, primitive["attributes"]["TEXCOORD_0"]), spec.pose0[:, :2] / 2,
@@ -115,7 +102,7 @@ def test_no_uvs_no_texcoord():
     spec = read_input("mesh", files, {}, Limits())
     assert spec.corner_uvs is None
     job = mesh_job(spec, Timing(frames=2), "glb")
-    doc, _ = glb_json_and_bin(job.render())
+    doc, _ = glb_parts(job.render())
     attributes = doc["meshes"][0]["primitives"][0]["attributes"]
     assert "TEXCOORD_0" not in attributes and "NORMAL" in attributes
 

@@ -4,7 +4,6 @@ LINEAR, the animation's name and fps in the header of every format (issue 12, it
 from __future__ import annotations
 
 import json
-import struct
 
 import numpy as np
 import pytest
@@ -13,6 +12,7 @@ from shapespace.errors import ChoiceError
 from shapespace.jobs import mesh_job, skeleton_job
 from shapespace.specs import MeshSpec, SkeletonSpec, Timing
 from tests import gltf_validator
+from tests.glb import accessor, glb_parts
 
 needs_node = pytest.mark.skipif(not gltf_validator.node_available(), reason="node is not installed")
 
@@ -23,18 +23,8 @@ ARM0 = np.array([[0, 0, 0], [0, 1, 0], [0, 2, 0.0]])
 ARM1 = np.array([[0, 0, 0], [0, 1, 0], [1, 1, 0.0]])
 
 
-def glb_parts(data: bytes) -> tuple[dict, bytes]:
-    length = struct.unpack_from("<I", data, 12)[0]
-    doc = json.loads(data[20:20 + length])
-    return doc, data[20 + length + 8:]
 
 
-def accessor(doc: dict, blob: bytes, index: int) -> np.ndarray:
-    acc = doc["accessors"][index]
-    view = doc["bufferViews"][acc["bufferView"]]
-    width = {"SCALAR": 1, "VEC3": 3, "VEC4": 4}[acc["type"]]
-    start = view.get("byteOffset", 0) + acc.get("byteOffset", 0)
-    return np.frombuffer(blob, "<f4", acc["count"] * width, start).reshape(acc["count"], width)
 
 
 def render(kind: str, timing: Timing, fmt: str = "glb") -> bytes:
