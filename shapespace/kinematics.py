@@ -1,8 +1,8 @@
 """Kinematics of joint hierarchies: the one place for rotations, transforms and skinning.
 
-Readers (glTF skins, BVH clips), writers (glTF joint animations) and the morphs share these
-array functions, so a convention (quaternions xyzw as scipy's `Rotation`, world = parent *
-local, 4x4 matrices acting on column vectors) is written once.  The file modules keep the
+Readers (glTF skins, BVH clips), writers (glTF joint animations, the joint nodes of a glTF
+written back) and the morphs share these array functions, so a convention (quaternions xyzw as
+scipy's `Rotation`, world = parent * local, 4x4 matrices acting on column vectors) is written once.  The file modules keep the
 parsing and the checks of what they read, and call these for the geometry.
 """
 
@@ -139,6 +139,72 @@ def trs_matrix(translation: np.ndarray, rotation: np.ndarray, scale: np.ndarray)
     return matrix
 
 
+def node_transform(
+    matrix: np.ndarray | None = None,
+    translation: np.ndarray | None = None,
+    rotation: np.ndarray | None = None,
+    scale: np.ndarray | None = None,
+) -> tuple[np.ndarray, np.ndarray, np.ndarray, np.ndarray]:
+    """A scene node's local transform both ways: its 4x4 matrix and its translation, rotation, scale.
+
+    Parameters
+    ----------
+    matrix : (4, 4) affine matrix acting on column vectors, or None for a node given by TRS; with a
+        matrix, its columns' lengths are the scale and its polar rotation (`polar_rotations`) the
+        rotation: the TRS that replaces the matrix of a node to be animated (glTF animates TRS only).
+    translation : (3,), rotation : (4,) xyzw of any non-zero length, scale : (3,); glTF's defaults
+        (none, identity, one) where None. Ignored when `matrix` is given.
+
+    Returns
+    -------
+    matrix (4, 4) T * R * S (`trs_matrix`) or the given one; translation (3,); rotation (4,) unit xyzw;
+    scale (3,).
+
+    >>> m, t, r, s = node_transform(translation=[1.0, 2, 3], rotation=[0, 0, 0, 2.0])
+    >>> m[:3, 3].tolist(), r.tolist(), s.tolist()
+    ([1.0, 2.0, 3.0], [0.0, 0.0, 0.0, 1.0], [1.0, 1.0, 1.0])
+    >>> node_transform(matrix=np.diag([2.0, 3, 4, 1]))[3].tolist()
+    [2.0, 3.0, 4.0]
+    """
+    if matrix is not None:
+        matrix = np.asarray(matrix, dtype=np.float64)
+        scale = np.linalg.norm(matrix[:3, :3], axis=0)
+        return matrix, matrix[:3, 3].copy(), polar_rotations(matrix[None, :3, :3])[0], scale
+    t = np.asarray([0.0, 0.0, 0.0] if translation is None else translation, dtype=np.float64)
+    r = np.asarray([0.0, 0.0, 0.0, 1.0] if rotation is None else rotation, dtype=np.float64)
+    s = np.asarray([1.0, 1.0, 1.0] if scale is None else scale, dtype=np.float64)
+    return trs_matrix(t, r, s), t, r / np.linalg.norm(r), s
+
+
+def tree_order(parents: np.ndarray, nodes: Sequence[int] | None = None) -> list[int]:
+    """`nodes` (all of them when None) and their ancestors, each once, every parent before its children:
+    by depth, then by index.
+
+    parents : (n,) int, ``-1`` for a root, in any index order (a parent may come after its child);
+        a cycle raises ValueError.
+
+    >>> tree_order(np.array([2, -1, 1, -1]), [0])
+    [1, 2, 0]
+    """
+    parents = np.asarray(parents, dtype=np.int64)
+    depth: dict[int, int] = {}
+    for node in range(len(parents)) if nodes is None else nodes:
+        chain: list[int] = []
+        on_chain: set[int] = set()
+        node = int(node)
+        while node >= 0 and node not in depth:
+            if node in on_chain:
+                raise ValueError(f"the parents have a cycle through node {node}")
+            chain.append(node)
+            on_chain.add(node)
+            node = int(parents[node])
+        below = depth[node] if node >= 0 else -1
+        for up in reversed(chain):
+            below += 1
+            depth[up] = below
+    return sorted(depth, key=lambda n: (depth[n], n))
+
+
 def world_matrices(parents: np.ndarray, local: np.ndarray, order: Sequence[int]) -> np.ndarray:
     """World matrices (n, 4, 4) of a node hierarchy: world = parent world @ local.
 
@@ -165,6 +231,66 @@ def world_matrices(parents: np.ndarray, local: np.ndarray, order: Sequence[int])
     if not done.all():
         raise ValueError(f"the order leaves out nodes {np.flatnonzero(~done)[:10].tolist()}")
     return world
+
+
+def joint_locals(
+    parents: np.ndarray,
+    rest: np.ndarray,
+    joints: Sequence[int],
+    positions: np.ndarray,
+    rotations: np.ndarray,
+    scales: np.ndarray,
+) -> tuple[np.ndarray, np.ndarray]:
+    """Local translations and rotations of the joint nodes of a node tree that put each joint at its
+    world position with its world rotation, in every frame: a skin's joints posed from world poses.
+
+    Parameters
+    ----------
+    parents : (N,) int, ``-1`` for a root, any index order.
+    rest : (N, 4, 4) each node's local matrix; the nodes that are not joints keep it in every frame
+        (only the rows of the joints' ancestors are read).
+    joints : the J joint node indices.
+    positions : (k, J, 3) world joint positions; rotations : (k, J, 4) world joint rotations, xyzw.
+    scales : (J, 3) each joint's own scale, kept.
+
+    Returns
+    -------
+    translations : (k, J, 3), the world position in the parent node's world frame of that frame
+        (its inverse matrix, so a scaled or sheared ancestor is undone exactly).
+    local_rotations : (k, J, 4) xyzw, inv(polar rotation of the parent's world matrix) * rotation,
+        not made sign-continuous.
+
+    Only the joints and their ancestors are visited, parents first (`tree_order`).
+
+    >>> shift = np.eye(4); shift[:3, 3] = [0.0, 1.0, 0.0]
+    >>> t, q = joint_locals(np.array([-1, 0]), np.stack([shift, np.eye(4)]), [1],
+    ...                     np.array([[[0.0, 3.0, 0.0]]]), np.array([[[0, 0, 0, 1.0]]]), np.ones((1, 3)))
+    >>> t.tolist(), q.tolist()
+    ([[[0.0, 2.0, 0.0]]], [[[0.0, 0.0, 0.0, 1.0]]])
+    """
+    k = positions.shape[0]
+    joint_of = {int(node): j for j, node in enumerate(joints)}
+    world: dict[int, np.ndarray] = {}
+    translations = np.empty((k, len(joints), 3))
+    local_rotations = np.empty((k, len(joints), 4))
+    for node in tree_order(parents, list(joint_of)):
+        parent = int(parents[node])
+        parent_world = world[parent] if parent >= 0 else np.broadcast_to(np.eye(4), (k, 4, 4))
+        if node not in joint_of:
+            world[node] = parent_world @ rest[node]
+            continue
+        j = joint_of[node]
+        inverse = np.linalg.inv(parent_world)
+        translations[:, j] = np.einsum("kij,kj->ki", inverse[:, :3, :3], positions[:, j]) + inverse[:, :3, 3]
+        parent_rotation = Rotation.from_quat(polar_rotations(parent_world[:, :3, :3]))
+        local = parent_rotation.inv() * Rotation.from_quat(rotations[:, j])
+        local_rotations[:, j] = local.as_quat()
+        own = np.zeros((k, 4, 4))
+        own[:, :3, :3] = local.as_matrix() * scales[j][None, None, :]
+        own[:, :3, 3] = translations[:, j]
+        own[:, 3, 3] = 1.0
+        world[node] = parent_world @ own
+    return translations, local_rotations
 
 
 def transform_points(matrix: np.ndarray, points: np.ndarray) -> np.ndarray:

@@ -31,7 +31,7 @@ import numpy as np
 from scipy.spatial.transform import Rotation
 
 from . import kernels
-from .sphere import normalize
+from .sphere import least_rotations
 
 TOLERANCE = 1e-4
 """largest distance (radians, on unit directions) between a part's rotation of a bone and the bone in pose 1:
@@ -66,7 +66,8 @@ class RigidParts:
 
     def carriers(self, d0: np.ndarray, d1: np.ndarray) -> np.ndarray:
         """Rotation vectors (b, 3) that turn each bone with its part from unit directions d0 (b, 3)
-        towards d1 (b, 3): a fixed part's rotation; else the least rotation of the part's first bone."""
+        towards d1 (b, 3): a fixed part's rotation; else the least rotation of the part's first bone
+        (`shapespace.sphere.least_rotations`)."""
         _, first = np.unique(self.part, return_index=True)  # the lowest bone index of each part
         arcs = least_rotations(d0[first], d1[first])
         per_part = np.where(self.fixed[:, None], self.rotations, arcs)
@@ -79,22 +80,6 @@ class RigidParts:
             rotations = rotations.copy()
             rotations[self.fixed] = (alignment * Rotation.from_rotvec(rotations[self.fixed])).as_rotvec()
         return RigidParts(self.part, self.anchor, rotations, self.fixed, self.size)
-
-
-def least_rotations(a: np.ndarray, b: np.ndarray) -> np.ndarray:
-    """Rotation vectors (k, 3) of the least rotations carrying unit directions a (k, 3) onto b (k, 3);
-    opposite directions turn about a fixed perpendicular of a (`sphere.perpendicular`), equal ones not at all."""
-    from .sphere import perpendicular
-
-    cross = np.cross(a, b)
-    sin = np.linalg.norm(cross, axis=1)
-    cos = np.einsum("ij,ij->i", a, b)
-    angle = np.arctan2(sin, cos)
-    axis, _ = normalize(cross)
-    opposite = (sin <= 1e-12) & (cos < 0.0)
-    if opposite.any():
-        axis[opposite] = perpendicular(a[opposite])
-    return axis * np.where(sin <= 1e-12, np.where(cos < 0.0, np.pi, 0.0), angle)[:, None]
 
 
 def anchors(parents: np.ndarray, bones: np.ndarray, zero: np.ndarray) -> np.ndarray:

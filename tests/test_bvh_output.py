@@ -165,6 +165,30 @@ def test_json_skeleton_with_stretching_bones_and_rotations():
     np.testing.assert_allclose(written, Rotation.from_quat(rotations[0]).as_matrix(), atol=1e-9)
 
 
+def test_a_bone_turned_half_round_poses_every_frame_and_turns_its_joint_about_a_fixed_perpendicular():
+    """Pose 1 reverses the bone a -> b (exactly: the coordinates are dyadic): in the last frame joint a's
+    rotation carries its child's OFFSET onto the opposite direction, for which any axis perpendicular to
+    it would do; the file turns it half round about u x X normalised (u the OFFSET's direction, not
+    within 26 degrees of X), as it always has, and both readers still pose every frame."""
+    parents = np.array([-1, 0, 1, 2])
+    names = ["r", "a", "b", "c"]
+    pose0 = np.array([[0.0, 0, 0], [0.5, 0.25, 0], [1.0, 1.0, 0.25], [1.25, 1.5, 0.75]])
+    pose1 = pose0.copy()
+    pose1[2] = pose0[1] - (pose0[2] - pose0[1])
+    pose1[3] = pose1[2] + (pose0[3] - pose0[2])
+    job = skeleton_job(SkeletonSpec(parents, names, pose0, pose1), Timing(frames=5, fps=30), "bvh")
+    text = job.render()
+    positions, _ = frames_of(job)
+    oracle, _ = assert_same_positions(text, names, positions)
+    np.testing.assert_allclose(positions[-1], pose1, rtol=0, atol=1e-12)
+    u = (pose0[2] - pose0[1]) / np.linalg.norm(pose0[2] - pose0[1])
+    axis = np.cross(u, [1.0, 0.0, 0.0])
+    axis /= np.linalg.norm(axis)
+    _, world = oracle.pose(4)
+    half_turn = 2.0 * np.outer(axis, axis) - np.eye(3)  # pi about the axis
+    np.testing.assert_allclose(world[oracle.names.index("a")], half_turn, rtol=0, atol=1e-9)
+
+
 def test_names_a_bvh_reader_takes_back():
     parents, _, pose0, pose1 = chain_with_branch()
     names = ["my hips", "spine", "spine", "{x}", "", "arm_r", "hand_r", "leg"]

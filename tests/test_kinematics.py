@@ -18,10 +18,13 @@ from shapespace.kinematics import (
     continuous_quaternions,
     forward_kinematics,
     inverse_bind_matrices,
+    joint_locals,
+    node_transform,
     polar_rotations,
     skin_vertices,
     slerp,
     transform_points,
+    tree_order,
     trs_matrix,
     world_matrices,
     world_to_local,
@@ -161,6 +164,108 @@ def test_world_matrices_compose_parent_first_in_any_index_order():
         world_matrices(parents, local, [0, 2, 1])
     with pytest.raises(ValueError, match=r"the order leaves out nodes \[1\]"):
         world_matrices(parents, local, [2, 0])
+
+
+def test_node_transform_of_trs_fills_glTF_defaults_and_normalises_the_rotation():
+    matrix, t, r, s = node_transform(rotation=2 * RZ90, scale=[2.0, 3, 4])
+    # no translation: the origin; Rz90's columns scaled by (2, 3, 4), as in the trs_matrix test
+    np.testing.assert_allclose(matrix, [[0, -3, 0, 0], [2, 0, 0, 0], [0, 0, 4, 0], [0, 0, 0, 1]], rtol=0, atol=1e-12)
+    assert t.tolist() == [0.0, 0.0, 0.0] and s.tolist() == [2.0, 3.0, 4.0]
+    np.testing.assert_allclose(r, RZ90, rtol=0, atol=1e-15)
+    identity = node_transform()
+    np.testing.assert_array_equal(identity[0], np.eye(4))
+    assert identity[2].tolist() == [0.0, 0.0, 0.0, 1.0] and identity[3].tolist() == [1.0, 1.0, 1.0]
+
+
+def test_node_transform_of_a_matrix_keeps_it_and_splits_it_into_trs():
+    # R = Rz90 (textbook matrix) times the scale (2, 3, 4) on the columns, translation (1, 2, 3)
+    given = rigid(RZ90, [1.0, 2, 3]) @ np.diag([2.0, 3, 4, 1])
+    matrix, t, r, s = node_transform(given)
+    np.testing.assert_array_equal(matrix, given)
+    np.testing.assert_allclose(t, [1, 2, 3], rtol=0, atol=0)
+    np.testing.assert_allclose(s, [2, 3, 4], rtol=0, atol=1e-12)
+    assert_same_rotation(r, RZ90)
+    # the TRS rebuilds the matrix
+    np.testing.assert_allclose(rigid(r, t) @ np.diag([*s, 1.0]), given, rtol=0, atol=1e-12)
+
+
+def test_tree_order_puts_parents_first_and_walks_only_the_ancestors():
+    # node 3 is a root; 2 its child; 0 the child of 2; 1 the child of 0; 4 a root alone
+    parents = np.array([2, 0, 3, -1, -1])
+    assert tree_order(parents) == [3, 4, 2, 0, 1]  # depth 0: 3, 4; depth 1: 2; depth 2: 0; depth 3: 1
+    assert tree_order(parents, [0]) == [3, 2, 0]
+    assert tree_order(parents, [1, 4, 0]) == [3, 4, 2, 0, 1]
+    assert tree_order(parents, []) == []
+    with pytest.raises(ValueError, match=r"the parents have a cycle through node"):
+        tree_order(np.array([1, 2, 0, -1]), [3, 0])
+
+
+@settings(max_examples=25, deadline=None)
+@given(seed=st.integers(0, 2**31), n=st.integers(1, 9), k=st.integers(1, 3))
+def test_tree_order_is_parents_first_in_random_forests(seed, n, k):
+    rng = np.random.default_rng(seed)
+    parents = random_hierarchy(rng, n)
+    nodes = [int(v) for v in rng.choice(n, size=int(rng.integers(1, n + 1)), replace=False)]
+    order = tree_order(parents, nodes)
+    expected = set()
+    for node in nodes:  # the nodes and every ancestor, by walking up
+        while node >= 0:
+            expected.add(node)
+            node = int(parents[node])
+    assert sorted(order) == sorted(expected) and len(order) == len(expected)
+    place = {node: i for i, node in enumerate(order)}
+    assert all(parents[node] < 0 or place[int(parents[node])] < place[node] for node in order)
+
+
+def test_joint_locals_by_hand():
+    # node 0: a static root scaled by 2 and shifted by (0, 0, 1); node 1: a joint under it; node 2: a joint
+    # under node 1. World pose of joint 1: (2, 0, 1) turned by Rz90; of joint 2: (2, 2, 1), unturned.
+    # Joint 1's local translation undoes the root: ((2, 0, 1) - (0, 0, 1)) / 2 = (1, 0, 0); its rotation is
+    # Rz90 (the root's polar rotation is the identity). Joint 2's parent world is root @ [Rz90 | (1, 0, 0)] with
+    # joint 1's own scale (1, 1, 1): the point (2, 2, 1) is (2, 2, 0) / 2 = (1, 1, 0) in the root, and
+    # Rz90^-1 ((1, 1, 0) - (1, 0, 0)) = Rz90^-1 (0, 1, 0) = (1, 0, 0); its rotation Rz90^-1 * identity.
+    root = np.diag([2.0, 2, 2, 1])
+    root[2, 3] = 1.0
+    rest = np.stack([root, np.eye(4), np.eye(4)])
+    positions = np.array([[[2.0, 0, 1], [2, 2, 1]]])
+    rotations = np.array([[RZ90, [0, 0, 0, 1.0]]])
+    t, q = joint_locals(np.array([-1, 0, 1]), rest, [1, 2], positions, rotations, np.ones((2, 3)))
+    np.testing.assert_allclose(t[0], [[1, 0, 0], [1, 0, 0]], rtol=0, atol=1e-12)
+    assert_same_rotation(q[0, 0], RZ90)
+    assert_same_rotation(q[0, 1], [0, 0, -H, H])
+
+
+@settings(max_examples=25, deadline=None)
+@given(seed=st.integers(0, 2**31), n=st.integers(2, 8), k=st.integers(1, 3))
+def test_joint_locals_put_every_joint_at_its_world_pose(seed, n, k):
+    """World matrices chained by hand from the returned locals (static nodes with their rest matrices,
+    scaled and turned) place each joint at its position with its rotation (the polar rotation of its
+    matrix without its own scale), in every frame."""
+    rng = np.random.default_rng(seed)
+    parents = random_hierarchy(rng, n)
+    rest = np.stack([rigid(q, p) @ np.diag([*rng.uniform(0.5, 2.0, 3), 1.0])
+                     for q, p in zip(unit_quaternions(rng, (n,)), rng.normal(size=(n, 3)))])
+    joints = [int(v) for v in rng.choice(n, size=int(rng.integers(1, n + 1)), replace=False)]
+    positions = rng.normal(size=(k, len(joints), 3))
+    rotations = unit_quaternions(rng, (k, len(joints)))
+    scales = rng.uniform(0.5, 2.0, size=(len(joints), 3))
+    t, q = joint_locals(parents, rest, joints, positions, rotations, scales)
+    joint_of = {node: j for j, node in enumerate(joints)}
+    for f in range(k):
+        def world(node: int) -> np.ndarray:
+            if node in joint_of:
+                j = joint_of[node]
+                local = rigid(q[f, j], t[f, j]) @ np.diag([*scales[j], 1.0])
+            else:
+                local = rest[node]
+            return local if parents[node] < 0 else world(int(parents[node])) @ local
+        for node, j in joint_of.items():
+            matrix = world(node)
+            np.testing.assert_allclose(matrix[:3, 3], positions[f, j], rtol=0, atol=1e-9)
+            # without its own scale the joint's matrix is P R_local, P its parent's world matrix; with P = Q H
+            # (polar), P R_local = (Q R_local)(R_local^T H R_local), so its polar factor is Q R_local: the pose's
+            u, _, vt = np.linalg.svd(matrix[:3, :3] @ np.diag(1.0 / scales[j]))
+            np.testing.assert_allclose(u @ vt, qmatrix(rotations[f, j]), rtol=0, atol=1e-9)
 
 
 def test_transform_points_applies_the_affine_map():

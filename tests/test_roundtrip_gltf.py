@@ -4,6 +4,7 @@ valid for the Khronos validator, read back by the repository's own glTF reader, 
 
 from __future__ import annotations
 
+import ast
 import json
 import shutil
 import struct
@@ -175,3 +176,18 @@ def test_the_service_answers_an_upload_with_its_own_document(client):
     r = client.post("/v1/skeletons/morph", files={"model": ("CesiumMan.glb", source)},
                     data={"time0": "0", "time1": "1", "frames": "4", "format": "ndjson"})
     assert r.status_code == 200 and b'"name":"shapespace-morph"' in r.content.splitlines()[0]
+
+
+def test_the_document_writers_import_each_other_in_one_direction_only():
+    """documents (the glb and gltf outputs) imports gltf_roundtrip at the top and gives it the clip, as it
+    gives the other glTF writers; the round trip imports neither documents nor anything inside a function."""
+    io = Path(__file__).resolve().parents[1] / "shapespace" / "io"
+    imported = {}
+    for name in ("documents", "gltf_roundtrip"):
+        tree = ast.parse((io / f"{name}.py").read_text())
+        nested = [node.lineno for fn in ast.walk(tree) if isinstance(fn, (ast.FunctionDef, ast.AsyncFunctionDef))
+                  for node in ast.walk(fn) if isinstance(node, (ast.Import, ast.ImportFrom))]
+        assert nested == [], (name, nested)
+        imported[name] = {node.module for node in tree.body if isinstance(node, ast.ImportFrom) and node.level == 1}
+    assert "gltf_roundtrip" in imported["documents"]
+    assert "documents" not in imported["gltf_roundtrip"]

@@ -32,6 +32,7 @@ from dataclasses import dataclass
 import numpy as np
 from scipy.spatial.transform import Rotation
 
+from ..sphere import least_rotations, normalize
 from .entries import Output
 from .streams import HEADER_OVERHEAD, TEXT_COORDINATE
 
@@ -140,23 +141,20 @@ def _rigid(bones: np.ndarray, offsets: np.ndarray) -> bool:
 
 
 def _swing(a: np.ndarray, b: np.ndarray) -> Rotation:
-    """The least rotations (k,) carrying directions a (k, 3) onto b (k, 3); identity where either is zero."""
+    """The least rotations (k,) carrying directions a (k, 3) onto b (k, 3) (`shapespace.sphere.least_rotations`);
+    identity where either is zero; where they are opposite, about `_perpendicular` by their angle."""
     na, nb = np.linalg.norm(a, axis=1), np.linalg.norm(b, axis=1)
-    ok = (na > 0) & (nb > 0)
+    ok = (na > 0) & (nb > 0)  # a zero row is replaced by the same unit vector in both: no rotation
     ua = np.where(ok[:, None], a / np.where(ok, na, 1.0)[:, None], [1.0, 0.0, 0.0])
     ub = np.where(ok[:, None], b / np.where(ok, nb, 1.0)[:, None], [1.0, 0.0, 0.0])
-    axis = np.cross(ua, ub)
-    sin, cos = np.linalg.norm(axis, axis=1), np.einsum("ij,ij->i", ua, ub)
-    angle = np.arctan2(sin, cos)
-    # opposite directions: any axis perpendicular to a
-    other = np.where(np.abs(ua[:, :1]) < 0.9, [[1.0, 0.0, 0.0]], [[0.0, 1.0, 0.0]])
-    perpendicular = np.cross(ua, other)
-    small = sin < 1e-12
-    axis = np.where((small & (cos < 0))[:, None], perpendicular, axis)
-    norm = np.linalg.norm(axis, axis=1)
-    axis = axis / np.where(norm > 0, norm, 1.0)[:, None]
-    angle = np.where(small & (cos > 0), 0.0, angle)
-    return Rotation.from_rotvec(axis * np.where(ok, angle, 0.0)[:, None])
+    return Rotation.from_rotvec(least_rotations(ua, ub, about=_perpendicular, half_turn=False))
+
+
+def _perpendicular(a: np.ndarray) -> np.ndarray:
+    """Unit vectors (m, 3) perpendicular to unit a (m, 3): a x X, or a x Y where a is within 26 degrees of
+    the X axis; the BVH output's axis for a bone turned half round (its rotations were written so)."""
+    other = np.where(np.abs(a[:, :1]) < 0.9, [[1.0, 0.0, 0.0]], [[0.0, 1.0, 0.0]])
+    return normalize(np.cross(a, other))[0]
 
 
 def world_rotations(h: Hierarchy, frames: np.ndarray, rotations: np.ndarray | None) -> list[Rotation]:

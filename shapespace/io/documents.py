@@ -7,6 +7,7 @@ from __future__ import annotations
 import numpy as np
 
 from .entries import Output
+from .gltf_roundtrip import write_roundtrip
 from .gltf_writer import mesh_animation, skeleton_animation
 from .streams import HEADER_OVERHEAD, TEXT_COORDINATE
 
@@ -46,8 +47,7 @@ def _writer(binary: bool):
         """The job's animation from its (k, n, 3) frames and, for a skeleton, (k, n, 4) world
         joint orientations (None: identity joints); into the input document when the job has one."""
         if job.source_document is not None:
-            from .gltf_roundtrip import write_roundtrip
-            return write_roundtrip(job, frames, rotations, binary=binary)
+            return write_roundtrip(job, frames, rotations, binary=binary, **clip(job))
         if job.kind == "mesh":
             return mesh_animation(job.morph.faces, job.morph.pose0, frames, fps=job.fps, binary=binary,
                                   name=job.name, normals=True, corner_uvs=job.corner_uvs, **clip(job))

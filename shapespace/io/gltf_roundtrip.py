@@ -19,8 +19,11 @@ Then:
   weights animations are padded with zeros for the new targets, and one weights channel per node
   drawing the mesh plays them.
 
-The clip is the job's (`shapespace.io.documents.clip`): keys at the timeline's times, a closing key
-at frames / fps, STEP or LINEAR, named by the job's animation name.
+The clip is the job's, given as the other glTF writers take it (`shapespace.io.documents.clip`, which
+calls this writer): keys at the timeline's times, a closing key at frames / fps, STEP or LINEAR, named
+by the job's animation name. The geometry is the core's: node
+transforms and the joints' locals from `shapespace.kinematics`, vertex normals from
+`shapespace.normals`, the turn of a normal from `shapespace.sphere.turn`.
 """
 
 from __future__ import annotations
@@ -30,10 +33,11 @@ import json
 import struct
 
 import numpy as np
-from scipy.sparse import csr_matrix
-from scipy.spatial.transform import Rotation
 
-from ..kinematics import continuous_quaternions, polar_rotations, trs_matrix
+from ..kinematics import (continuous_quaternions, joint_locals, node_transform, polar_rotations, tree_order,
+                          world_matrices)
+from ..normals import vertex_normals
+from ..sphere import turn
 from .gltf_writer import clip_keys
 
 __all__ = ["write_roundtrip"]
@@ -73,26 +77,27 @@ class _Blob:
         return len(accessors) - 1
 
 
-def write_roundtrip(job, frames: np.ndarray, rotations: np.ndarray | None = None, *, binary: bool = True) -> bytes:
+def write_roundtrip(job, frames: np.ndarray, rotations: np.ndarray | None = None, *, binary: bool = True,
+                    times: np.ndarray, duration: float | None, interpolation: str, animation_name: str,
+                    extras: dict) -> bytes:
     """The job's input document (`job.source_document`) with the morph of `frames` (k, n, 3) and,
-    for a skeleton, world joint orientations `rotations` (k, n, 4), as GLB or embedded .gltf bytes."""
-    from .documents import clip
-
+    for a skeleton, world joint orientations `rotations` (k, n, 4), as GLB or embedded .gltf bytes;
+    the clip's key `times` (seconds), closing key at `duration`, `interpolation`, `animation_name`
+    and `extras` as `shapespace.io.documents.clip` gives them."""
     source = job.source_document
     doc = json.loads(json.dumps(source.raw))
     blob = _Blob(doc)
     _copy_buffers(doc, blob, source)
-    keys = clip(job)
     frames = np.asarray(frames, dtype=np.float64)
     k = frames.shape[0]
-    times = clip_keys(k, job.fps, keys["times"], keys["duration"])
-    rows = np.minimum(np.arange(times.shape[0]), k - 1)
-    animation = {"name": keys["animation_name"], "samplers": [], "channels": [], "extras": keys["extras"]}
-    time_accessor = blob.accessor(times[:, None], "SCALAR")
+    keys = clip_keys(k, job.fps, times, duration)
+    rows = np.minimum(np.arange(keys.shape[0]), k - 1)
+    animation = {"name": animation_name, "samplers": [], "channels": [], "extras": extras}
+    time_accessor = blob.accessor(keys[:, None], "SCALAR")
     if source.kind == "skin":
-        _add_skeleton(doc, blob, source, frames, rotations, rows, time_accessor, animation, keys["interpolation"])
+        _add_skeleton(doc, blob, source, frames, rotations, rows, time_accessor, animation, interpolation)
     else:
-        _add_mesh(doc, blob, source, job, frames, rows, time_accessor, animation, keys["interpolation"])
+        _add_mesh(doc, blob, source, job, frames, rows, time_accessor, animation, interpolation)
     doc.setdefault("animations", []).append(animation)
     blob.data.extend(b"\x00" * (-len(blob.data) % 4))
     data = bytes(blob.data)
@@ -128,20 +133,16 @@ def _copy_buffers(doc: dict, blob: _Blob, source) -> None:
 # -- skeletons ------------------------------------------------------------------------------
 
 
-def _static_local(node: dict) -> tuple[np.ndarray, np.ndarray, np.ndarray, np.ndarray]:
-    """A node's rest transform: its 4x4 matrix and its translation, rotation (xyzw), scale."""
+def _node_transform(node: dict) -> tuple[np.ndarray, np.ndarray, np.ndarray, np.ndarray]:
+    """A node's rest transform: its 4x4 matrix and its translation, rotation (unit xyzw), scale
+    (`shapespace.kinematics.node_transform` of its `matrix`, column-major in glTF, or its TRS)."""
     if "matrix" in node:
-        matrix = np.asarray(node["matrix"], dtype=np.float64).reshape(4, 4).T
-        scale = np.linalg.norm(matrix[:3, :3], axis=0)
-        rotation = polar_rotations(matrix[None, :3, :3])[0]
-        return matrix, matrix[:3, 3].copy(), rotation, scale
-    t = np.asarray(node.get("translation", [0.0, 0.0, 0.0]), dtype=np.float64)
-    r = np.asarray(node.get("rotation", [0.0, 0.0, 0.0, 1.0]), dtype=np.float64)
-    s = np.asarray(node.get("scale", [1.0, 1.0, 1.0]), dtype=np.float64)
-    return trs_matrix(t, r, s), t, r / np.linalg.norm(r), s
+        return node_transform(np.asarray(node["matrix"], dtype=np.float64).reshape(4, 4).T)
+    return node_transform(translation=node.get("translation"), rotation=node.get("rotation"), scale=node.get("scale"))
 
 
 def _node_parents(nodes: list[dict]) -> np.ndarray:
+    """(nodes,) the parent of each node from the nodes' `children`, -1 for a root."""
     parents = np.full(len(nodes), -1, dtype=np.int64)
     for n, node in enumerate(nodes):
         for c in node.get("children") or []:
@@ -153,43 +154,21 @@ def _add_skeleton(doc, blob, source, frames, rotations, rows, time_accessor, ani
     nodes = doc["nodes"]
     parents = _node_parents(nodes)
     joints = list(source.joints)
-    joint_of = {node: j for j, node in enumerate(joints)}
     k = frames.shape[0]
+    # the rest transforms of the joints and their ancestors (of every node when the world rest is needed)
+    walked = tree_order(parents, None if rotations is None else joints)
+    transforms = {node: _node_transform(nodes[node]) for node in walked}
+    rest = np.zeros((len(nodes), 4, 4))
+    for node in walked:
+        rest[node] = transforms[node][0]
     if rotations is None:  # no orientations: the joints keep their rest world rotations
-        rest = _world_rest(nodes, parents)
-        rotations = np.broadcast_to(polar_rotations(rest[joints][:, :3, :3]), (k, len(joints), 4))
-    needed: list[int] = []  # the joints and their ancestors, parents first
-    seen: set[int] = set()
+        world = world_matrices(parents, rest, walked)
+        rotations = np.broadcast_to(polar_rotations(world[joints][:, :3, :3]), (k, len(joints), 4))
+    scales = np.stack([transforms[node][3] for node in joints])
+    local_t, local_q = joint_locals(parents, rest, joints, frames, rotations, scales)
     for node in joints:
-        chain = []
-        while node >= 0 and node not in seen:
-            seen.add(node)
-            chain.append(node)
-            node = int(parents[node])
-        needed.extend(reversed(chain))
-    order = sorted(needed, key=lambda n: _depth(parents, n))
-    world: dict[int, np.ndarray] = {}
-    local_t = np.empty((k, len(joints), 3))
-    local_q = np.empty((k, len(joints), 4))
-    for node in order:
-        matrix, t, r, s = _static_local(nodes[node])
-        parent = int(parents[node])
-        parent_world = world[parent] if parent >= 0 else np.broadcast_to(np.eye(4), (k, 4, 4))
-        if node not in joint_of:
-            world[node] = parent_world @ matrix
-            continue
-        j = joint_of[node]
-        inverse = np.linalg.inv(parent_world)
-        local_t[:, j] = np.einsum("kij,kj->ki", inverse[:, :3, :3], frames[:, j]) + inverse[:, :3, 3]
-        parent_rotation = Rotation.from_quat(polar_rotations(parent_world[:, :3, :3]))
-        local = parent_rotation.inv() * Rotation.from_quat(rotations[:, j])
-        local_q[:, j] = local.as_quat()
-        own = np.zeros((k, 4, 4))
-        own[:, :3, :3] = local.as_matrix() * s[None, None, :]
-        own[:, :3, 3] = local_t[:, j]
-        own[:, 3, 3] = 1.0
-        world[node] = parent_world @ own
         if "matrix" in nodes[node]:  # glTF animates TRS nodes only: the same rest transform as TRS
+            _, t, r, s = transforms[node]
             del nodes[node]["matrix"]
             nodes[node].update(translation=[float(v) for v in t], rotation=[float(v) for v in r],
                                scale=[float(v) for v in s])
@@ -202,60 +181,7 @@ def _add_skeleton(doc, blob, source, frames, rotations, rows, time_accessor, ani
             animation["samplers"].append({"input": time_accessor, "output": output, "interpolation": interpolation})
 
 
-def _depth(parents: np.ndarray, node: int) -> int:
-    depth = 0
-    while parents[node] >= 0:
-        node, depth = int(parents[node]), depth + 1
-    return depth
-
-
-def _world_rest(nodes: list[dict], parents: np.ndarray) -> np.ndarray:
-    world = np.empty((len(nodes), 4, 4))
-    for node in sorted(range(len(nodes)), key=lambda n: _depth(parents, n)):
-        local = _static_local(nodes[node])[0]
-        world[node] = local if parents[node] < 0 else world[parents[node]] @ local
-    return world
-
-
 # -- meshes ---------------------------------------------------------------------------------
-
-
-def vertex_normals(faces: np.ndarray, positions: np.ndarray) -> np.ndarray:
-    """Area-weighted smooth vertex normals (..., n, 3) of positions (..., n, 3); zero where a
-    vertex has no face of non-zero area.
-
-    >>> vertex_normals(np.array([[0, 1, 2]]), np.array([[0, 0, 0], [1, 0, 0], [0, 1, 0.0]])).tolist()
-    [[0.0, 0.0, 1.0], [0.0, 0.0, 1.0], [0.0, 0.0, 1.0]]
-    """
-    faces = np.asarray(faces, dtype=np.int64)
-    n = positions.shape[-2]
-    corners = faces.reshape(-1)
-    incidence = csr_matrix((np.ones(corners.size), (corners, np.repeat(np.arange(len(faces)), 3))),
-                           shape=(n, len(faces)))
-    a, b, c = (positions[..., faces[:, i], :] for i in range(3))
-    face_normals = np.cross(b - a, c - a)  # twice the area, outward by the winding
-    flat = face_normals.reshape(-1, len(faces), 3)
-    summed = np.stack([incidence @ f for f in flat]).reshape(positions.shape)
-    length = np.linalg.norm(summed, axis=-1, keepdims=True)
-    return np.divide(summed, length, out=np.zeros_like(summed), where=length > 0)
-
-
-def turn(vectors: np.ndarray, start: np.ndarray, end: np.ndarray) -> np.ndarray:
-    """`vectors` (..., 3) turned by the smallest rotation taking unit `start` to unit `end`;
-    unchanged where either is zero, `end` itself where they are opposite.
-
-    >>> turn(np.array([[1.0, 0, 0]]), np.array([[0, 0, 1.0]]), np.array([[0, 1.0, 0]])).round(12).tolist()
-    [[1.0, 0.0, 0.0]]
-    """
-    axis = np.cross(start, end)
-    cosine = np.einsum("...i,...i->...", start, end)[..., None]
-    opposite = cosine <= -1.0 + 1e-9
-    safe = np.where(opposite, 1.0, 1.0 + cosine)
-    turned = (vectors * cosine + np.cross(axis, vectors)
-              + axis * np.einsum("...i,...i->...", axis, vectors)[..., None] / safe)
-    missing = (np.linalg.norm(start, axis=-1) == 0) | (np.linalg.norm(end, axis=-1) == 0)
-    turned = np.where(missing[..., None], vectors, turned)
-    return np.where(opposite & ~missing[..., None], end * np.linalg.norm(vectors, axis=-1, keepdims=True), turned)
 
 
 def _add_mesh(doc, blob, source, job, frames, rows, time_accessor, animation, interpolation) -> None:
@@ -266,7 +192,8 @@ def _add_mesh(doc, blob, source, job, frames, rows, time_accessor, animation, in
     faces = np.asarray(job.morph.faces, dtype=np.int64)
     old = len(primitives[0].get("targets") or [])
     need_normals = any(n is not None for n in source.normals)
-    base_normals = vertex_normals(faces, base) if need_normals else None
+    no_normal = np.zeros(3)  # a vertex without faces of area: no normal, so its authored one is kept
+    base_normals = vertex_normals(faces, base, no_normal, face_order=True) if need_normals else None
     offset = 0
     for p, primitive in enumerate(primitives):
         count = source.vertex_counts[p]
@@ -277,7 +204,7 @@ def _add_mesh(doc, blob, source, job, frames, rows, time_accessor, animation, in
         for f in range(k):
             target = {"POSITION": blob.accessor(frames[f, part] - base[part], "VEC3", ARRAY_BUFFER)}
             if normals is not None or tangents is not None:
-                frame_normals = vertex_normals(faces, frames[f])[part]
+                frame_normals = vertex_normals(faces, frames[f], no_normal, face_order=True)[part]
                 start = base_normals[part]
                 if normals is not None:
                     target["NORMAL"] = blob.accessor(turn(normals, start, frame_normals) - normals, "VEC3",
