@@ -1,0 +1,45 @@
+"""docs/architecture.md stays true to the code: its drawing names every module of the core, the
+file formats and the service, and every dotted name the page gives (`shapespace.jobs.mesh_job`,
+`app.routes.bodies`) is a module or an attribute that exists."""
+
+from __future__ import annotations
+
+import importlib
+import re
+from pathlib import Path
+
+ROOT = Path(__file__).resolve().parents[1]
+PAGE = (ROOT / "docs" / "architecture.md").read_text()
+DRAWING = PAGE.split("```")[1]
+
+
+def modules() -> list[Path]:
+    return [p for folder in ("shapespace", "app") for p in sorted((ROOT / folder).rglob("*.py"))
+            if p.name != "__init__.py" and "static" not in p.parts]
+
+
+def test_the_drawing_names_every_module():
+    words = set(re.findall(r"[A-Za-z_]+", DRAWING))
+    missing = [str(p.relative_to(ROOT)) for p in modules() if p.stem not in words]
+    assert not missing, f"docs/architecture.md's drawing does not name {missing}"
+
+
+def resolves(dotted: str) -> bool:
+    parts = dotted.split(".")
+    for cut in range(len(parts), 0, -1):
+        try:
+            target = importlib.import_module(".".join(parts[:cut]))
+        except ImportError:
+            continue
+        for name in parts[cut:]:
+            if not hasattr(target, name):
+                return False
+            target = getattr(target, name)
+        return True
+    return False
+
+
+def test_every_dotted_name_on_the_page_exists():
+    names = set(re.findall(r"`((?:shapespace|app)(?:\.\w+)+)", PAGE))
+    assert names, "the page names no module"
+    assert not [n for n in sorted(names) if not resolves(n)]
