@@ -28,6 +28,7 @@ import numpy as np
 from .cache import PrecomputeCache
 from .errors import MissingInputError, NonFiniteError, OutputTooLargeError, ShapeSpaceError, WorkLimitError
 from .io.registry import check_kind, output
+from .io.texcoords import split_seams
 from .kinematics import continuous_quaternions
 from .mesh import MeshMorph
 from .methods import resolve_options
@@ -389,8 +390,6 @@ def _seam_bytes(spec: MeshSpec, k: int) -> int:
     a position, normal and UV, and per frame a POSITION and a NORMAL delta, each."""
     if spec.corner_uvs is None or spec.document is not None:
         return 0
-    from .io.texcoords import split_seams
-
     added = split_seams(spec.faces, spec.corner_uvs, int(spec.pose0.shape[0])).added
     return added * (32 + 24 * k)
 

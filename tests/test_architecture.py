@@ -4,6 +4,7 @@ file formats and the service, and every dotted name the page gives (`shapespace.
 
 from __future__ import annotations
 
+import ast
 import importlib
 import re
 from pathlib import Path
@@ -43,3 +44,21 @@ def test_every_dotted_name_on_the_page_exists():
     names = set(re.findall(r"`((?:shapespace|app)(?:\.\w+)+)", PAGE))
     assert names, "the page names no module"
     assert not [n for n in sorted(names) if not resolves(n)]
+
+
+def test_no_function_imports_a_module_of_the_house():
+    """An import inside a function hides the module's dependencies (and can hide an import circle):
+    the house's own modules are imported at the top. The exceptions load what an install may lack or
+    what is slow to load, only where it is needed: the web layer for `shapespace serve`, and the
+    third-party packages that the base install or a command does not always need."""
+    found = []
+    for path in modules():
+        tree = ast.parse(path.read_text())
+        for fn in ast.walk(tree):
+            if not isinstance(fn, (ast.FunctionDef, ast.AsyncFunctionDef)):
+                continue
+            for node in ast.walk(fn):
+                if isinstance(node, ast.ImportFrom) and (node.level or (node.module or "").split(".")[0] in (
+                        "shapespace", "app")):
+                    found.append((str(path.relative_to(ROOT)), node.module, node.lineno))
+    assert [(where, module) for where, module, _ in found] == [("shapespace/cli.py", "app.main")], found

@@ -32,6 +32,7 @@ from dataclasses import dataclass
 import numpy as np
 from scipy.spatial.transform import Rotation
 
+from ..kinematics import world_to_local
 from ..sphere import least_rotations, normalize
 from .entries import Output
 from .streams import HEADER_OVERHEAD, TEXT_COORDINATE
@@ -81,8 +82,6 @@ def _safe_names(names: list[str] | None, n: int) -> list[str]:
 def _built_hierarchy(parents: np.ndarray, names: list[str] | None, frames: np.ndarray,
                      rotations: np.ndarray | None) -> Hierarchy:
     """A hierarchy for a skeleton without one (see the module docstring): OFFSETs from the first frame."""
-    from ..kinematics import world_to_local
-
     n = parents.shape[0]
     children = [[] for _ in range(n)]
     for j, p in enumerate(parents.tolist()):

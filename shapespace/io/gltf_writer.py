@@ -41,6 +41,7 @@ from gltflib import (
 )
 
 from ..kinematics import bone_octahedra, continuous_quaternions, inverse_bind_matrices, world_to_local
+from ..normals import vertex_normals
 from .texcoords import split_seams
 
 __all__ = ["clip_keys", "mesh_animation", "skeleton_animation"]
@@ -109,7 +110,6 @@ def mesh_animation(faces, base, frames, *, fps=30.0, times=None, binary=True, na
     displacements = _float32("frames - base", frames[:, written] - base[None, written])
     base_normal = normal_accessor = None
     if normals:
-        from ..normals import vertex_normals
         base_normal = vertex_normals(np.asarray(faces), base)
         frame_normals = vertex_normals(np.asarray(faces), frames, fallback=base_normal)[:, written]
         base_normal = base_normal[written]

@@ -20,6 +20,7 @@ import orjson
 from ..normals import vertex_normals
 from .entries import Output
 from .streams import FRAME_OVERHEAD, HEADER_OVERHEAD, TEXT_POINT, Encoder
+from .texcoords import texcoord_table
 
 OBJ_INDEX = 12  # a 1-based index up to 10^10 and its separator
 TEXT_NORMAL = 3 * 16 + 4  # "vn" and three %.9g numbers
@@ -30,8 +31,6 @@ UVS = "uvs"
 def header_uvs(corner_uvs: np.ndarray) -> dict:
     """What `MorphJob.header` adds for this output: under `UVS`, the distinct UVs (u, 2) and each face
     corner's index among them (m, 3) (`shapespace.io.texcoords.texcoord_table`)."""
-    from .texcoords import texcoord_table
-
     table, index = texcoord_table(corner_uvs)
     return {UVS: {"texcoords": table, "corners": index}}
 
