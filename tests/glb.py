@@ -1,11 +1,15 @@
-"""Reading the GLBs the tests write, independently of `shapespace.io`: the container's two chunks
-and float32 accessors, by the glTF 2.0 specification's layout (a 12-byte header, then JSON and
-BIN chunks, each an 8-byte length and type before its bytes)."""
+"""glTF files for the tests, independently of `shapespace.io`: reading the GLBs and .gltf files the
+tests write or read (the container's chunks, buffers and accessors, by the glTF 2.0 specification's
+layout: a 12-byte header, then JSON and BIN chunks, each an 8-byte length and type before its
+bytes) and building small ones in memory (`Builder`)."""
 
 from __future__ import annotations
 
+import base64
+import copy
 import json
 import struct
+from pathlib import Path
 
 import numpy as np
 
@@ -33,3 +37,95 @@ def accessor(doc: dict, blob: bytes, index: int) -> np.ndarray:
     assert view.get("byteStride") in (None, 4 * width)
     start = view.get("byteOffset", 0) + acc.get("byteOffset", 0)
     return np.frombuffer(blob, dtype="<f4", count=acc["count"] * width, offset=start).reshape(acc["count"], width)
+
+
+def split_gltf(data: bytes, base: Path | None = None) -> tuple[dict, list[bytes]]:
+    """JSON and buffers of a GLB or glTF file (GLB chunk, data: URI or file next to it)."""
+    if data[:4] == b"glTF":
+        json_length = struct.unpack_from("<I", data, 12)[0]
+        doc = json.loads(data[20 : 20 + json_length])
+        bin_start = 20 + json_length
+        bin_chunk = data[bin_start + 8 : bin_start + 8 + struct.unpack_from("<I", data, bin_start)[0]]
+    else:
+        doc, bin_chunk = json.loads(data), None
+    buffers = []
+    for buffer in doc["buffers"]:
+        uri = buffer.get("uri")
+        if uri is None:
+            buffers.append(bin_chunk)
+        elif uri.startswith("data:"):
+            buffers.append(base64.b64decode(uri.split(",", 1)[1]))
+        else:
+            buffers.append((base / uri).read_bytes())
+    return doc, buffers
+
+
+def plain_accessor(doc: dict, buffers: list[bytes], index: int) -> np.ndarray:
+    """A float or unsigned accessor without sparse storage or normalization, as (count, n)."""
+    acc = doc["accessors"][index]
+    view = doc["bufferViews"][acc["bufferView"]]
+    dtype = np.dtype({5126: "<f4", 5121: "<u1", 5123: "<u2", 5125: "<u4"}[acc["componentType"]])
+    width = {"SCALAR": 1, "VEC2": 2, "VEC3": 3, "VEC4": 4, "MAT4": 16}[acc["type"]]
+    stride = view.get("byteStride") or width * dtype.itemsize
+    start = view.get("byteOffset", 0) + acc.get("byteOffset", 0)
+    rows = [
+        np.frombuffer(buffers[view["buffer"]], dtype, width, start + i * stride) for i in range(acc["count"])
+    ]
+    return np.array(rows, dtype=np.float64)
+
+
+class Builder:
+    """Accumulates one binary buffer and the JSON that describes it."""
+
+    def __init__(self) -> None:
+        self.blob = bytearray()
+        self.doc: dict = {"asset": {"version": "2.0"}, "buffers": [], "bufferViews": [], "accessors": []}
+
+    def view(self, raw: bytes, stride: int | None = None) -> int:
+        self.blob.extend(b"\0" * (-len(self.blob) % 4))
+        entry = {"buffer": 0, "byteOffset": len(self.blob), "byteLength": len(raw)}
+        if stride:
+            entry["byteStride"] = stride
+        self.blob.extend(raw)
+        self.doc["bufferViews"].append(entry)
+        return len(self.doc["bufferViews"]) - 1
+
+    def accessor(self, values, component: int, kind: str, *, normalized=False, view=True, **extra) -> int:
+        dtype = {5120: "<i1", 5121: "<u1", 5122: "<i2", 5123: "<u2", 5125: "<u4", 5126: "<f4"}[component]
+        array = np.asarray(values, dtype=dtype)
+        count = len(array)
+        entry = {"componentType": component, "count": count, "type": kind, **extra}
+        if view:
+            entry["bufferView"] = self.view(array.tobytes())
+        if normalized:
+            entry["normalized"] = True
+        self.doc["accessors"].append(entry)
+        return len(self.doc["accessors"]) - 1
+
+    def floats(self, values, kind: str) -> int:
+        return self.accessor(values, 5126, kind)
+
+    def gltf(self) -> bytes:
+        doc = copy.deepcopy(self.doc)
+        uri = "data:application/octet-stream;base64," + base64.b64encode(bytes(self.blob)).decode()
+        doc["buffers"] = [{"uri": uri, "byteLength": len(self.blob)}]
+        return json.dumps(doc).encode()
+
+    def glb(self) -> bytes:
+        doc = copy.deepcopy(self.doc)
+        doc["buffers"] = [{"byteLength": len(self.blob)}]
+        text = json.dumps(doc).encode()
+        text += b" " * (-len(text) % 4)
+        blob = bytes(self.blob) + b"\0" * (-len(self.blob) % 4)
+        body = struct.pack("<II", len(text), 0x4E4F534A) + text + struct.pack("<II", len(blob), 0x004E4942) + blob
+        return b"glTF" + struct.pack("<II", 2, 12 + len(body)) + body
+
+
+def glb_from(doc: dict, bin_chunk: bytes | None) -> bytes:
+    text = json.dumps(doc).encode()
+    text += b" " * (-len(text) % 4)
+    body = struct.pack("<II", len(text), 0x4E4F534A) + text
+    if bin_chunk is not None:
+        blob = bin_chunk + b"\0" * (-len(bin_chunk) % 4)
+        body += struct.pack("<II", len(blob), 0x004E4942) + blob
+    return b"glTF" + struct.pack("<II", 2, 12 + len(body)) + body

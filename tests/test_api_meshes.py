@@ -257,7 +257,7 @@ def test_upload_glb_morph_target(client, decode_stream):
     primitive = out.doc["meshes"][0]["primitives"][0]
     np.testing.assert_array_equal(out.triangles(primitive, len(verts)), faces)
     np.testing.assert_allclose(out.accessor(primitive["attributes"]["POSITION"]), verts, atol=1e-6)
-    assert len(primitive["targets"]) == 3 + 3  # the input's own three targets, then one per frame (issue 12)
+    assert len(primitive["targets"]) == 3 + 3  # the input's own three targets, then one per frame
     np.testing.assert_allclose(out.morph_target(3 + 0)[2], verts, atol=1e-6)
     np.testing.assert_allclose(out.morph_target(3 + 2)[2], targets[2], atol=1e-6)
 

@@ -309,7 +309,7 @@ def test_skinned_gltf_upload_as_glb_rotates_its_joints(client):
     stream = client.post("/v1/skeletons/morph", files={"model": ("CesiumMan.glb", data)},
                          data={**fields, "format": "ndjson"})
     header, frames, _ = records(stream.content, "ndjson")
-    # issue 12: the output is CesiumMan itself with the morph on its own joint nodes (under its
+    # the output is CesiumMan itself with the morph on its own joint nodes (under its
     # non-joint ancestors), so the joints' world orientations are read back by the glTF reader
     from shapespace.io.gltf import read_skin_poses
     seconds = header["key_times"]
@@ -327,7 +327,7 @@ def test_twist_glb_rolls_the_elbow_node(client, fmt):
     if fmt == "gltf":
         return
     doc, blob = glb_parts(r.content)
-    local = rotation_keys(doc, blob, 4)[:5]  # the sixth key closes the clip, holding the last frame (issue 12)
+    local = rotation_keys(doc, blob, 4)[:5]  # the sixth key closes the clip, holding the last frame
     roll = Rotation.from_quat(local[:, 1]).as_rotvec()
     np.testing.assert_allclose(roll[:, 0], np.linspace(0, 1, 5) * np.pi / 2, atol=1e-6)
     np.testing.assert_allclose(roll[:, 1:], 0.0, atol=1e-6)

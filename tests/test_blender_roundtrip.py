@@ -1,4 +1,4 @@
-"""Blender as a real consumer of glb output (issue 12, item 6): Blender's own glTF importer (PyPI
+"""Blender as a real consumer of glb output: Blender's own glTF importer (PyPI
 ``bpy``, in its own virtual environment) loads what ``shapespace morph ... -o x.glb`` wrote, the
 scene steps to each frame's time, and what Blender evaluates must be the frames of the same
 command with ``-o x.json``, at float32 tolerance.

@@ -1,4 +1,4 @@
-"""The parts of the glTF reader, each on its own contract (issue 25 item 6): the container, the
+"""The parts of the glTF reader, each on its own contract: the container, the
 external files, the accessors, the meshes, the scene graph, the animations and the document that
 composes them.
 

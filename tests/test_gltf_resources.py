@@ -1,4 +1,4 @@
-"""A .gltf upload with its external files (issue 12 item 3, issue 15 item 2), against the live server.
+"""A .gltf upload with its external files, against the live server.
 
 The external buffers and images of a .gltf come as repeated ``resources`` parts, each named by
 the URI the document refers to, or the .gltf and its files come as one zip in ``model``. URIs are

@@ -1,4 +1,4 @@
-"""Issue 11, each item against a real server: slow clients, queue hygiene, early refusals,
+"""Hardening against a real server: slow clients, queue hygiene, early refusals,
 500s and wrong 200s, and the real assets that must morph.
 
 Most tests use the session's ``python -m uvicorn app.main:app`` (`server`, default settings);

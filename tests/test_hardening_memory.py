@@ -1,4 +1,4 @@
-"""Issue 11, memory amplification against a real ``python -m app.main``: the server's peak RSS
+"""Memory amplification against a real ``python -m app.main``: the server's peak RSS
 growth while it answers each attack stays within 10x the body and 1 GiB (default limits), and
 the oversize ones are refused quickly."""
 

@@ -15,7 +15,7 @@ from .shapes import DATA, fold, grid_sheet, icosphere, load_mesh, strip
 
 
 def q_bound(morph):
-    """1e-12 times the sum of squared edge lengths: the isometry threshold of the issue."""
+    """1e-12 times the sum of squared edge lengths: the isometry threshold the tests hold a morph to."""
     return 1e-12 * float(np.sum(morph.point0.edge_lengths**2))
 
 

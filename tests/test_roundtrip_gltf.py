@@ -1,4 +1,4 @@
-"""glTF in, glTF out (issue 12, item 1): the input document with the morph added as one animation,
+"""glTF in, glTF out: the input document with the morph added as one animation,
 valid for the Khronos validator, read back by the repository's own glTF reader, and played by three.js
 (item 6: GLTFLoader + AnimationMixer with LoopRepeat, frame k at k / fps, the last frame included)."""
 

@@ -1,4 +1,4 @@
-"""glTF in, glTF out with several meshes (issue 12, item 3): the morph goes into the mesh it was read from.
+"""glTF in, glTF out with several meshes: the morph goes into the mesh it was read from.
 
 The asset is built here: mesh 0 "plain" has no morph targets, mesh 1 "second" one, mesh 2 "third" two;
 each is drawn by its own node. `mesh` auto takes mesh 1 (the first with targets), a name or an index

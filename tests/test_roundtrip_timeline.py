@@ -1,5 +1,5 @@
 """The clip: every frame held for 1 / fps, the clip k / fps long, timeline uniform or times, STEP or
-LINEAR, the animation's name and fps in the header of every format (issue 12, item 4)."""
+LINEAR, the animation's name and fps in the header of every format."""
 
 from __future__ import annotations
 

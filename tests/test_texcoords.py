@@ -1,4 +1,4 @@
-"""UVs as mesh files have them (issue 12, item 2): OBJ vt per face corner with UV seams, PLY s/t.
+"""UVs as mesh files have them: OBJ vt per face corner with UV seams, PLY s/t.
 
 The oracles are written out by hand: a square whose corner vertex has two vt (a seam), its expected
 split (one written vertex per (v, vt) pair, faces re-indexed), PLY files written here in ASCII and
