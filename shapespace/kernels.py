@@ -1277,82 +1277,93 @@ def rigid_groups(order, starts, d0, d1, weight, tolerance, collinear, well_fixed
     anchor g are order[starts[g]:starts[g + 1]]. d0, d1 (b, 3) are unit bone directions in the two
     poses, weight (b,) the bones' mean lengths. Returns part (b,), the first (longest) bone of each
     bone's part (a bone not in order is its own), and, per first bone, fixed (b,) (the part has
-    bones off one line) and matrices (b, 3, 3), the part's weighted least-squares rotation
-    pose 0 -> pose 1 where fixed. A bone is tried against at most max_parts parts of its anchor;
-    the angle to a part's first bone, which any rotation carrying both within tolerance keeps to
-    2 tolerance, is checked before the 3 x 3 fit."""
+    bones off one line) and covariances (b, 3, 3), sum w d1 d0^T over the part's bones where fixed:
+    the matrix whose Kabsch rotation is the part's (`rigid_parts`, batched there: no linear algebra
+    is compiled here). A bone is tried against at most max_parts parts of its anchor; the angle to a
+    part's first bone, which any rotation carrying both within tolerance keeps to 2 tolerance, is
+    checked first; then the rotation that carries the part's first bone exactly and turns the bone
+    farthest off its line (of the part's widest and the new one) into place (TRIAD) must carry the
+    first, the widest and the new bone within tolerance; while they are all on one line, the angle
+    to the first is the whole check."""
     b = d0.shape[0]
     part = np.arange(b)
     fixed = np.zeros(b, dtype=np.bool_)
-    matrices = np.zeros((b, 3, 3))
+    covariances = np.zeros((b, 3, 3))
     firsts = np.empty(order.size, dtype=np.int64)
     wide = np.empty(order.size, dtype=np.int64)
     sine = np.empty(order.size)
     frozen = np.zeros(order.size, dtype=np.bool_)
     held = np.zeros((order.size, 3, 3))
-    basis = np.empty(3, dtype=np.int64)
+    slot = np.empty(b, dtype=np.int64)  # each grouped bone's part, as its index in firsts
+    r = np.empty((3, 3))
     for g in range(starts.size - 1):
         n_parts = 0
         for a in range(starts[g], starts[g + 1]):
             i = order[a]
             joined = False
             for p in range(min(n_parts, max_parts)):
-                f = firsts[p]
-                change = abs(_dot(d0, f, d0, i) - _dot(d1, f, d1, i))
-                if change > 2.0 * tolerance:
-                    continue
-                if frozen[p]:
-                    if _carry_error(held[p], d0, d1, i) > tolerance:
-                        continue
-                    part[i] = f
+                if _joins(p, firsts[p], i, d0, d1, wide, sine, frozen, held, r, tolerance, collinear, well_fixed):
+                    part[i] = firsts[p]
+                    slot[i] = p
                     joined = True
                     break
-                s = _sine(d0, f, i)
-                if wide[p] < 0 and s <= collinear:
-                    if change > tolerance:
-                        continue
-                else:
-                    basis[0] = f
-                    count = 1
-                    if wide[p] >= 0:
-                        basis[count] = wide[p]
-                        count += 1
-                    basis[count] = i
-                    count += 1
-                    r = _kabsch(basis[:count], d0, d1, weight, False)
-                    worst = 0.0
-                    for c in range(count):
-                        worst = max(worst, _carry_error(r, d0, d1, basis[c]))
-                    if worst > tolerance:
-                        continue
-                    if max(sine[p], s) >= well_fixed:
-                        frozen[p] = True
-                        held[p] = r
-                part[i] = f
-                if s > sine[p]:
-                    wide[p], sine[p] = i, s
-                joined = True
-                break
             if not joined:
-                firsts[n_parts], wide[n_parts], sine[n_parts], frozen[n_parts] = i, -1, 0.0, False
+                firsts[n_parts] = i
+                wide[n_parts] = -1
+                sine[n_parts] = 0.0
+                frozen[n_parts] = False
+                slot[i] = n_parts
                 n_parts += 1
-        for p in range(n_parts):  # a part off one line gets the weighted fit of all its bones
-            f = firsts[p]
-            if sine[p] <= collinear:
-                continue
-            members = order[starts[g]:starts[g + 1]]
-            members = members[part[members] == f]
-            fixed[f] = True
-            matrices[f] = _kabsch(members, d0, d1, weight, True)
-    return part, fixed, matrices
+        for a in range(starts[g], starts[g + 1]):  # a part off one line: the weighted sums of its bones
+            i = order[a]
+            if sine[slot[i]] > collinear:
+                f = part[i]
+                fixed[f] = True
+                w = weight[i]
+                for row in range(3):
+                    for col in range(3):
+                        covariances[f, row, col] += w * d1[i, row] * d0[i, col]
+    return part, fixed, covariances
 
 
-@njit(cache=True, nogil=True, inline="always")
+@njit(cache=True, nogil=True)
+def _joins(p, f, i, d0, d1, wide, sine, frozen, held, r, tolerance, collinear, well_fixed):
+    """Whether bone i joins part p (first bone f) under `rigid_groups`' rule; if so, the part's
+    widest bone and its rotation (once well fixed) are updated."""
+    change = abs(_dot(d0, f, d0, i) - _dot(d1, f, d1, i))
+    if change > 2.0 * tolerance:
+        return False
+    if frozen[p]:
+        return _carry_error(held[p], d0, d1, i) <= tolerance
+    s = _sine(d0, f, i)
+    widest = sine[p] if sine[p] > s else s
+    if widest <= collinear:
+        if change > tolerance:
+            return False
+    else:
+        c = i if s >= sine[p] else wide[p]
+        _triad(d0, d1, f, c, r)
+        if _carry_error(r, d0, d1, f) > tolerance or _carry_error(r, d0, d1, i) > tolerance:
+            return False
+        if wide[p] >= 0 and _carry_error(r, d0, d1, wide[p]) > tolerance:
+            return False
+        if widest >= well_fixed:
+            frozen[p] = True
+            for row in range(3):
+                for col in range(3):
+                    held[p, row, col] = r[row, col]
+    if s > sine[p]:
+        wide[p] = i
+        sine[p] = s
+    return True
+
+
+@njit(cache=True, nogil=True)
 def _dot(u, i, v, j):
     return u[i, 0] * v[j, 0] + u[i, 1] * v[j, 1] + u[i, 2] * v[j, 2]
 
 
-@njit(cache=True, nogil=True, inline="always")
+@njit(cache=True, nogil=True)
 def _sine(d, i, j):
     cx = d[i, 1] * d[j, 2] - d[i, 2] * d[j, 1]
     cy = d[i, 2] * d[j, 0] - d[i, 0] * d[j, 2]
@@ -1360,7 +1371,7 @@ def _sine(d, i, j):
     return np.sqrt(cx * cx + cy * cy + cz * cz)
 
 
-@njit(cache=True, nogil=True, inline="always")
+@njit(cache=True, nogil=True)
 def _carry_error(r, d0, d1, i):
     """|r d0[i] - d1[i]|."""
     e = 0.0
@@ -1371,34 +1382,28 @@ def _carry_error(r, d0, d1, i):
 
 
 @njit(cache=True, nogil=True)
-def _kabsch(bones, d0, d1, weight, weighted):
-    """The proper rotation (3, 3) that best carries d0[bones] onto d1[bones] (weights weight[bones] if
-    weighted, else equal):
-    `alignment.kabsch` of sum w d1 d0^T, the shortest arc between the lines when the bones are on one."""
-    cov = np.zeros((3, 3))
-    for i in bones:
-        w = weight[i] if weighted else 1.0
-        for r in range(3):
-            for c in range(3):
-                cov[r, c] += w * d1[i, r] * d0[i, c]
-    u, s, vt = np.linalg.svd(cov)
-    if not s[0] > 0.0:
-        return np.eye(3)
-    if s[1] <= 1e-12 * s[0]:
-        return _arc(vt[0], u[:, 0])
-    if np.linalg.det(u @ vt) < 0.0:
-        u[:, 2] = -u[:, 2]
-    return u @ vt
+def _triad(d0, d1, a, c, out):
+    """Into out (3, 3): the rotation carrying d0[a] onto d1[a] exactly and the plane of d0[a], d0[c]
+    onto that of d1[a], d1[c] (the TRIAD method: out = T1 T0^T, T = [u, w x u, w] with u the first
+    direction and w the unit normal of the pair). The pair must not be on one line."""
+    t0 = _frame(d0, a, c)
+    t1 = _frame(d1, a, c)
+    for row in range(3):
+        for col in range(3):
+            out[row, col] = t1[row, 0] * t0[col, 0] + t1[row, 1] * t0[col, 1] + t1[row, 2] * t0[col, 2]
 
 
 @njit(cache=True, nogil=True)
-def _arc(a, b):
-    """The least rotation (3, 3) carrying unit a onto unit b; half a turn about a perpendicular of a when opposite."""
-    c = a[0] * b[0] + a[1] * b[1] + a[2] * b[2]
-    if 1.0 + c <= 1e-12:
-        p = np.array([0.0, -a[2], a[1]]) if abs(a[0]) < 0.9 else np.array([-a[1], a[0], 0.0])
-        p /= np.sqrt(p[0] * p[0] + p[1] * p[1] + p[2] * p[2])
-        return 2.0 * np.outer(p, p) - np.eye(3)
-    v = np.array([a[1] * b[2] - a[2] * b[1], a[2] * b[0] - a[0] * b[2], a[0] * b[1] - a[1] * b[0]])
-    k = np.array([[0.0, -v[2], v[1]], [v[2], 0.0, -v[0]], [-v[1], v[0], 0.0]])
-    return np.eye(3) + k + (k @ k) / (1.0 + c)
+def _frame(d, a, c):
+    """The orthonormal frame (3, 3), columns u = d[a], w x u, w = unit(d[a] x d[c])."""
+    t = np.empty((3, 3))
+    ux, uy, uz = d[a, 0], d[a, 1], d[a, 2]
+    wx = uy * d[c, 2] - uz * d[c, 1]
+    wy = uz * d[c, 0] - ux * d[c, 2]
+    wz = ux * d[c, 1] - uy * d[c, 0]
+    norm = np.sqrt(wx * wx + wy * wy + wz * wz)
+    wx, wy, wz = wx / norm, wy / norm, wz / norm
+    t[0, 0], t[1, 0], t[2, 0] = ux, uy, uz
+    t[0, 1], t[1, 1], t[2, 1] = wy * uz - wz * uy, wz * ux - wx * uz, wx * uy - wy * ux
+    t[0, 2], t[1, 2], t[2, 2] = wx, wy, wz
+    return t

@@ -12,7 +12,9 @@ BVH does:
 - Within an anchor, longest bone first, a bone joins the first part that carries it from pose 0
   to pose 1 within `TOLERANCE`, else it starts a part of its own. A part's rotation is fixed
   once two of its bones are `WELL_FIXED` apart; until then (two arms leaving a chest are nearly
-  opposite) it is fitted to the first bone, the one farthest off its line and the new one.
+  opposite) it is the rotation that carries the first bone and turns the bone farthest off its
+  line (the part's widest or the new one) into place, which must carry the first, the widest
+  and the new bone; while they are all on one line, the new bone must keep its angle to the first.
 - A part whose bones are not all on one line has the least-squares rotation of its bones
   (Kabsch, weighted by length), exact for a rigid part; a part on one line, a single
   bone among them, has the least rotation of its first bone, so a joint with one child keeps the
@@ -96,20 +98,29 @@ def find_rigid_parts(parents: np.ndarray, bones: np.ndarray, d0: np.ndarray, d1:
                      lengths0: np.ndarray, lengths1: np.ndarray) -> RigidParts:
     """The rigid parts (module docstring) of bones (b,) with unit directions d0, d1 (b, 3) and
     lengths (b,) in the two poses; a bone of zero length in either pose is a part of its own.
-    One compiled pass (`kernels.rigid_groups`): each check is a 3 x 3 fit, a joint costs
-    O(bones x MAX_PARTS)."""
+    One compiled pass (`kernels.rigid_groups`: each check is a 3 x 3 rotation, a joint costs
+    O(bones x MAX_PARTS)), then the parts' rotations in one batched fit (`proper_fits`)."""
     zero0, zero1 = lengths0 == 0.0, lengths1 == 0.0
     anchor = anchors(parents, bones, zero0 & zero1)
     weight = 0.5 * (lengths0 + lengths1)
     grouped = np.flatnonzero(~zero0 & ~zero1)
     grouped = grouped[np.lexsort((-weight[grouped], anchor[grouped]))]  # by anchor, longest first
     starts = np.flatnonzero(np.r_[True, np.diff(anchor[grouped]) != 0, True]) if grouped.size else np.zeros(1, np.int64)
-    first, fixed_bone, matrices = kernels.rigid_groups(grouped, starts, np.ascontiguousarray(d0, dtype=np.float64),
-                                                       np.ascontiguousarray(d1, dtype=np.float64), weight, TOLERANCE,
-                                                       COLLINEAR, WELL_FIXED, MAX_PARTS)
+    first, fixed_bone, covariances = kernels.rigid_groups(
+        grouped, starts, np.ascontiguousarray(d0, dtype=np.float64), np.ascontiguousarray(d1, dtype=np.float64),
+        weight, TOLERANCE, COLLINEAR, WELL_FIXED, MAX_PARTS)
     labels, part = np.unique(first, return_inverse=True)
     fixed = fixed_bone[labels]
     rotations = np.zeros((labels.size, 3))
     if fixed.any():
-        rotations[fixed] = Rotation.from_matrix(matrices[labels[fixed]]).as_rotvec()
+        rotations[fixed] = Rotation.from_matrix(proper_fits(covariances[labels[fixed]])).as_rotvec()
     return RigidParts(part.astype(np.int64), anchor, rotations, fixed, np.bincount(part, minlength=labels.size))
+
+
+def proper_fits(covariances: np.ndarray) -> np.ndarray:
+    """The proper rotations (p, 3, 3) maximising trace(R^T B) for cross-covariances B (p, 3, 3) =
+    sum w d1 d0^T (Kabsch, batched: R = U diag(1, 1, det(U V^T)) V^T from B = U S V^T); each B
+    here has two directions off one line, so its rotation is unique."""
+    u, _, vt = np.linalg.svd(covariances)
+    u[np.linalg.det(u @ vt) < 0.0, :, 2] *= -1.0
+    return u @ vt
