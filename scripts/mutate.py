@@ -5,7 +5,8 @@
 
 A mutation is one exact text replacement in one file (the text must occur exactly once, so a
 mutation that no longer applies fails loudly instead of passing) and the tests that should fail
-with it. .ci/run runs this after the suite; the list grows with every bug a test was written for.
+with it (tests that select none fail loudly too). .ci/run runs this after the suite; the list grows
+with every bug a test was written for.
 """
 
 from __future__ import annotations
@@ -17,6 +18,9 @@ from dataclasses import dataclass
 from pathlib import Path
 
 ROOT = Path(__file__).resolve().parents[1]
+NO_TEST_RAN = (4, 5)
+"""pytest's exit codes for a usage error and for no test collected: a mutation whose tests name no test
+would otherwise count as caught"""
 
 
 @dataclass(frozen=True)
@@ -56,6 +60,41 @@ MUTATIONS = (
              "align=True, weld=form.weld", ("tests/test_house.py", "-k", "align")),
     Mutation("output-limit-off", "shapespace/jobs.py", "if size > limits.max_output_bytes:",
              "if size > 10 * limits.max_output_bytes:", ("tests/test_api_errors.py", "-k", "output_limit")),
+    # the four planted bugs that survived every test (issue 28)
+    Mutation("skeleton-lengths-lerp-swapped", "shapespace/skeleton.py",
+             "return (1.0 - t)[:, None] * self.point0.lengths + t[:, None] * self.point1.lengths",
+             "return t[:, None] * self.point0.lengths + (1.0 - t)[:, None] * self.point1.lengths",
+             ("tests/test_skeleton.py", "-k", "lengths_are")),
+    Mutation("lsq-one-step-too-many", "shapespace/lsq.py", "for _ in range(iterations):",
+             "for _ in range(iterations + 1):", ("tests/test_lsq.py", "-k", "local_global_steps")),
+    Mutation("bvh-angles-not-unwrapped", "shapespace/io/bvh_writer.py",
+             "angles = np.unwrap(local.as_euler(full, degrees=True), period=360.0, axis=0)",
+             "angles = local.as_euler(full, degrees=True)", ("tests/test_bvh_output.py", "-k", "crosses_180")),
+    Mutation("gltf-normal-deltas-turned-backwards", "shapespace/io/gltf_roundtrip.py",
+             "turn(normals, start, frame_normals) - normals", "turn(normals, frame_normals, start) - normals",
+             ("tests/test_roundtrip_gltf.py", "-k", "follow_that_frames_surface")),
+    # where a wrong answer would reach a user without an error
+    Mutation("gltf-tangent-deltas-turned-backwards", "shapespace/io/gltf_roundtrip.py",
+             "turn(xyz, start, frame_normals) - xyz", "turn(xyz, frame_normals, start) - xyz",
+             ("tests/test_roundtrip_gltf.py", "-k", "follow_that_frames_surface")),
+    Mutation("lsq-unused-vertices-lerp-swapped", "shapespace/decoders/least_squares.py",
+             "out = (1.0 - t) * m.start_pose + t * m.end_pose", "out = t * m.start_pose + (1.0 - t) * m.end_pose",
+             ("tests/test_lsq.py", "-k", "vertex_in_no_face")),
+    Mutation("rigid-parts-turn-backwards", "shapespace/rigid_parts.py",
+             "per_part = np.where(self.fixed[:, None], self.rotations, arcs)",
+             "per_part = np.where(self.fixed[:, None], -self.rotations, arcs)",
+             ("tests/test_rigid_skeleton.py", "-k", "stay_rigid_at_every_t")),
+    Mutation("rigid-parts-aligned-on-the-wrong-side", "shapespace/rigid_parts.py",
+             "(alignment * Rotation.from_rotvec(rotations[self.fixed]))",
+             "(Rotation.from_rotvec(rotations[self.fixed]) * alignment)",
+             ("tests/test_rigid_skeleton.py", "-k", "stay_rigid_at_every_t")),
+    Mutation("skeleton-root-part-turn-inverted", "shapespace/skeleton.py",
+             "Rotation.from_rotvec(self.parts.rotations[part]).inv()",
+             "Rotation.from_rotvec(self.parts.rotations[part])",
+             ("tests/test_skeleton.py", "-k", "alignment_switch or thousand_joints")),
+    Mutation("bvh-position-channels-in-world-axes", "shapespace/io/bvh_writer.py",
+             "translation = world[p].inv().apply(pos[:, j] - pos[:, p])", "translation = pos[:, j] - pos[:, p]",
+             ("tests/test_bvh_output.py", "-k", "round_trips_through_bvh")),
 )
 
 
@@ -73,6 +112,9 @@ def run(mutation: Mutation) -> tuple[bool, float]:
                                  *mutation.tests], cwd=ROOT, capture_output=True, text=True)
     finally:
         path.write_text(original)
+    if result.returncode in NO_TEST_RAN:
+        raise SystemExit(f"{mutation.name}: pytest ran no test of {' '.join(mutation.tests)} (exit "
+                         f"{result.returncode}); update the mutation")
     return result.returncode != 0, time.monotonic() - start
 
 

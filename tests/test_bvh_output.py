@@ -189,6 +189,29 @@ def test_a_bone_turned_half_round_poses_every_frame_and_turns_its_joint_about_a_
     np.testing.assert_allclose(world[oracle.names.index("a")], half_turn, rtol=0, atol=1e-9)
 
 
+def test_a_rotation_channel_that_crosses_180_degrees_does_not_jump():
+    """The whole figure turns about z from 170 to -170 degrees the short way, through 180: each rotation
+    channel is unwrapped over the frames, so the hips' Zrotation reads 170, 175, 180, 185, 190 (not
+    180, -175: a player interpolating between frames would spin 355 degrees), no channel changes by more
+    than 180 degrees from one frame to the next, and both readers pose every frame."""
+    parents = np.array([-1, 0, 1])
+    names = ["hips", "spine", "head"]
+    bones = np.array([[0.0, 0, 0], [1.0, 0, 0], [1.0, 0.5, 0]])
+    turn0, turn1 = Rotation.from_euler("z", 170, degrees=True), Rotation.from_euler("z", -170, degrees=True)
+    pose0, pose1 = np.cumsum(turn0.apply(bones), axis=0), np.cumsum(turn1.apply(bones), axis=0) + [0, 0, 1.0]
+    q0, q1 = np.repeat(turn0.as_quat()[None], 3, axis=0), np.repeat(turn1.as_quat()[None], 3, axis=0)
+    job = skeleton_job(SkeletonSpec(parents, names, pose0, pose1, q0, q1), Timing(frames=5), "bvh")
+    text = job.render()
+    positions, _ = frames_of(job)
+    oracle, _ = assert_same_positions(text, names, positions)
+    hips = oracle.columns[0] + oracle.channels[0].index("Zrotation")
+    np.testing.assert_allclose(oracle.motion[:, hips], [170.0, 175.0, 180.0, 185.0, 190.0], rtol=0,
+                               atol=1e-12)  # 2.8e-14 measured
+    rotations = [oracle.columns[j] + i for j, listed in enumerate(oracle.channels)
+                 for i, channel in enumerate(listed) if channel.endswith("rotation")]
+    assert np.abs(np.diff(oracle.motion[:, rotations], axis=0)).max() <= 180.0
+
+
 def test_names_a_bvh_reader_takes_back():
     parents, _, pose0, pose1 = chain_with_branch()
     names = ["my hips", "spine", "spine", "{x}", "", "arm_r", "hand_r", "leg"]

@@ -6,14 +6,24 @@ from hypothesis import given, settings
 from hypothesis import strategies as st
 from scipy.spatial.transform import Rotation
 
-from shapespace import MeshMorph, ShapeSpaceError
+from shapespace import MeshMorph, ShapeSpaceError, kernels
+from shapespace.lsq import LeastSquaresSolver, rest_triangles
 from shapespace.metrics import frame_report
 
 from .shapes import DATA, fold, grid_sheet, icosphere, load_mesh
 
 
-def q_bound(morph):
-    return 1e-12 * float(np.sum(morph.point0.edge_lengths**2))
+def length_error(frame, t, faces, pose0, pose1):
+    """Largest |edge length of `frame` - Theorem 2's target| over the edges of `faces`, relative to
+    the longest target: the target is the lerp at t of the edge's lengths in the two poses, computed
+    here from the poses; zero to rounding in the cases the method is exact for."""
+    e = np.unique(np.sort(np.concatenate([faces[:, [0, 1]], faces[:, [1, 2]], faces[:, [2, 0]]]), axis=1), axis=0)
+
+    def lengths(v):
+        return np.linalg.norm(v[e[:, 1]] - v[e[:, 0]], axis=1)
+
+    target = (1.0 - t) * lengths(pose0) + t * lengths(pose1)
+    return float(np.abs(lengths(frame) - target).max() / target.max())
 
 
 @settings(max_examples=15, deadline=None)
@@ -23,15 +33,16 @@ def test_rigid_motion_exact(seed, iterations):
     moved = Rotation.random(random_state=seed % 2**32).apply(verts) + np.random.default_rng(seed).normal(size=3)
     m = MeshMorph(faces, verts, moved, method="lsq", iterations=iterations)
     for t, frame in zip((0.0, 0.3, 0.8, 1.0), m(np.array([0.0, 0.3, 0.8, 1.0]))):
-        assert frame_report(m, t, frame)["Q"] < q_bound(m)
+        assert length_error(frame, t, faces, verts, moved) < 1e-12  # 3.2e-14 measured (60 seeds, 0 to 3)
 
 
 @pytest.mark.parametrize("iterations", [0, 2])
 def test_hinge_fold_exact(iterations):
     verts, faces = grid_sheet(10, 6)
-    m = MeshMorph(faces, verts, fold(verts, 0.5, 2.0), method="lsq", iterations=iterations)
+    folded = fold(verts, 0.5, 2.0)
+    m = MeshMorph(faces, verts, folded, method="lsq", iterations=iterations)
     for t, frame in zip(np.linspace(0, 1, 5), m(np.linspace(0, 1, 5))):
-        assert frame_report(m, t, frame)["Q"] < q_bound(m)
+        assert length_error(frame, t, faces, verts, folded) < 1e-12  # 1.8e-14 measured
 
 
 def test_auto_is_lsq_for_general_meshes_and_polygon_for_polygons():
@@ -69,6 +80,35 @@ def test_refinement_lowers_q():
     assert qs[0] > qs[1] > qs[2]
 
 
+@pytest.mark.parametrize("iterations", [0, 1, 3])
+def test_iterations_are_that_many_local_global_steps(iterations, monkeypatch):
+    """`iterations=k` is the plain fit followed by exactly k local/global steps, rebuilt here from the
+    solver's own primitives (the local fit of each face's rest triangle, then one global solve) and
+    equal bit for bit; the global solves are counted too."""
+    v0, faces = load_mesh(DATA / "meshes/hand/0.off")
+    v1, _ = load_mesh(DATA / "meshes/hand/5.off")
+    m = MeshMorph(faces, v0, v1, method="lsq", iterations=iterations)
+    solver, space, t = m.solver, m.space, 0.5
+    (lengths, normals), prepared = m.decoder.walk_one(t)
+    x = solver.solve_prepared(prepared)
+    valid = np.flatnonzero(space.valid)
+    rest = rest_triangles(space.face_edges[valid], lengths[None])[0]
+    corners = solver.local_vertices(space.faces, valid)
+    for _ in range(iterations):
+        x = solver.solve(kernels.fit_rest_edges(x[corners], rest, normals[valid])[None], x[None])[0]
+    solves = []
+    solve = LeastSquaresSolver.solve
+
+    def counted(self, *args):
+        solves.append(args)
+        return solve(self, *args)
+
+    monkeypatch.setattr(LeastSquaresSolver, "solve", counted)
+    decoded = m.decoder.decode(t)
+    assert len(solves) == iterations
+    np.testing.assert_array_equal(decoded[solver.used], x)
+
+
 def test_batches_equal_single_frames():
     v0, faces = load_mesh(DATA / "meshes/hand/0.off")
     v1, _ = load_mesh(DATA / "meshes/hand/5.off")
@@ -85,10 +125,20 @@ def test_disconnected_and_unplaced_vertices():
     moved = rot.apply(verts)
     m = MeshMorph(faces, verts, moved, method="lsq")
     out = m(np.linspace(0, 1, 3))
-    assert frame_report(m, 0.5, out[1])["Q"] < q_bound(m)
+    assert length_error(out[1], 0.5, faces, verts, moved) < 2e-13  # 4.3e-15 measured
     np.testing.assert_allclose(out[:, -1], m.alignment.unalign(
         ((1 - np.linspace(0, 1, 3))[:, None] * verts[-1] + np.linspace(0, 1, 3)[:, None]
          * m.alignment.apply(moved)[-1])[:, None], np.linspace(0, 1, 3))[:, 0], atol=1e-12)
+
+
+def test_a_vertex_in_no_face_moves_on_the_straight_line_between_its_poses():
+    """Without alignment a vertex no face uses is the lerp of its two positions: from (9, 9, 9) to
+    (9, 5, 1) it is at (9, 8, 7) at t = 1/4 and (9, 6, 3) at t = 3/4."""
+    v, f = icosphere(1)
+    pose0 = np.concatenate([v, [[9.0, 9.0, 9.0]]])
+    pose1 = np.concatenate([Rotation.from_rotvec([0.3, 0.2, 0.1]).apply(v), [[9.0, 5.0, 1.0]]])
+    out = MeshMorph(f, pose0, pose1, method="lsq", align=False)(np.array([0.25, 0.75]))
+    np.testing.assert_array_equal(out[:, -1], [[9.0, 8.0, 7.0], [9.0, 6.0, 3.0]])
 
 
 def test_iterations_validated():
@@ -121,7 +171,9 @@ def test_farthest_point_first_edges_reduce_order_dependence():
 @pytest.mark.parametrize("method", ["averaging", "lsq", "exponential"])
 def test_several_first_edges_keep_exact_cases_exact(method):
     verts, faces = grid_sheet(3, 2) if method == "exponential" else grid_sheet(8, 5)
-    m = MeshMorph(faces, verts, fold(verts, 0.5, 1.2), method=method, first_edges=3)
+    folded = fold(verts, 0.5, 1.2)
+    m = MeshMorph(faces, verts, folded, method=method, first_edges=3)
     assert len(m.spaces) == 3
+    bound = {"averaging": 1e-13, "lsq": 2e-13, "exponential": 2e-14}[method]  # measured 1.3e-15, 4.5e-15, 3.7e-16
     for t, frame in zip((0.0, 0.5, 1.0), m(np.array([0.0, 0.5, 1.0]))):
-        assert frame_report(m, t, frame)["Q"] < q_bound(m)
+        assert length_error(frame, t, faces, verts, folded) < bound

@@ -19,6 +19,7 @@ from shapespace.io.inputs import Upload, read_input
 from shapespace.jobs import mesh_job, skeleton_job
 from shapespace.specs import Limits, Timing
 from tests import gltf_validator
+from tests.glb import accessor, glb_parts, plain_accessor, split_gltf
 
 DATA = Path(__file__).resolve().parents[1] / ".." / "shared" / "data" / "gltf"
 NODE_DIR = Path(__file__).resolve().parent / "node"
@@ -119,7 +120,6 @@ def test_a_morph_target_asset_comes_back_with_a_target_per_frame(relative, fmt):
 def test_normal_deltas_turn_the_authored_normals_with_the_surface():
     path, job, frames, data = morph("mesh", list(TARGETS)[1], {"target": "1"}, Timing(frames=3))
     out = document(data)
-    from tests.test_roundtrip_timeline import accessor
     blob = data[20 + struct.unpack_from("<I", data, 12)[0] + 8:]
     primitive = out["meshes"][0]["primitives"][0]
     normals = accessor(out, blob, primitive["attributes"]["NORMAL"]).astype(np.float64)
@@ -129,6 +129,69 @@ def test_normal_deltas_turn_the_authored_normals_with_the_surface():
     last = normals + accessor(out, blob, primitive["targets"][old + 2]["NORMAL"])
     np.testing.assert_allclose(np.linalg.norm(last, axis=1), 1.0, atol=1e-4)
     assert np.abs(last - normals).max() > 1e-2  # the target bends the sphere: its normals move
+
+
+def unit(v: np.ndarray) -> np.ndarray:
+    return v / np.linalg.norm(v, axis=-1, keepdims=True)
+
+
+def degrees_between(a: np.ndarray, b: np.ndarray) -> np.ndarray:
+    """Angles (n,) in degrees between the rows of (n, 3) vectors, accurate at 0 and 180."""
+    a, b = unit(a), unit(b)
+    return np.degrees(np.arctan2(np.linalg.norm(np.cross(a, b), axis=1), np.sum(a * b, axis=1)))
+
+
+def surface_normals(faces: np.ndarray, positions: np.ndarray) -> np.ndarray:
+    """Unit area-weighted vertex normals (n, 3) of `positions` (n, 3): the sum of each vertex's faces'
+    cross products (twice their area, right-hand normal), normalised."""
+    a, b, c = (positions[faces[:, i]] for i in range(3))
+    summed = np.zeros_like(positions)
+    for i in range(3):
+        np.add.at(summed, faces[:, i], np.cross(b - a, c - a))
+    return unit(summed)
+
+
+@needs_data
+def test_every_frame_normal_and_tangent_follow_that_frames_surface():
+    """AnimatedMorphSphere, target 1: in each frame written, base + delta NORMAL is the frame's surface
+    normal (area-weighted, from the positions read back) within 1 degree, and base + delta TANGENT
+    stays perpendicular to it. The asset's tangents are all +X (not perpendicular to its normals), so
+    the test gives it tangents that are: each normal's +X (+Y near X) made perpendicular to it. The
+    asset's own normals are its faces' (shading is flat) except at 18 copies of the poles, where they
+    are the axis, 1.1 degrees off the fan's area-weighted normal: there the normal keeps that offset."""
+    path = DATA / list(TARGETS)[1]
+    doc, buffers = split_gltf(path.read_bytes(), path.parent)
+    attributes = doc["meshes"][0]["primitives"][0]["attributes"]
+    normals = plain_accessor(doc, buffers, attributes["NORMAL"])
+    other = np.where(np.abs(normals[:, :1]) < 0.9, [[1.0, 0.0, 0.0]], [[0.0, 1.0, 0.0]])
+    tangents = unit(other - np.sum(other * normals, axis=1, keepdims=True) * normals)
+    tangent = doc["accessors"][attributes["TANGENT"]]
+    view = doc["bufferViews"][tangent["bufferView"]]
+    assert view.get("byteStride") in (None, 16) and doc["buffers"][0]["uri"] == "AnimatedMorphSphere.bin"
+    start = view.get("byteOffset", 0) + tangent.get("byteOffset", 0)
+    rewritten = bytearray(buffers[0])
+    rewritten[start:start + 16 * tangent["count"]] = np.c_[tangents, np.ones(len(tangents))].astype("<f4").tobytes()
+    files = {"model": Upload("model", path.name, path.read_bytes(), resources={"AnimatedMorphSphere.bin":
+                                                                                bytes(rewritten)})}
+    k = 5
+    job = mesh_job(read_input("mesh", files, {"target": "1"}, Limits()), Timing(frames=k), "glb")
+    out, blob = glb_parts(job.render())
+    primitive = out["meshes"][0]["primitives"][0]
+    faces = np.asarray(job.morph.faces, dtype=np.int64)
+    base = {name: accessor(out, blob, primitive["attributes"][name]).astype(np.float64)[:, :3]
+            for name in ("POSITION", "NORMAL", "TANGENT")}
+    offset = degrees_between(base["NORMAL"], surface_normals(faces, base["POSITION"]))
+    assert np.count_nonzero(offset > 1.0) == 18 and offset.max() < 1.11
+    assert np.abs(degrees_between(base["NORMAL"], base["TANGENT"]) - 90.0).max() < 1e-4
+    turned = []
+    for target in primitive["targets"][-k:]:
+        frame = {name: base[name] + accessor(out, blob, target[name]).astype(np.float64) for name in base}
+        surface = surface_normals(faces, frame["POSITION"])
+        turned.append(degrees_between(surface_normals(faces, base["POSITION"]), surface).max())
+        # each normal's angle to its surface normal is pose 0's: zero (to float32) but at the poles
+        assert np.abs(degrees_between(frame["NORMAL"], surface) - offset).max() < 1e-3  # 1.9e-5 measured
+        assert np.abs(degrees_between(frame["NORMAL"], frame["TANGENT"]) - 90.0).max() < 1e-3  # 2e-5 measured
+    assert max(turned) > 45.0  # the target bends the surface far (56 degrees at the last frame)
 
 
 def three(kind: str, data: bytes, times, clip: str) -> dict:

@@ -62,6 +62,23 @@ def test_endpoints_reproduced_and_continuous(n, seed, align):
     assert jump < 1e-4
 
 
+def test_lengths_are_the_frames_bone_lengths_lerped_from_pose_0_to_pose_1():
+    """`lengths(t)` is what the frames have (Theorem 2): a bone going 1 -> 3 is 1.5 long at t = 1/4."""
+    m = SkeletonMorph([-1, 0], [[0, 0, 0], [1, 0, 0]], [[0, 0, 0], [0, 3, 0]])
+    t = np.array([0.0, 0.25, 0.5, 1.0])
+    np.testing.assert_array_equal(m.lengths(t), [[1.0], [1.5], [2.0], [3.0]])
+    np.testing.assert_allclose(bone_lengths(m(t), m.topology), [[1.0], [1.5], [2.0], [3.0]], rtol=1e-15)  # 1 ulp
+    rng = np.random.default_rng(7)
+    parents = random_tree(30, rng)
+    pose0, pose1 = rng.normal(size=(30, 3)), rng.normal(size=(30, 3)) * 2.0
+    t = np.linspace(0.0, 1.0, 9)
+    for align in (True, False):
+        m = SkeletonMorph(parents, pose0, pose1, align=align)
+        frames = bone_lengths(m(t), m.topology)
+        # 8e-16 of the longest bone measured (200 random trees, both alignments)
+        np.testing.assert_allclose(m.lengths(t), frames, rtol=0, atol=1e-14 * frames.max())
+
+
 def test_encode_decode_round_trip():
     rng = np.random.default_rng(1)
     parents = random_tree(25, rng)
@@ -146,8 +163,21 @@ def test_alignment_switch():
         np.testing.assert_allclose(m(1.0), pose1, atol=1e-9)
 
 
-def test_thousand_joints_thousand_frames_shape():
+def test_thousand_joints_thousand_frames():
+    """Pose 1 is pose 0 turned 170 degrees and moved, so with `align` every frame is pose 0 turned by
+    t times that rotation about its root, the root on the straight line between its two positions;
+    without it each bone is SLERPed in place, a different answer."""
     rng = np.random.default_rng(0)
     parents = random_tree(1000, rng)
-    m = SkeletonMorph(parents, rng.normal(size=(1000, 3)), rng.normal(size=(1000, 3)))
-    assert m(np.linspace(0, 1, 1000)).shape == (1000, 1000, 3)
+    pose0 = rng.normal(size=(1000, 3))
+    turn = np.radians(170.0) * np.array([1.0, 2.0, 2.0]) / 3.0
+    pose1 = Rotation.from_rotvec(turn).apply(pose0) + [3.0, -1.0, 2.0]
+    t = np.linspace(0, 1, 1000)
+    root = int(np.flatnonzero(parents == -1)[0])
+    r0, r1 = pose0[root], pose1[root]
+    want = np.stack([Rotation.from_rotvec(tk * turn).apply(pose0 - r0) + r0 + tk * (r1 - r0) for tk in t])
+    scale = float(np.ptp(pose0, axis=0).max())
+    frames = SkeletonMorph(parents, pose0, pose1)(t)
+    assert frames.shape == (1000, 1000, 3)
+    assert np.abs(frames - want).max() <= 1e-14 * scale  # 8.5e-16 measured
+    assert np.abs(SkeletonMorph(parents, pose0, pose1, align=False)(t) - want).max() > 0.1 * scale
