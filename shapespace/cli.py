@@ -11,9 +11,11 @@
 service through the Python client (``shapespace_client``); the flags, the checks and the
 output are the same either way. Locally the files go through the file inputs of
 `shapespace.io.inputs` and the job layer `shapespace.jobs` (the same readers, defaults,
-checks and limits, and the header the service would send); the choices of ``--method``, the
-method options' flags and ``--format`` are read from the registries (`shapespace.methods`,
-`shapespace.io.registry`). Nothing here needs the web layer; ``serve`` imports it when run.
+checks and limits, and the header the service would send). The registries give the choices
+of ``--method``, the method options' flags and ``--format`` (`shapespace.methods`,
+`shapespace.io.registry`), the input flags (``--frame0`` ... ``--file-type``: the file inputs'
+parameters) and which input the files are (`shapespace.io.inputs.choose_input`). Nothing here
+needs the web layer; ``serve`` imports it when run.
 
 Which input is which:
 
@@ -32,23 +34,29 @@ file, meshes that do not correspond, bad flags, a 4xx from the service), 1 other
 from __future__ import annotations
 
 import argparse
+import json
 import math
 import os
 import sys
 import time
 from collections.abc import Callable, Iterator, Sequence
-from dataclasses import dataclass, field, replace
+from dataclasses import dataclass, replace
 from pathlib import Path
+from types import ModuleType
 from typing import Any, NoReturn
 
 import numpy as np
+import orjson
 
+from shapespace import __version__
 from shapespace.errors import ShapeSpaceError
+from shapespace.io.entries import Input, Parameter, whole_number
 from shapespace.io.errors import FileFormatError
-from shapespace.io.inputs import GLTF_SUFFIXES, Upload, read_input
+from shapespace.io.inputs import FILE_TYPE, Upload, choose_input, read_with
+from shapespace.io.meshes import read_textured_mesh
 from shapespace.io.obj_stream import frame_text
-from shapespace.io.registry import MESH_FORMATS, OUTPUTS, parameters
-from shapespace.jobs import mesh_encoding, mesh_job, skeleton_encoding, skeleton_job
+from shapespace.io.registry import INPUTS, MESH_FORMATS, OUTPUTS, parameters
+from shapespace.jobs import Batch, mesh_encoding, mesh_job, skeleton_encoding, skeleton_job, stream_bytes
 from shapespace.mesh import WELD_DEFAULT
 from shapespace.methods import DEFAULT_METHOD, METHODS, OPTIONS
 from shapespace.specs import DEFAULT_ANIMATION, INTERPOLATIONS, TIMELINES, Limits, MeshSpec, SkeletonSpec, Timing
@@ -80,17 +88,20 @@ class _Parser(argparse.ArgumentParser):
         self.exit(2, f"{self.prog}: error: {message} (see {self.prog} --help)\n")
 
 
-class _Version(argparse.Action):
-    """--version, importing the core only when asked (the core's import compiles kernels)."""
+def _flag_type(parse: Callable[[str], Any]) -> Callable[[str], Any]:
+    """The argparse type of a text parser (`whole_number`, a parameter's `parse`): its ValueError
+    is argparse's one-line message (``argument --frame0: -1 is less than 0``)."""
+    def flag(text: str) -> Any:
+        try:
+            return parse(text)
+        except ValueError as exc:
+            raise argparse.ArgumentTypeError(str(exc)) from None
+    return flag
 
-    def __init__(self, option_strings, dest=argparse.SUPPRESS, default=argparse.SUPPRESS, help=None):
-        super().__init__(option_strings, dest=dest, default=default, nargs=0, help=help)
 
-    def __call__(self, parser, namespace, values, option_string=None):
-        from shapespace import __version__
-
-        print(f"{parser.prog} {__version__}")
-        parser.exit(0)
+def _integer(minimum: int, maximum: int | None = None) -> Callable[[str], int]:
+    """argparse type: an integer >= `minimum` (and <= `maximum` when given)."""
+    return _flag_type(whole_number(minimum, maximum))
 
 
 def _times(text: str) -> list[float]:
@@ -110,32 +121,8 @@ def _times(text: str) -> list[float]:
     return values
 
 
-def _integer(minimum: int, maximum: int | None = None) -> Callable[[str], int]:
-    """argparse type: an integer >= `minimum` (and <= `maximum` when given)."""
-    def parse(text: str) -> int:
-        try:
-            value = int(text)
-        except ValueError:
-            raise argparse.ArgumentTypeError(f"{text!r} is not an integer") from None
-        if value < minimum:
-            raise argparse.ArgumentTypeError(f"{value} is less than {minimum}")
-        if maximum is not None and value > maximum:
-            raise argparse.ArgumentTypeError(f"{value} is more than {maximum}")
-        return value
-    return parse
-
-
-def _seconds(text: str) -> float:
-    try:
-        value = float(text)
-    except ValueError:
-        raise argparse.ArgumentTypeError(f"{text!r} is not a number of seconds") from None
-    if not (math.isfinite(value) and value >= 0):
-        raise argparse.ArgumentTypeError(f"{text} is not a time >= 0")
-    return value
-
-
 def _fps(text: str) -> float:
+    """argparse type: a playback rate in (0, 1000] frames per second."""
     try:
         value = float(text)
     except ValueError:
@@ -145,25 +132,30 @@ def _fps(text: str) -> float:
     return value
 
 
+def _input_flag(group: Any, parameter: Parameter, *, one_pose: bool) -> None:
+    """The flag of a file input's parameter (``--frame0``): its help, parser and choices are the
+    registry's (`Parameter.flag`, `one_pose`, `parse`, `choices`); `one_pose`: for encode."""
+    text = parameter.one_pose if one_pose and parameter.one_pose is not None else parameter.flag
+    group.add_argument(f"--{parameter.name.replace('_', '-')}", choices=parameter.choices, help=text,
+                       type=None if parameter.parse is None else _flag_type(parameter.parse))
+
+
 def _add_input_flags(p: argparse.ArgumentParser, *, encode: bool) -> None:
+    """The files and the flags of morph and encode: the file inputs' parameters (`parameters`),
+    the skeleton inputs' in one group and the mesh inputs' in another, then the spec's own
+    (--weld, --align) and the service's."""
     p.add_argument("pose0", metavar="POSE0", help="mesh file (pose 0), or one .bvh / .glb / .gltf file")
     p.add_argument("pose1", metavar="POSE1", nargs="?",
                    help="the same mesh in pose 1 (omit for a .bvh, a skinned glTF or a glTF with morph targets"
                    + ("; or to encode one pose" if encode else "") + ")")
+    skeleton, mesh = parameters("skeleton"), parameters("mesh")
     g = p.add_argument_group("skeleton files")
-    g.add_argument("--frame0", type=_integer(0), help="BVH: 0-based frame of pose 0 (default 0)")
-    g.add_argument("--frame1", type=_integer(0), help="BVH: 0-based frame of pose 1"
-                   + (" (omit to encode one pose)" if encode else " (required)"))
-    g.add_argument("--time0", type=_seconds, help="skinned glTF/GLB: animation time of pose 0, seconds (default 0)")
-    g.add_argument("--time1", type=_seconds, help="skinned glTF/GLB: animation time of pose 1, seconds; "
-                   "giving it (or --time0) reads a glTF as a skeleton")
-    g.add_argument("--animation", help="skinned glTF/GLB: animation name or 0-based index (default 0)")
+    for parameter in skeleton.values():
+        if parameter.name not in mesh:
+            _input_flag(g, parameter, one_pose=encode)
     m = p.add_argument_group("mesh files")
-    m.add_argument("--target", help="one glTF/GLB with morph targets: target name or 0-based index "
-                   "(pose 1 = base + target" + ("" if encode else "; default 0") + ")")
-    m.add_argument("--mesh", help="one glTF/GLB with morph targets: " + parameters("mesh")["mesh"].help
-                   + " (default auto)")
-    m.add_argument("--file-type", choices=MESH_FORMATS, help="mesh format of both files when the names do not tell")
+    for parameter in sorted(mesh.values(), key=lambda q: q.name in skeleton):  # both kinds' (file_type) last
+        _input_flag(m, parameter, one_pose=encode)
     m.add_argument("--weld", action=argparse.BooleanOptionalAction, default=None,
                    help="merge vertices that coincide in both poses, e.g. UV seams (default: "
                    + ("on" if WELD_DEFAULT else "off") + ", as everywhere)")
@@ -181,7 +173,8 @@ def build_parser() -> argparse.ArgumentParser:
     """The ``shapespace`` argument parser (subcommands serve, morph, encode)."""
     parser = _Parser(prog=PROG, description="Isometric in-betweens of skeletons and triangle meshes in shape space "
                      "(Wuhrer et al. 2008): run the HTTP service, or morph and encode files locally or on a service.")
-    parser.add_argument("--version", action=_Version, help="print the version and exit")
+    parser.add_argument("--version", action="version", version=f"{PROG} {__version__}",
+                        help="print the version and exit")
     commands = parser.add_subparsers(dest="command", metavar="COMMAND", required=True)
 
     serve = commands.add_parser("serve", help="run the HTTP service (uvicorn, app.main:app)",
@@ -256,18 +249,53 @@ def build_parser() -> argparse.ArgumentParser:
 # -- inputs -------------------------------------------------------------------------------------
 
 
+FLAGS = {name for kind in ("mesh", "skeleton") for name in parameters(kind)}
+"""the file inputs' parameters: each is a flag of its name (``file_type``: ``--file-type``)"""
+POSITIONAL = tuple(entry for entry in INPUTS.values() if len(entry.files) <= 2)
+"""the inputs whose files POSE0 [POSE1] can be (binary arrays come in three parts: faces and two poses)"""
+
+_ONE_POSE = "one mesh file is one pose; give POSE1 too (or a .glb/.gltf with morph targets)"
+_BVH_FRAMES = "--frame0/--frame1 are BVH frames; a skinned glTF takes --time0/--time1 (seconds)"
+REFUSED: dict[str, tuple[tuple[frozenset[str], str], ...]] = {
+    "bvh": ((frozenset({"time0", "time1", "animation", "target"}),
+             "a BVH takes --frame0/--frame1, not --time0/--time1/--animation/--target"),),
+    "skin": ((frozenset({"frame0", "frame1"}), _BVH_FRAMES),
+             (frozenset({"target"}), "--target (morph targets) and --time0/--time1 (a skin) exclude each other")),
+    "morph-targets": ((frozenset({"frame0", "frame1"}), _BVH_FRAMES),),
+    "mesh-files": ((frozenset({"frame0", "frame1", "time0", "time1", "animation", "target"}), _ONE_POSE),),
+}
+"""input -> the flags it refuses when one file is that input, and why, in the order they are
+checked (two files take none of them, --file-type aside; --mesh is let through)"""
+UNPOSED = {
+    "bvh": "give --frame1 (and --frame0, default 0): the BVH frames of the two poses",
+    "skin": "give --time1 (and --time0, default 0): the animation times of the two poses",
+    "mesh-files": _ONE_POSE,
+}
+"""input -> what a morph of one file of it lacks when the flags give it one pose only"""
+
+
 @dataclass
 class Inputs:
     """What the positional files and flags describe, for the local run and the client alike.
 
-    ``kind`` is mesh or skeleton; ``paths`` the files by the input field they go in (``pose0``,
-    ``pose1``, ``model``, ``bvh``: the fields of `shapespace.io.inputs`); ``params`` the input's
-    parameters given on the command line (frame0, time1, target, file_type, ...).
+    ``input`` is the file input of `shapespace.io.inputs` that reads them (`choose_input`'s);
+    ``paths`` the files by the input field they go in (``pose0``, ``pose1``, ``model``, ``bvh``);
+    ``params`` that input's parameters as the flags give them (None: not given).
     """
 
-    kind: str
+    input: Input
     paths: dict[str, Path]
-    params: dict[str, Any] = field(default_factory=dict)
+    params: dict[str, Any]
+
+    @property
+    def kind(self) -> str:
+        """mesh or skeleton."""
+        return self.input.kind
+
+    def value(self, name: str) -> Any:
+        """The parameter `name` as given, else the input's default for it (None for a required one)."""
+        given = self.params[name]
+        return next(p.default for p in self.input.parameters if p.name == name) if given is None else given
 
     def uploads(self) -> dict[str, Upload]:
         """The files by field, read from disk."""
@@ -288,44 +316,58 @@ def _existing(name: str, label: str) -> Path:
     return path
 
 
-def classify(args: argparse.Namespace, *, encode: bool = False) -> Inputs:
-    """Which input the files and flags describe (see the module docstring); CLIError if unclear."""
-    p0 = _existing(args.pose0, "POSE0")
-    p1 = _existing(args.pose1, "POSE1") if args.pose1 else None
-    skeleton_frames = args.frame0 is not None or args.frame1 is not None
-    skeleton_times = args.time0 is not None or args.time1 is not None or args.animation is not None
-    s0 = _suffix(p0, args.file_type)
-    if p1 is not None:
-        if skeleton_frames or skeleton_times or args.target is not None or args.mesh is not None:
+def _own(entry: Input) -> set[str]:
+    """The parameters of `entry` but the files' format (``file_type``, which most inputs take)."""
+    return {p.name for p in entry.parameters} - {FILE_TYPE.name}
+
+
+def _readers(count: int, suffix: str) -> list[Input]:
+    """The inputs `count` positional files can be, the first with the format `suffix`: for two
+    files the input of two; for one, the inputs of one file that take the suffix, else the
+    inputs of two that take it (one pose)."""
+    if count == 2:
+        return [entry for entry in POSITIONAL if len(entry.files) == 2]
+    single = [entry for entry in POSITIONAL if len(entry.files) == 1 and suffix in entry.suffixes]
+    return single or [entry for entry in POSITIONAL if len(entry.files) == 2 and suffix in entry.suffixes]
+
+
+def choose(args: argparse.Namespace, *, encode: bool = False) -> Inputs:
+    """Which input the files and flags describe (see the module docstring): the files go in the
+    fields of the inputs they can be (`_readers`); a file that two kinds read (a glTF) is a
+    skeleton when a flag of the skeleton input's own is given, else a mesh; `choose_input` picks
+    the input of those fields and kind. CLIError when that is unclear or the flags do not fit it."""
+    paths = [_existing(args.pose0, "POSE0"), *([_existing(args.pose1, "POSE1")] if args.pose1 else [])]
+    given = {name for name in FLAGS - {FILE_TYPE.name} if getattr(args, name) is not None}
+    readers = _readers(len(paths), _suffix(paths[0], args.file_type))
+    if not readers:
+        raise CLIError(f"{paths[0]}: cannot tell what this is from its name; give a mesh ({', '.join(MESH_FORMATS)}, "
+                       "or --file-type), a .bvh, or a .glb/.gltf")
+    kinds = {entry.kind: entry for entry in readers}
+    kind = readers[0].kind if len(kinds) == 1 else "skeleton" if given & _own(kinds["skeleton"]) else "mesh"
+    fields = readers[0].files[:len(paths)]
+    chosen = choose_input(kind, fields)
+    _check_flags(chosen, paths, given, encode=encode, file_type=args.file_type)
+    return Inputs(chosen, dict(zip(fields, paths)), {p.name: getattr(args, p.name) for p in chosen.parameters})
+
+
+def _check_flags(chosen: Input, paths: list[Path], given: set[str], *, encode: bool, file_type: str | None) -> None:
+    """CLIError, in the command line's words, when the flags `given` (the input parameters but
+    --file-type) do not fit the input `chosen` for the files, or a morph would have one pose."""
+    if len(paths) == 2:
+        if given:
             raise CLIError("two files are one mesh in two poses: --frame0/--frame1, --time0/--time1, --animation "
                            "--target and --mesh go with a single file")
-        for path in (p0, p1):
-            if _suffix(path, args.file_type) not in MESH_FORMATS:
-                raise CLIError(f"{path}: not a mesh file (give {', '.join(MESH_FORMATS)}, or --file-type)")
-        return Inputs("mesh", {"pose0": p0, "pose1": p1}, {"file_type": args.file_type})
-    if s0 == "bvh":
-        if skeleton_times or args.target is not None:
-            raise CLIError(f"{p0}: a BVH takes --frame0/--frame1, not --time0/--time1/--animation/--target")
-        if args.frame1 is None and not encode:
-            raise CLIError(f"{p0}: give --frame1 (and --frame0, default 0): the BVH frames of the two poses")
-        return Inputs("skeleton", {"bvh": p0}, {"frame0": args.frame0, "frame1": args.frame1})
-    if s0 in GLTF_SUFFIXES:
-        if skeleton_frames:
-            raise CLIError(f"{p0}: --frame0/--frame1 are BVH frames; a skinned glTF takes --time0/--time1 (seconds)")
-        if skeleton_times:
-            if args.target is not None:
-                raise CLIError(f"{p0}: --target (morph targets) and --time0/--time1 (a skin) exclude each other")
-            if args.time1 is None and not encode:
-                raise CLIError(f"{p0}: give --time1 (and --time0, default 0): the animation times of the two poses")
-            return Inputs("skeleton", {"model": p0}, {"time0": args.time0, "time1": args.time1,
-                                                      "animation": args.animation, "file_type": args.file_type})
-        return Inputs("mesh", {"model": p0}, {"target": args.target, "mesh": args.mesh, "file_type": args.file_type})
-    if s0 in MESH_FORMATS:
-        if encode and not (skeleton_frames or skeleton_times or args.target is not None):
-            return Inputs("mesh", {"pose0": p0}, {"file_type": args.file_type})
-        raise CLIError(f"{p0}: one mesh file is one pose; give POSE1 too (or a .glb/.gltf with morph targets)")
-    raise CLIError(f"{p0}: cannot tell what this is from its name; give a mesh ({', '.join(MESH_FORMATS)}, or "
-                   "--file-type), a .bvh, or a .glb/.gltf")
+        for path in paths:
+            if _suffix(path, file_type) not in chosen.suffixes:
+                raise CLIError(f"{path}: not a mesh file (give {', '.join(chosen.suffixes)}, or --file-type)")
+        return
+    for refused, why in REFUSED[chosen.name]:
+        if given & refused:
+            raise CLIError(f"{paths[0]}: {why}")
+    one_pose = len(paths) < len(chosen.files) or any(p.required and p.default is None and p.name not in given
+                                                     for p in chosen.parameters)
+    if one_pose and not encode:
+        raise CLIError(f"{paths[0]}: {UNPOSED[chosen.name]}")
 
 
 def _options(args: argparse.Namespace) -> dict[str, int]:
@@ -335,7 +377,7 @@ def _options(args: argparse.Namespace) -> dict[str, int]:
 
 def read_spec(inputs: Inputs, args: argparse.Namespace, *, encode: bool = False) -> MeshSpec | SkeletonSpec:
     """The spec of the files and flags, read by the same file inputs the service uses."""
-    spec = read_input(inputs.kind, inputs.uploads(), inputs.params, LIMITS, need_pose1=not encode)
+    spec = read_with(inputs.input, inputs.uploads(), inputs.params, LIMITS, need_pose1=not encode)
     if inputs.kind == "skeleton":
         return replace(spec, align=args.align)
     weld = WELD_DEFAULT if args.weld is None else args.weld
@@ -391,26 +433,13 @@ class Progress:
 # -- running a morph --------------------------------------------------------------------------
 
 
-@dataclass
-class FrameData:
-    """One frame as the writers take it: index, t, (n, 3) positions, optional (n, 4) orientations."""
-
-    index: int
-    t: float
-    positions: np.ndarray
-    orientations: np.ndarray | None = None
-
-
-def _client_module():
-    """`shapespace_client`, installed, or from this checkout's clients/python."""
+def _client() -> ModuleType:
+    """The Python client, `shapespace_client`, which --server runs through; CLIError (exit
+    status 2) when it is not installed."""
     try:
         import shapespace_client
     except ImportError:
-        checkout = Path(__file__).resolve().parents[1] / "clients" / "python"
-        if not (checkout / "shapespace_client" / "__init__.py").is_file():
-            raise CLIError("--server needs the Python client: pip install -e clients/python", 1) from None
-        sys.path.insert(0, str(checkout))
-        import shapespace_client
+        raise CLIError("--server needs the Python client: pip install -e clients/python") from None
     return shapespace_client
 
 
@@ -419,17 +448,18 @@ def _client_call(client: Any, inputs: Inputs, args: argparse.Namespace, transpor
     timing: dict[str, Any] = {"frames": _frame_count(args)} if args.times is None else {"times": args.times}
     clip = {"timeline": args.timeline, "interpolation": args.interpolation, "name": args.name}
     common = {"align": bool(args.align), "fps": float(args.fps), "format": transport, **timing, **clip}
-    p = inputs.params
     if inputs.kind == "mesh":
         weld = WELD_DEFAULT if args.weld is None else args.weld
-        mesh = {"method": args.method, "weld": weld, "file_type": p.get("file_type"), **_options(args), **common}
+        mesh = {"method": args.method, "weld": weld, "file_type": inputs.params["file_type"], **_options(args),
+                **common}
         if "pose1" in inputs.paths:
             return client.morph_mesh_files(inputs.paths["pose0"], inputs.paths["pose1"], **mesh)
-        return client.morph_mesh_files(inputs.paths["model"], target=p["target"] or "0", **mesh)
+        return client.morph_mesh_files(inputs.paths["model"], target=inputs.value("target"), **mesh)
     if "bvh" in inputs.paths:
-        return client.morph_skeleton_file(inputs.paths["bvh"], frame0=p["frame0"] or 0, frame1=p["frame1"], **common)
-    return client.morph_skeleton_file(inputs.paths["model"], time0=p["time0"] or 0.0, time1=p["time1"],
-                                      animation=p.get("animation"), **common)
+        return client.morph_skeleton_file(inputs.paths["bvh"], frame0=inputs.value("frame0"),
+                                          frame1=inputs.params["frame1"], **common)
+    return client.morph_skeleton_file(inputs.paths["model"], time0=inputs.value("time0"), time1=inputs.params["time1"],
+                                      animation=inputs.params["animation"], **common)
 
 
 def _frame_count(args: argparse.Namespace) -> int:
@@ -453,7 +483,7 @@ def _output_format(args: argparse.Namespace) -> str:
 
 def cmd_morph(args: argparse.Namespace) -> int:
     """``shapespace morph``: see the module docstring."""
-    inputs = classify(args)
+    inputs = choose(args)
     fmt = _output_format(args)
     if fmt in DOCUMENTS and not args.output and sys.stdout.isatty():
         raise CLIError(f"{fmt} is a binary/large document: give -o FILE (or redirect stdout)")
@@ -474,34 +504,30 @@ def cmd_morph(args: argparse.Namespace) -> int:
 
 
 def _morph_local(args, inputs: Inputs, fmt: str, progress: Progress) -> None:
+    """The morph in this process: the job's document (`MorphJob.render`), or its header and
+    batches through the output's encoder; the bar counts the frames the job decodes."""
     spec = read_spec(inputs, args)
     clip = (args.timeline, args.interpolation, args.name)
     timing = Timing(_frame_count(args), None, float(args.fps), *clip) if args.times is None else \
         Timing(None, tuple(args.times), float(args.fps), *clip)
     build = mesh_job if inputs.kind == "mesh" else skeleton_job
-    job = build(spec, timing, fmt, LIMITS)
-    frames = (FrameData(batch.start + i, float(t), batch.positions[i],
-                        None if batch.rotations is None else batch.rotations[i])
-              for batch in job.batches() for i, t in enumerate(batch.times))
+    job = build(spec, timing, fmt, LIMITS, on_decode=progress.update)
     if fmt in DOCUMENTS:
-        done = list(_counted(frames, progress))
-        positions = np.stack([f.positions for f in done])
-        rotations = np.stack([f.orientations for f in done]) if job.orientations else None
-        _write_bytes(args.output, job.document(positions, rotations))
+        _write_bytes(args.output, job.render())
         return
-    _write_frames(fmt, args.output, job.header(), _counted(frames, progress))
+    _write_frames(fmt, args.output, job.header(), job.batches())
 
 
 def _morph_remote(args, inputs: Inputs, fmt: str, progress: Progress) -> None:
-    client_module = _client_module()
-    with client_module.Client(args.server, args.api_key, timeout=args.timeout) as client:
+    """The morph on the service: its document, or its stream's frames through the output's
+    encoder, as a local run writes its batches."""
+    with _client().Client(args.server, args.api_key, timeout=args.timeout) as client:
         stream = _client_call(client, inputs, args, args.transport)
         if fmt in DOCUMENTS:
             _write_bytes(args.output, stream.download(fmt))
             return
         with stream:
-            frames = (FrameData(f.index, f.t, f.positions, f.orientations) for f in stream)
-            _write_frames(fmt, args.output, _with_uvs(fmt, inputs, args, stream.header), _counted(frames, progress))
+            _write_frames(fmt, args.output, _with_uvs(fmt, inputs, args, stream.header), _received(stream, progress))
 
 
 def _with_uvs(fmt: str, inputs: Inputs, args, header: dict) -> dict:
@@ -510,8 +536,6 @@ def _with_uvs(fmt: str, inputs: Inputs, args, header: dict) -> dict:
     entry = OUTPUTS[fmt]
     if entry.header is None or inputs.kind != "mesh" or set(inputs.paths) - {"pose0", "pose1"}:
         return header
-    from shapespace.io.meshes import read_textured_mesh
-
     path = inputs.paths["pose0"]
     try:
         _, _, uvs = read_textured_mesh(path.read_bytes(), filename=path.name, file_type=args.file_type,
@@ -521,19 +545,16 @@ def _with_uvs(fmt: str, inputs: Inputs, args, header: dict) -> dict:
     return header if uvs is None else {**header, **entry.header(uvs)}
 
 
-def _counted(frames: Iterator[FrameData], progress: Progress) -> Iterator[FrameData]:
-    for frame in frames:
-        yield frame
+def _received(frames: Iterator[Any], progress: Progress) -> Iterator[Batch]:
+    """The client's frames (`shapespace_client.Frame`) as batches of one, counted on the bar as
+    each is written."""
+    for f in frames:
+        rotations = None if f.orientations is None else f.orientations[None]
+        yield Batch(f.index, np.array([f.t]), f.positions[None], rotations)
         progress.update()
 
 
 # -- writers ------------------------------------------------------------------------------------
-
-
-def _json_bytes(value: Any) -> bytes:
-    import orjson
-
-    return orjson.dumps(value, option=orjson.OPT_SERIALIZE_NUMPY)
 
 
 def _write_bytes(output: str | None, data: bytes) -> None:
@@ -549,22 +570,24 @@ def _is_folder(output: str) -> bool:
     return Path(output).is_dir() or not Path(output).suffix or output.endswith(("/", os.sep))
 
 
-def _write_frames(fmt: str, output: str | None, header: dict, frames: Iterator[FrameData]) -> None:
+def _write_frames(fmt: str, output: str | None, header: dict, batches: Iterator[Batch]) -> None:
+    """A stream output's records to `output` (None: stdout), or for obj with a folder one file a frame."""
     if fmt == "obj" and output is not None and _is_folder(output):
-        _write_obj_folder(Path(output), header, frames)
+        _write_obj_folder(Path(output), header, batches)
     else:
-        _write_stream(OUTPUTS[fmt].encoder(), output, header, frames)
+        _write_stream(OUTPUTS[fmt].encoder(), output, header, batches)
 
 
-def _write_stream(encoder: Any, output: str | None, header: dict, frames: Iterator[FrameData]) -> None:
-    """The records of a stream format, as the service sends them: header, each frame, end."""
+def _write_stream(encoder: Any, output: str | None, header: dict, batches: Iterator[Batch]) -> None:
+    """The records of a stream format, as the service sends them: header, each frame
+    (`stream_bytes`), end."""
     stream = sys.stdout.buffer if output is None else open(output, "wb")
     try:
         stream.write(encoder.header(header))
         count = 0
-        for frame in frames:
-            stream.write(encoder.frame(frame.index, frame.t, frame.positions, frame.orientations))
-            count += 1
+        for batch in batches:
+            stream.write(stream_bytes(encoder, batch))
+            count += batch.times.size
         stream.write(encoder.end(count))
         stream.flush()
     finally:
@@ -572,15 +595,17 @@ def _write_stream(encoder: Any, output: str | None, header: dict, frames: Iterat
             stream.close()
 
 
-def _write_obj_folder(folder: Path, header: dict, frames: Iterator[FrameData]) -> None:
+def _write_obj_folder(folder: Path, header: dict, batches: Iterator[Batch]) -> None:
     """One OBJ per frame, ``frame_0000.obj``...: the OBJ output's object of each frame, alone."""
     if folder.exists() and not folder.is_dir():
         raise CLIError(f"-o {folder}: exists and is not a folder (obj output writes one file per frame)")
     folder.mkdir(parents=True, exist_ok=True)
     width = max(4, len(str(max(int(header.get("frames", 1)) - 1, 0))))
-    for frame in frames:
-        text = frame_text(frame.index, frame.t, frame.positions, header)
-        (folder / f"frame_{frame.index:0{width}d}.obj").write_text(text)
+    for batch in batches:
+        for i, t in enumerate(batch.times):
+            index = batch.start + i
+            text = frame_text(index, float(t), batch.positions[i], header)
+            (folder / f"frame_{index:0{width}d}.obj").write_text(text)
 
 
 # -- encode -------------------------------------------------------------------------------------
@@ -588,11 +613,10 @@ def _write_obj_folder(folder: Path, header: dict, frames: Iterator[FrameData]) -
 
 def cmd_encode(args: argparse.Namespace) -> int:
     """``shapespace encode``: the shape-space point as the service's encode JSON."""
-    inputs = classify(args, encode=True)
+    inputs = choose(args, encode=True)
     spec = read_spec(inputs, args, encode=True)
     if args.server:
-        client_module = _client_module()
-        with client_module.Client(args.server, args.api_key, timeout=args.timeout) as client:
+        with _client().Client(args.server, args.api_key, timeout=args.timeout) as client:
             if inputs.kind == "mesh":
                 result = client.encode_mesh(spec.faces, spec.pose0, spec.pose1, align=spec.align, weld=spec.weld)
             else:
@@ -602,11 +626,9 @@ def cmd_encode(args: argparse.Namespace) -> int:
         encode = mesh_encoding if inputs.kind == "mesh" else skeleton_encoding
         result = encode(spec, LIMITS)
     if args.pretty:
-        import json
-
         text = json.dumps(json_ready(result), indent=2).encode() + b"\n"
     else:
-        text = _json_bytes(result) + b"\n"
+        text = orjson.dumps(result, option=orjson.OPT_SERIALIZE_NUMPY) + b"\n"
     _write_bytes(args.output, text)
     return 0
 

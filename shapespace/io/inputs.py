@@ -1,9 +1,11 @@
 """File inputs: which files make which spec, read the same way for the service and the CLI.
 
 An input is chosen by the fields its files come in (``pose0`` and ``pose1``; ``model``; ``bvh``)
-and the morph's kind (`choose_input`). Each reader turns `Upload`s and parameters into a `MeshSpec` or
-`SkeletonSpec` with the library's defaults for everything the files do not say (method,
-alignment, welding), which the caller then replaces with what its user asked for.
+and the morph's kind (`choose_input`), and read by `read_with` (`read_input` does both). Each
+reader turns `Upload`s and parameters into a `MeshSpec` or `SkeletonSpec` with the library's
+defaults for everything the files do not say (method, alignment, welding), which the caller
+then replaces with what its user asked for. The parameters carry their command-line flags'
+help and parsers too (`Parameter.flag`, `Parameter.parse`).
 
 A file the reader cannot take is an `UnsupportedFormatError`, one it cannot read a
 `FileFormatError`; both carry the field the file came in.
@@ -14,7 +16,7 @@ from __future__ import annotations
 import io
 import re
 import zipfile
-from collections.abc import Callable, Mapping
+from collections.abc import Callable, Collection, Mapping
 from dataclasses import dataclass, replace
 from pathlib import Path, PurePath
 from typing import Any
@@ -24,7 +26,7 @@ import numpy as np
 from ..errors import ChoiceError, LimitExceededError, MismatchedPosesError, MissingInputError, ShapeSpaceError
 from ..specs import Limits, MeshSpec, SkeletonSpec, check_count
 from .bvh import bvh_poses, read_bvh
-from .entries import Input, Parameter
+from .entries import Input, Parameter, seconds, whole_number
 from .errors import FileFormatError, UnsupportedFormatError
 from .arrays import ARRAY_SUFFIXES, read_array
 from .gltf import FIRST_MORPHED, read_morph_targets, read_skin_poses, read_source, resource_name
@@ -307,7 +309,11 @@ def _skeleton(parents, names, positions: np.ndarray, rotations: np.ndarray, uplo
                         name=output_name(upload.filename, "skeleton-morph"), source=upload.field)
 
 
-FILE_TYPE = Parameter("file_type", str, None, "format of the files when their names do not tell it")
+FILE_TYPE = Parameter("file_type", str, None, "format of the files when their names do not tell it",
+                      flag="mesh format of both files when the names do not tell", choices=MESH_FORMATS)
+_TARGET = "one glTF/GLB with morph targets: target name or 0-based index (pose 1 = base + target"
+_MESH = "the mesh: a name or a 0-based index; auto: the first mesh that has morph targets"
+_FRAME1 = "BVH: 0-based frame of pose 1"
 FILE_INPUTS: dict[str, Input] = {i.name: i for i in (
     Input("mesh-arrays", "mesh", ("faces", "pose0", "pose1"), ARRAY_SUFFIXES,
           "faces (m, 3) integers and two poses (n, 3) floats as binary arrays: .npy, or raw little-endian "
@@ -316,23 +322,31 @@ FILE_INPUTS: dict[str, Input] = {i.name: i for i in (
           "two files of one mesh in two poses (same vertex count and faces)", read_mesh_files, (FILE_TYPE,)),
     Input("morph-targets", "mesh", ("model",), GLTF_SUFFIXES,
           "one glTF/GLB mesh with morph targets: pose0 the base, pose1 the base plus the target", read_targets_file,
-          (Parameter("target", str, "0", "morph target: a name or a 0-based index", required=True),
-           Parameter("mesh", str, "auto", "the mesh: a name or a 0-based index; auto: the first mesh that has "
-                     "morph targets"), FILE_TYPE)),
+          (Parameter("target", str, "0", "morph target: a name or a 0-based index", required=True,
+                     flag=f"{_TARGET}; default 0)", one_pose=f"{_TARGET})"),
+           Parameter("mesh", str, "auto", _MESH, flag=f"one glTF/GLB with morph targets: {_MESH} (default auto)"),
+           FILE_TYPE)),
     Input("bvh", "skeleton", ("bvh",), ("bvh",), "a BVH clip posed at two frames", read_bvh_file,
-          (Parameter("frame0", int, 0, "0-based BVH frame of pose0"),
-           Parameter("frame1", int, None, "0-based BVH frame of pose1", required=True))),
+          (Parameter("frame0", int, 0, "0-based BVH frame of pose0", flag="BVH: 0-based frame of pose 0 (default 0)",
+                     parse=whole_number(0)),
+           Parameter("frame1", int, None, "0-based BVH frame of pose1", required=True, flag=f"{_FRAME1} (required)",
+                     one_pose=f"{_FRAME1} (omit to encode one pose)", parse=whole_number(0)))),
     Input("skin", "skeleton", ("model",), GLTF_SUFFIXES,
           "one glTF/GLB with a skin and an animation, its joints at two times", read_skin_file,
-          (Parameter("time0", float, 0.0, "animation time of pose0, seconds"),
-           Parameter("time1", float, None, "animation time of pose1, seconds", required=True),
-           Parameter("animation", str, "0", "animation: a name or a 0-based index"), FILE_TYPE)),
+          (Parameter("time0", float, 0.0, "animation time of pose0, seconds",
+                     flag="skinned glTF/GLB: animation time of pose 0, seconds (default 0)", parse=seconds),
+           Parameter("time1", float, None, "animation time of pose1, seconds", required=True,
+                     flag="skinned glTF/GLB: animation time of pose 1, seconds; giving it (or --time0) reads a glTF "
+                     "as a skeleton", parse=seconds),
+           Parameter("animation", str, "0", "animation: a name or a 0-based index",
+                     flag="skinned glTF/GLB: animation name or 0-based index (default 0)"), FILE_TYPE)),
 )}
 
 
-def choose_input(kind: str, files: Mapping[str, Upload]) -> Input:
+def choose_input(kind: str, files: Collection[str]) -> Input:
     """The input of `kind` ('mesh' or 'skeleton') whose file fields the given ones are (its
-    first field at least), or ChoiceError naming every way."""
+    first field at least), or ChoiceError naming every way. `files`: the fields given (a mapping
+    of fields to their uploads will do)."""
     given = set(files)
     matches = [i for i in FILE_INPUTS.values() if i.kind == kind and i.files[0] in given and given <= set(i.files)]
     if len(matches) != 1:
@@ -344,14 +358,22 @@ def choose_input(kind: str, files: Mapping[str, Upload]) -> Input:
 
 def read_input(kind: str, files: Mapping[str, Upload], params: Mapping[str, Any], limits: Limits, *,
                need_pose1: bool = True, faces: np.ndarray | None = None) -> MeshSpec | SkeletonSpec:
-    """The spec of the files: the input chosen by `choose_input`, its parameters with their
-    defaults, read by its reader. `need_pose1` False allows one pose (encoding).
+    """The spec of the files: the input chosen by `choose_input`, read by `read_with`. `need_pose1`
+    False allows one pose (encoding).
 
     `faces` given (the faces of a stored topology): the files are the binary array poses of
     ``mesh-arrays`` without its faces part, pose0 (and pose1)."""
     if faces is not None:
         return _read_known_faces(kind, files, faces, limits, need_pose1)
-    chosen = choose_input(kind, files)
+    return read_with(choose_input(kind, files), files, params, limits, need_pose1=need_pose1)
+
+
+def read_with(chosen: Input, files: Mapping[str, Upload], params: Mapping[str, Any], limits: Limits, *,
+              need_pose1: bool = True) -> MeshSpec | SkeletonSpec:
+    """The spec of the files read by the input `chosen` (`choose_input`'s): its parameters with
+    their defaults, read by its reader; MissingInputError when a file or a required parameter
+    is absent. `need_pose1` False allows one pose (encoding): a required parameter absent is
+    then None, not its default."""
     values = {p.name: params[p.name] if params.get(p.name) is not None else
               p.default if need_pose1 or not p.required else None for p in chosen.parameters}
     if need_pose1:

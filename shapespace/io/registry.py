@@ -4,7 +4,8 @@ The format modules build their own tables (`streams.STREAM_OUTPUTS`,
 `documents.DOCUMENT_OUTPUTS`, `obj_stream.OBJ_OUTPUTS`, `bvh_writer.BVH_OUTPUTS`, `inputs.FILE_INPUTS`, `meshes.MESH_FORMATS` for the mesh file
 suffixes); this module merges them. Adding a format is one module (or one function in one)
 plus one entry in its table: the service's format enum, its OpenAPI responses, `/v1/info`, the
-command line's choices and the documentation's tables are all read from here.
+command line's choices and input flags (`parameters`) and the documentation's tables are all
+read from here.
 
 >>> list(OUTPUTS)
 ['json', 'ndjson', 'sse', 'f32', 'glb', 'gltf', 'obj', 'bvh']
@@ -29,8 +30,6 @@ KINDS: dict[str, tuple[str, ...]] = dict(OUTPUT_KINDS)
 INPUTS: dict[str, Input] = dict(FILE_INPUTS)
 DEFAULT_OUTPUT = "json"
 PLURAL = {"mesh": "meshes", "skeleton": "skeletons"}
-
-
 
 
 class UnknownOutputError(ShapeSpaceError):
