@@ -454,7 +454,8 @@ def _client_call(client: Any, inputs: Inputs, args: argparse.Namespace, transpor
                 **common}
         if "pose1" in inputs.paths:
             return client.morph_mesh_files(inputs.paths["pose0"], inputs.paths["pose1"], **mesh)
-        return client.morph_mesh_files(inputs.paths["model"], target=inputs.value("target"), **mesh)
+        return client.morph_mesh_files(inputs.paths["model"], target=inputs.value("target"),
+                                       mesh=inputs.params.get("mesh"), **mesh)
     if "bvh" in inputs.paths:
         return client.morph_skeleton_file(inputs.paths["bvh"], frame0=inputs.value("frame0"),
                                           frame1=inputs.params["frame1"], **common)

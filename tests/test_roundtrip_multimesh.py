@@ -145,3 +145,20 @@ def test_the_service_and_the_command_line_take_the_mesh_by_name(client, tmp_path
     wrong = client.post("/v1/meshes/morph", files={"model": ("multi.glb", source)},
                         data={"mesh": "fourth", "target": "0", "format": "glb"})
     assert wrong.status_code == 422 and "no mesh named 'fourth'" in wrong.json()["detail"]
+
+
+def test_the_command_line_sends_the_mesh_to_the_service(server, tmp_path):
+    """`--mesh` reaches the service: with --server the command morphs the mesh it morphs locally
+    (the third's first target), not the first mesh that has targets."""
+    (tmp_path / "multi.glb").write_bytes(multi_mesh_glb())
+    outputs = []
+    for extra in ((), ("--server", server)):
+        out = tmp_path / f"out{len(outputs)}.json"
+        proc = subprocess.run([sys.executable, "-m", "shapespace.cli", "morph", str(tmp_path / "multi.glb"), "--mesh",
+                               "third", "--target", "0", "--frames", "3", "-o", str(out), "-q", *extra], cwd=ROOT,
+                              capture_output=True, text=True, timeout=300)
+        assert proc.returncode == 0, proc.stderr
+        outputs.append(np.array([f["positions"] for f in json.loads(out.read_text())["frames"]]))
+    local, remote = outputs
+    assert local.shape == (3, 4, 3)  # the third mesh is a quad
+    np.testing.assert_array_equal(remote, local)

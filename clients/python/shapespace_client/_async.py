@@ -259,7 +259,8 @@ class AsyncClient(BaseClient):
                          times: Sequence[float] | None = None, method: str = "auto", align: bool = True,
                          weld: bool | float = True, candidates: int | None = None,
                          iterations: int | None = None, first_edges: int | None = None, budget: int | None = None,
-                         fps: float = 30.0, target: str | int | None = None, file_type: str | None = None,
+                         fps: float = 30.0, target: str | int | None = None, mesh: str | int | None = None,
+                         file_type: str | None = None,
                          format: str | None = None, timeline: str | None = None,
                    interpolation: str | None = None, name: str | None = None) -> AsyncFrameStream:
         """Morph a mesh given as files: two poses (OBJ, PLY, OFF, STL, GLB, glTF), or one
@@ -305,6 +306,9 @@ class AsyncClient(BaseClient):
             glTF output only.
         target : str or int, optional
             With ``path1=None``: the morph target (name or 0-based index, default 0).
+        mesh : str or int, optional
+            With ``path1=None``: which mesh of the glTF has the morph targets (a name or 0-based
+            index; default: the first with morph targets).
         file_type : str, optional
             The mesh format of the uploads when their names do not tell it.
         format : {None, "auto", "ndjson", "f32", "sse", "json"}
@@ -325,7 +329,7 @@ class AsyncClient(BaseClient):
         AsyncFrameStream
         """
         return AsyncFrameStream(self, self._mesh_files_request(
-            path0, path1, target=target, file_type=file_type, frames=frames, times=times, method=method,
+            path0, path1, target=target, mesh=mesh, file_type=file_type, frames=frames, times=times, method=method,
             align=align, weld=weld, fps=fps, format=format,
             options=dict(candidates=candidates, iterations=iterations, first_edges=first_edges, budget=budget),
             clip=dict(timeline=timeline, interpolation=interpolation, name=name)))

@@ -476,7 +476,7 @@ class BaseClient:
         return MorphRequest("mesh", "/v1/meshes/morph", _stream_format(format, len(pose0), self.F32_THRESHOLD),
                             json=body, topology=topology_id(faces))
 
-    def _mesh_files_request(self, path0, path1, *, target, file_type, frames, times, method, align, weld, fps,
+    def _mesh_files_request(self, path0, path1, *, target, mesh, file_type, frames, times, method, align, weld, fps,
                             format, options: Mapping[str, Any] | None = None,
                             clip: Mapping[str, Any] | None = None) -> MorphRequest:
         fields = {k: _form_value(v) for k, v in _timing(frames, times).items()}
@@ -491,10 +491,12 @@ class BaseClient:
                 raise ValueError(f"one file is a glTF/GLB with morph targets; {first[0]} is not (give path1 too)")
             if target is not None:
                 fields["target"] = str(target)
+            if mesh is not None:
+                fields["mesh"] = str(mesh)
             files = [("model", first), *gltf_resources(path0, first[1])]
         else:
-            if target is not None:
-                raise ValueError("target goes with one glTF/GLB file that has morph targets, not with two files")
+            if target is not None or mesh is not None:
+                raise ValueError("target and mesh go with one glTF/GLB file that has morph targets, not with two files")
             files = [("pose0", first), ("pose1", read_upload(path1))]
         count = count_vertices(first[0], first[1], file_type)
         return MorphRequest("mesh", "/v1/meshes/morph", _stream_format(format, count, self.F32_THRESHOLD),
