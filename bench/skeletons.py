@@ -35,7 +35,6 @@ from __future__ import annotations
 import argparse
 import itertools
 import math
-import time
 
 import numpy as np
 from scipy.spatial.transform import Rotation
@@ -50,6 +49,7 @@ from shapespace.sphere import DirectionSlerp
 
 from . import machine
 from .cases import DATA
+from .core import best_of
 
 RIGID = 1e-4  # radians: a pair of bones whose angle changes less than this between the poses is rigid
 TIMES = np.linspace(0.0, 1.0, 41)
@@ -314,21 +314,12 @@ def length_error(parents, positions, frames) -> float:
     return float(np.abs(got - want).max() / ends.max())
 
 
-def best_of(fn, repeat: int = 3) -> float:
-    best = np.inf
-    for _ in range(repeat):
-        t0 = time.perf_counter()
-        fn()
-        best = min(best, time.perf_counter() - t0)
-    return best
-
-
 def rows():
     out = []
     for label, parents, positions, rotations in rigs():
         for method, morph in morphs(parents, positions, rotations).items():
             frames = morph(TIMES)
-            seconds = best_of(lambda: morph(TIMED))
+            seconds, _ = best_of(lambda: morph(TIMED))
             out.append((label, parents.shape[0], method, rigid_angle_change(parents, positions, frames),
                         spin(parents, positions, frames), length_error(parents, positions, frames),
                         seconds / TIMED.size * 1e6))
