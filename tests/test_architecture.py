@@ -62,3 +62,14 @@ def test_no_function_imports_a_module_of_the_house():
                         "shapespace", "app")):
                     found.append((str(path.relative_to(ROOT)), node.module, node.lineno))
     assert [(where, module) for where, module, _ in found] == [("shapespace/cli.py", "app.main")], found
+
+
+def test_no_import_of_the_house_is_for_type_checking_only():
+    """`if TYPE_CHECKING:` imports hide a dependency (and a circle) from the import system but not
+    from the reader: a module that needs another's type imports it, or does without."""
+    found = []
+    for path in modules():
+        for node in ast.walk(ast.parse(path.read_text())):
+            if isinstance(node, ast.If) and "TYPE_CHECKING" in ast.unparse(node.test):
+                found.append(str(path.relative_to(ROOT)))
+    assert not found, found

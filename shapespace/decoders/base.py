@@ -15,16 +15,13 @@ from collections.abc import Iterator
 from concurrent.futures import Future
 import weakref
 from dataclasses import dataclass
-from typing import TYPE_CHECKING, Any, ClassVar
+from typing import Any, ClassVar
 
 import numpy as np
 
+from ..cache import Precompute, PrecomputeCache
+from ..mesh_space import MeshSpace
 from ..options import Option
-
-if TYPE_CHECKING:  # for annotations only: a decoder is handed its morph, it never builds one
-    from ..cache import Precompute, PrecomputeCache
-    from ..mesh import MeshMorph
-    from ..mesh_space import MeshSpace
 
 
 @dataclass(eq=False)
@@ -48,7 +45,8 @@ class Decoder(ABC):
 
     Parameters
     ----------
-    morph : the `MeshMorph` whose shared preparation is done (its spaces, points, alignment)
+    morph : the `shapespace.mesh.MeshMorph` whose shared preparation is done (its spaces, points,
+        alignment); a decoder is handed its morph and never builds one, so it does not import it
     options : {option name: value}, every option in `options`, checked
     begun : what `begin` started for this morph, or None
     cached : the topology cache's entry for this morph's faces (`shapespace.cache.Precompute`), or None
@@ -63,21 +61,21 @@ class Decoder(ABC):
     """True when a frame between the ends may be a point for sound poses (`linear`: half way
     between a shape and its point reflection), so a job does not refuse such a frame"""
 
-    def __init__(self, morph: "MeshMorph", options: dict[str, int], begun: Any = None,
-                 cached: "Precompute | None" = None, cache: "PrecomputeCache | None" = None):
+    def __init__(self, morph: Any, options: dict[str, int], begun: Any = None,
+                 cached: Precompute | None = None, cache: PrecomputeCache | None = None):
         self.morph = weakref.proxy(morph)
         """the morph, held weakly: it owns its decoder, and a cycle would keep what the decoder
         built (a factorisation) alive past the morph until the garbage collector ran"""
         self.values = options
 
     @classmethod
-    def chosen(cls, space: "MeshSpace") -> "type[Decoder]":
+    def chosen(cls, space: MeshSpace) -> "type[Decoder]":
         """The decoder that decodes `space` under this method: this one (a method that needs a
         kind of mesh raises TopologyError for another; `auto` chooses)."""
         return cls
 
     @classmethod
-    def begin(cls, faces: np.ndarray, valid: np.ndarray, n_vertices: int, cached: "Precompute | None",
+    def begin(cls, faces: np.ndarray, valid: np.ndarray, n_vertices: int, cached: Precompute | None,
               options: dict[str, int]) -> Any:
         """Work to start on a thread of its own before the shared preparation, given the welded
         faces (m, 3), their valid mask (m,) and the vertex count: handed to the constructor as
