@@ -14,6 +14,11 @@ files use; anything they do not understand is an AssertionError, never a silent 
   integer components, byte strides), node matrices (``matrix`` or TRS), morph targets
   (base + POSITION displacement), scene meshes with node transforms, and skin joint poses at an
   animation time (LINEAR with quaternion slerp, or STEP, clamped to the key range).
+* Mesh geometry, written from the paper and the methods' descriptions: a triangle mesh's
+  undirected edges, the shape space's target edge lengths (each edge's lengths in the two poses,
+  lerped), farthest-point sampling of faces, and one local/global (as-rigid-as-possible) step:
+  each face's target triangle turned in the current face's plane to fit it best, then the
+  positions whose edge vectors agree best with those triangles' edges, keeping the mean.
 """
 
 from __future__ import annotations
@@ -25,6 +30,8 @@ import struct
 from pathlib import Path
 
 import numpy as np
+import scipy.sparse as sp
+from scipy.sparse.linalg import spsolve
 
 # -- rotations -------------------------------------------------------------------------------
 
@@ -460,3 +467,91 @@ def slerp(a, b, u: float) -> np.ndarray:
 def read_gltf(path: str | Path) -> GLTF:
     path = Path(path)
     return GLTF(path.read_bytes(), path.parent)
+
+
+# -- mesh geometry ---------------------------------------------------------------------------
+
+
+def mesh_edges(faces) -> np.ndarray:
+    """Each undirected edge of triangles (m, 3) once: (E, 2) int64 vertex pairs, smaller first, sorted."""
+    faces = np.asarray(faces, dtype=np.int64)
+    pairs = np.concatenate([faces[:, [0, 1]], faces[:, [1, 2]], faces[:, [2, 0]]])
+    return np.unique(np.sort(pairs, axis=1), axis=0)
+
+
+def lengths_of(vertices, edges) -> np.ndarray:
+    """Lengths (E,) of (E, 2) edges in (n, 3) vertices (or (..., n, 3): (..., E))."""
+    vertices = np.asarray(vertices, dtype=np.float64)
+    return np.linalg.norm(vertices[..., edges[:, 1], :] - vertices[..., edges[:, 0], :], axis=-1)
+
+
+def lerped_lengths(pose0, pose1, edges, t: float) -> np.ndarray:
+    """The shape space's target length (E,) of each edge at t: its lengths in the two poses, lerped
+    (a rigid alignment of pose1 leaves them as they are)."""
+    return (1.0 - t) * lengths_of(pose0, edges) + t * lengths_of(pose1, edges)
+
+
+def farthest_faces(faces, vertices, k: int) -> list[int]:
+    """k faces of a connected mesh by farthest-point sampling of their centroids: first the one
+    farthest from the centroids' mean, then each time the one farthest from those picked."""
+    centroids = np.asarray(vertices, dtype=np.float64)[np.asarray(faces, dtype=np.int64)].mean(axis=1)
+    distance = np.linalg.norm(centroids - centroids.mean(axis=0), axis=1)
+    picks = []
+    for _ in range(k):
+        picks.append(int(np.argmax(distance)))
+        distance = np.minimum(distance, np.linalg.norm(centroids - centroids[picks[-1]], axis=1))
+    return picks
+
+
+def face_edge_lengths(faces, vertices) -> np.ndarray:
+    """(m, 3): column k is the length of each face's edge from corner k to corner k + 1 (mod 3)."""
+    faces = np.asarray(faces, dtype=np.int64)
+    vertices = np.asarray(vertices, dtype=np.float64)
+    return np.linalg.norm(vertices[faces[:, [1, 2, 0]]] - vertices[faces], axis=2)
+
+
+def local_global_step(faces, positions, lengths) -> np.ndarray:
+    """One as-rigid-as-possible step of a connected triangle mesh (m, 3), every vertex on a face,
+    from positions (n, 3) toward target edge lengths (m, 3) (`face_edge_lengths`' columns): the new
+    positions (n, 3).
+
+    Local: each face's target triangle, drawn in the current face's plane (corners counter-clockwise
+    about the current normal), is turned about its centroid by the angle that best fits the current
+    corners (2-D Procrustes: atan2 of the summed cross and dot products of the centred corners).
+    Global: the positions minimising sum over faces and corners k of
+    |(x_{k+1} - x_k) - (target edge k)|^2, solved with one vertex held and then translated so
+    their mean is the current positions' mean. No current face may be degenerate."""
+    faces = np.asarray(faces, dtype=np.int64)
+    x = np.asarray(positions, dtype=np.float64)
+    nxt = [1, 2, 0]
+    corners = x[faces]
+    normal = np.cross(corners[:, 1] - corners[:, 0], corners[:, 2] - corners[:, 0])
+    area = np.linalg.norm(normal, axis=1)
+    assert (area > 0).all(), "a degenerate current face"
+    normal /= area[:, None]
+    across = corners[:, 1] - corners[:, 0]
+    across /= np.linalg.norm(across, axis=1)[:, None]
+    up = np.cross(normal, across)
+    centred = corners - corners.mean(axis=1, keepdims=True)
+    current = np.stack([np.einsum("fkc,fc->fk", centred, across), np.einsum("fkc,fc->fk", centred, up)], axis=2)
+    l01, l12, l20 = (np.asarray(lengths, dtype=np.float64)[:, k] for k in range(3))
+    along = (l01**2 + l20**2 - l12**2) / (2.0 * l01)  # corner 2's foot on the edge 0 -> 1
+    target = np.zeros((faces.shape[0], 3, 2))
+    target[:, 1, 0] = l01
+    target[:, 2, 0] = along
+    target[:, 2, 1] = np.sqrt(np.maximum(l20**2 - along**2, 0.0))
+    target -= target.mean(axis=1, keepdims=True)
+    angle = np.arctan2(np.sum(target[..., 0] * current[..., 1] - target[..., 1] * current[..., 0], axis=1),
+                       np.sum(target * current, axis=(1, 2)))[:, None]
+    turned_x = np.cos(angle) * target[..., 0] - np.sin(angle) * target[..., 1]
+    turned_y = np.sin(angle) * target[..., 0] + np.cos(angle) * target[..., 1]
+    placed = turned_x[..., None] * across[:, None] + turned_y[..., None] * up[:, None]
+    goal = (placed[:, nxt] - placed).reshape(-1, 3)
+    rows = np.arange(goal.shape[0])
+    incidence = sp.csr_matrix((np.r_[-np.ones(rows.size), np.ones(rows.size)],
+                               (np.r_[rows, rows], np.r_[faces.ravel(), faces[:, nxt].ravel()])),
+                              shape=(rows.size, x.shape[0]))
+    normal_matrix = (incidence.T @ incidence).tocsc()
+    out = np.zeros_like(x)
+    out[1:] = spsolve(normal_matrix[1:, 1:], (incidence.T @ goal)[1:])
+    return out + (x.mean(axis=0) - out.mean(axis=0))

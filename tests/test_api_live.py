@@ -113,10 +113,11 @@ def test_strip_over_http_is_exactly_isometric(server):
     request = {"faces": faces.tolist(), "pose0": flat.tolist(), "pose1": bent.tolist(), "frames": 9,
                "method": "polygon"}
     header, frames, _ = read_ndjson(server, "/v1/meshes/morph", json=request, headers={"accept": "application/jsonl"})
-    local = shapespace.MeshMorph(faces, flat, bent, method="polygon")
+    edges = oracles.mesh_edges(faces)
     for t, frame in zip(header["times"], frames):
-        np.testing.assert_allclose(edge_lengths(frame[None], local.space.edges)[0], local.target_lengths(t),
-                                   rtol=1e-12, atol=1e-12)
+        # the two poses' own lengths (up to 0.0017 apart) lerped: 3.4e-15 off measured
+        np.testing.assert_allclose(oracles.lengths_of(frame, edges), oracles.lerped_lengths(flat, bent, edges, t),
+                                   rtol=0, atol=1e-13)
 
 
 @needs_node

@@ -1,7 +1,8 @@
 """POST /v1/meshes/morph and /v1/meshes/encode in process: every format, JSON and uploads.
 
 Frames are compared with the core run locally on the same input, and for a triangle strip
-(method 'polygon', exactly isometric) every edge length with the core's target lengths.
+(method 'polygon', exactly isometric) every edge length with its lengths in the two poses, lerped
+(computed here, `tests.oracles`).
 """
 
 from __future__ import annotations
@@ -52,12 +53,15 @@ def test_strip_is_isometric_in_every_stream_format(client, decode_stream, fmt):
     assert header["method"] == "polygon" and header["faces"] == faces.tolist()
     assert header["diagnostics"]["method"] == "polygon" and header["diagnostics"]["vertices"] == len(p0)
     morph = shapespace.MeshMorph(faces, p0, p1, method="polygon")
-    edges = morph.space.edges
+    edges = oracles.mesh_edges(faces)
     tol = 1e-5 if fmt == "f32" else 1e-12
+    # measured: lengths 1.0e-15 from the two poses' own lengths lerped (2.0e-7 as float32, where the
+    # poses' lengths differ by up to 0.31), frames 0 from the core's (1.6e-7 as float32)
+    length_tol, frame_tol = (5e-6, 1e-6) if fmt == "f32" else (5e-14, 0.0)
     for t, frame in zip(header["times"], frames):
-        lengths = np.linalg.norm(frame[edges[:, 1]] - frame[edges[:, 0]], axis=1)
-        np.testing.assert_allclose(lengths, morph.target_lengths(t), rtol=tol, atol=tol)
-        np.testing.assert_allclose(frame, morph(t), rtol=tol, atol=tol)
+        np.testing.assert_allclose(oracles.lengths_of(frame, edges), oracles.lerped_lengths(p0, p1, edges, t),
+                                   rtol=0, atol=length_tol)
+        np.testing.assert_allclose(frame, morph(t), rtol=0, atol=frame_tol)
     np.testing.assert_allclose(frames[0], p0, atol=tol)
     np.testing.assert_allclose(frames[-1], p1, atol=tol * 10)
 

@@ -11,11 +11,12 @@ import numpy as np
 import pytest
 from hypothesis import given, settings
 from hypothesis import strategies as st
+from scipy.spatial.distance import pdist
 from scipy.spatial.transform import Rotation
 
 from shapespace import MeshMorph
-from shapespace.metrics import edge_lengths
 
+from . import oracles
 from .shapes import DATA, fold, grid_sheet, load_mesh, strip
 
 TIMES = np.linspace(0.0, 1.0, 41)
@@ -56,8 +57,11 @@ def test_figure6_polygon_keeps_every_edge_length_and_lies_flat_half_way(align):
     assert m.method == "polygon"
     frames = m(TIMES)
     scale = float(m.point0.edge_lengths.max())
+    edges = oracles.mesh_edges(faces)
     for t, frame in zip(TIMES, frames):
-        np.testing.assert_allclose(edge_lengths(frame, m.space.edges), m.target_lengths(t), atol=1e-9 * scale)
+        # each edge's lengths in the two mirrored poses, lerped (equal here): 1.9e-15 off measured
+        np.testing.assert_allclose(oracles.lengths_of(frame, edges), oracles.lerped_lengths(p0, p1, edges, t),
+                                   rtol=0, atol=1e-13)
     if align:
         # the aligned target is the start turned inside out: half way every hinge is flat
         mid = frames[20] - frames[20].mean(axis=0)
@@ -128,8 +132,12 @@ def test_a_fold_by_exactly_a_half_turn_is_a_fold():
     faces, p0, p1 = fold_sheet(np.pi, 0.5)
     m = MeshMorph(faces, p0, p1, align=False)
     frame = m(0.5)
-    scale = float(m.point0.edge_lengths.max())
-    np.testing.assert_allclose(edge_lengths(frame, m.space.edges), m.target_lengths(0.5), atol=1e-9 * scale)
+    edges = oracles.mesh_edges(faces)
+    # measured 2.7e-15 from the poses' own lengths, and 6.7e-15 from the distances between every two
+    # vertices of the sheet folded by a quarter turn (0.29 from the flat sheet's)
+    np.testing.assert_allclose(oracles.lengths_of(frame, edges), oracles.lerped_lengths(p0, p1, edges, 0.5),
+                               rtol=0, atol=1e-13)
+    np.testing.assert_allclose(pdist(frame), pdist(fold(p0, 0.5, np.pi / 2)), rtol=0, atol=2e-13)
 
 
 REAL = [("horse-gallop/0001.obj", "horse-gallop/0006.obj"), ("cactus/cactus0.ply", "cactus/cactus10.ply"),

@@ -168,11 +168,34 @@ def write_obj(path: Path, vertices: np.ndarray, faces: np.ndarray) -> Path:
     return path
 
 
+def hand_frames_by_definition(times: np.ndarray, first_edges: int, iterations: int) -> np.ndarray:
+    """The hand's lsq frames (len(times), n, 3) with `first_edges` root faces and `iterations`
+    refinements, built from what the two options mean rather than from their code: the plain fit
+    from several root faces is the mean of the plain fits from each one (the fit is linear in the
+    placed faces), the roots picked by farthest-point sampling (`oracles.farthest_faces`); then
+    `iterations` local/global steps (`oracles.local_global_step`) toward each edge's lengths in the
+    two poses, lerped. The ends are the poses themselves."""
+    roots = oracles.farthest_faces(HAND_FACES, HAND_POSE0, first_edges)
+    frames = np.mean([shapespace.MeshMorph(HAND_FACES, HAND_POSE0, HAND_POSE1, roots=[root])(times)
+                      for root in roots], axis=0)
+    lengths0, lengths1 = (oracles.face_edge_lengths(HAND_FACES, pose) for pose in (HAND_POSE0, HAND_POSE1))
+    for frame, t in zip(frames, times):
+        if 0.0 < t < 1.0:
+            for _ in range(iterations):
+                frame[:] = oracles.local_global_step(HAND_FACES, frame, (1.0 - t) * lengths0 + t * lengths1)
+    return frames
+
+
 def test_options_reach_the_core_from_uploads_and_the_command_line(client, tmp_path):
     obj0 = write_obj(tmp_path / "hand0.obj", HAND_POSE0, HAND_FACES)
     obj1 = write_obj(tmp_path / "hand1.obj", HAND_POSE1, HAND_FACES)
     expected = shapespace.MeshMorph(HAND_FACES, HAND_POSE0, HAND_POSE1, iterations=3, first_edges=2, weld=True)(
         np.linspace(0, 1, 3))
+    # the core's frames are the options' definitions: 1.6e-13 apart measured, while one step more or
+    # less, or one root face more or less, is at least 9e-4 away (the hand welds no vertex: weld=True
+    # leaves it as it is)
+    np.testing.assert_allclose(expected, hand_frames_by_definition(np.linspace(0, 1, 3), first_edges=2, iterations=3),
+                               rtol=0, atol=1e-11)
     r = client.post("/v1/meshes/morph", files={"pose0": (obj0.name, obj0.read_bytes()),
                                                "pose1": (obj1.name, obj1.read_bytes())},
                     data={"frames": "3", "iterations": "3", "first_edges": "2", "format": "json"})

@@ -4,13 +4,15 @@ import numpy as np
 import pytest
 from hypothesis import given, settings
 from hypothesis import strategies as st
+from scipy.spatial.distance import pdist
 from scipy.spatial.transform import Rotation
 
 import shapespace
 from shapespace import BudgetExceededError, MeshMorph
 from shapespace.mesh import MeshSpace
-from shapespace.metrics import edge_lengths, energy, frame_report
+from shapespace.metrics import edge_lengths, frame_report
 
+from . import oracles
 from .shapes import DATA, fold, grid_sheet, icosphere, load_mesh, strip
 
 
@@ -121,10 +123,26 @@ def test_linear_method_is_vertex_interpolation_without_alignment():
 
 
 def test_morph_mesh_function_and_output_shapes():
+    """`morph_mesh` morphs with the method and the alignment it is given, against values by hand:
+    'linear' without alignment is the vertex lerp; with alignment, the octahedron turned about z
+    (through its centre, the origin) by 1.2 turns by t 1.2; 'averaging' of a sheet folded by 1.5
+    about a straight hinge is, at each t, congruent to the sheet folded by t 1.5."""
     verts, faces = octahedron()
     out = shapespace.morph_mesh(faces, verts, verts * 1.1, [0, 0.5, 1])
     assert out.shape == (3, 6, 3)
     assert MeshMorph(faces, verts, verts)(0.5).shape == (6, 3)
+    t = np.array([0.0, 0.25, 0.5, 1.0])
+    turned = Rotation.from_rotvec([0, 0, 1.2]).apply(verts)
+    lerp = (1 - t)[:, None, None] * verts + t[:, None, None] * turned
+    # measured 0 and 2.2e-16; the other alignment (or another method) is at least 0.14 away
+    np.testing.assert_allclose(shapespace.morph_mesh(faces, verts, turned, t, method="linear", align=False), lerp,
+                               rtol=0, atol=1e-15)
+    np.testing.assert_allclose(shapespace.morph_mesh(faces, verts, turned, t, method="linear", align=True),
+                               [Rotation.from_rotvec([0, 0, 1.2 * tk]).apply(verts) for tk in t], rtol=0, atol=1e-14)
+    sheet, sheet_faces = grid_sheet(4, 3)
+    folded = shapespace.morph_mesh(sheet_faces, sheet, fold(sheet, 0.5, 1.5), t, method="averaging", align=False)
+    for tk, frame in zip(t, folded):  # measured 4.4e-16; 'linear' is 0.13 off
+        np.testing.assert_allclose(pdist(frame), pdist(fold(sheet, 0.5, 1.5 * tk)), rtol=0, atol=2e-14)
 
 
 def test_encode_then_decode_returns_the_pose():
@@ -277,13 +295,23 @@ class TestRepairs:
 
 
 def test_horse_morph_is_finite_and_reports_quality():
+    """The report's Q and relative edge errors, against the frame's edges measured here from the
+    faces and each edge's lengths in the two poses (read by the OBJ oracle), lerped at t = 1/4."""
     v0, f = load_mesh(DATA / "meshes/horse-gallop/0001.obj")
     v1, _ = load_mesh(DATA / "meshes/horse-gallop/0004.obj")
     m = MeshMorph(f, v0, v1)
-    frame = m(0.5)
-    report = frame_report(m, 0.5, frame)
+    frame = m(0.25)
+    report = frame_report(m, 0.25, frame)
     assert np.isfinite(frame).all() and np.isfinite(list(report.values())).all()
-    assert report["Q"] == pytest.approx(energy(frame, m.space.edges, m.target_lengths(0.5)))
+    pose0, faces = oracles.read_obj((DATA / "meshes/horse-gallop/0001.obj").read_text())
+    pose1, _ = oracles.read_obj((DATA / "meshes/horse-gallop/0004.obj").read_text())
+    edges = oracles.mesh_edges(faces)
+    error = oracles.lengths_of(frame, edges) - oracles.lerped_lengths(pose0, pose1, edges, 0.25)
+    relative = np.abs(error) / oracles.lerped_lengths(pose0, pose1, edges, 0.25)
+    # measured relative differences 1.2e-16 (Q), 5.9e-15 (RMS) and 1.9e-14 (max), from summation order
+    assert report["Q"] == pytest.approx(np.sum(error**2), rel=1e-14, abs=0)
+    assert report["edge_rms"] == pytest.approx(np.sqrt(np.mean(relative**2)), rel=1e-13, abs=0)
+    assert report["edge_max"] == pytest.approx(relative.max(), rel=1e-12, abs=0)
     assert m.diagnostics["components"] == 1
 
 

@@ -96,14 +96,25 @@ def keyframe_poses(rng, n=12, keys=4):
 @settings(max_examples=20, deadline=None)
 @given(seed=st.integers(0, 2**31), smooth=st.booleans(), keys=st.integers(2, 5))
 @example(seed=164, smooth=True, keys=5)  # found by CI: the pyramid's SLERPs met an antipode (a 0.33 step)
+@example(seed=3, smooth=True, keys=5)  # the pyramid's directions jump here by less than the largest step
+@example(seed=13, smooth=True, keys=5)  # Bezier tangents not scaled by the segment's span: 6x the step
 def test_keyframes_pass_through_every_key_and_are_continuous(seed, smooth, keys):
+    """Every key is reproduced, no step between frames is large, and none is a jump: the largest
+    step halves when the frames are twice as dense, as on a path without a jump (a jump keeps its
+    size)."""
     rng = np.random.default_rng(seed)
     parents, poses = keyframe_poses(rng, keys=keys)
     key_times = np.cumsum(rng.uniform(0.2, 1.0, size=keys))
     m = KeyframeMorph(parents, poses, key_times, smooth=smooth)
-    np.testing.assert_allclose(m(key_times), poses, atol=1e-9)
-    t = np.linspace(key_times[0], key_times[-1], 2001)
-    assert np.abs(np.diff(m(t), axis=0)).max() < 0.05 * np.ptp(poses)
+    # measured on seeds 0 to 59 and 250 to 399 (both modes, 2 to 5 keys: 1,680 sets): keys to 3.3e-15,
+    # and the largest step shrinks by 0.5000 to 0.5037 at twice the frames (by 0.81 with the pyramid's
+    # jump at seed 3); on seeds 0 to 399 (3,200 sets) the largest of 2,000 steps is at most 0.0042 of
+    # the poses' extent
+    np.testing.assert_allclose(m(key_times), poses, rtol=0, atol=1e-13)
+    largest = [np.abs(np.diff(m(np.linspace(key_times[0], key_times[-1], frames)), axis=0)).max()
+               for frames in (2001, 4001)]
+    assert largest[0] < 0.01 * np.ptp(poses)
+    assert largest[1] < 0.55 * largest[0]
 
 
 def test_piecewise_keyframes_keep_theorem_2_per_segment():
