@@ -95,6 +95,22 @@ MUTATIONS = (
     Mutation("bvh-position-channels-in-world-axes", "shapespace/io/bvh_writer.py",
              "translation = world[p].inv().apply(pos[:, j] - pos[:, p])", "translation = pos[:, j] - pos[:, p]",
              ("tests/test_bvh_output.py", "-k", "round_trips_through_bvh")),
+    Mutation("keyframe-tangents-not-scaled", "shapespace/keyframes.py",
+             "points = [d1, exp_directions(d1, in1 * span / 3.0), exp_directions(d2, -in2 * span / 3.0), d2]",
+             "points = [d1, exp_directions(d1, in1 / 3.0), exp_directions(d2, -in2 / 3.0), d2]",
+             ("tests/test_twist_keyframes.py", "-k", "pass_through")),
+    Mutation("morph-mesh-ignores-method", "shapespace/mesh.py",
+             "return MeshMorph(faces, pose0, pose1, method=method, align=align, **options)(t)",
+             "return MeshMorph(faces, pose0, pose1, align=align, **options)(t)",
+             ("tests/test_mesh.py", "-k", "morph_mesh_function")),
+    Mutation("q-is-a-mean", "shapespace/metrics.py", "return float(np.sum((edge_lengths(vertices, edges) - target) ** 2))",
+             "return float(np.mean((edge_lengths(vertices, edges) - target) ** 2))", ("tests/test_mesh.py", "-k", "horse")),
+    Mutation("first-edges-ignored", "shapespace/mesh.py", 'first_edges = self.options["first_edges"]', "first_edges = 1",
+             ("tests/test_house.py", "-k", "options_reach_the_core_from_uploads")),
+    Mutation("edge-lengths-lerped-geometrically", "shapespace/mesh.py",
+             "return (1.0 - t) * self.point0.edge_lengths + t * self.point1.edge_lengths",
+             "return self.point0.edge_lengths ** (1.0 - t) * self.point1.edge_lengths ** t",
+             ("tests/test_api_meshes.py", "-k", "strip_is_isometric")),
 )
 
 
