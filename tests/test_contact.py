@@ -1,0 +1,82 @@
+"""Self-intersections (`shapespace.contact`) against a brute force written here: every pair of
+faces that shares no vertex, each edge of one tested against the other by the segment-triangle
+test of Möller and Trumbore, on small random and folded meshes; and hand cases."""
+
+from __future__ import annotations
+
+import itertools
+
+import numpy as np
+from hypothesis import given, settings
+from hypothesis import strategies as st
+
+from shapespace.contact import intersecting_pairs, new_pairs
+
+from .shapes import fold, grid_sheet
+
+
+def segment_crosses_triangle(p, q, a, b, c) -> bool:
+    """Möller-Trumbore: the closed segment p-q meets the triangle a, b, c (not parallel to it)."""
+    d, e1, e2 = q - p, b - a, c - a
+    h = np.cross(d, e2)
+    det = e1 @ h
+    if abs(det) < 1e-14:
+        return False
+    s = p - a
+    u = (s @ h) / det
+    k = np.cross(s, e1)
+    v = (d @ k) / det
+    t = (e2 @ k) / det
+    return 0.0 <= u <= 1.0 and 0.0 <= v and u + v <= 1.0 and 0.0 <= t <= 1.0
+
+
+def brute_force(faces: np.ndarray, vertices: np.ndarray) -> set[tuple[int, int]]:
+    found = set()
+    for f, g in itertools.combinations(range(len(faces)), 2):
+        if set(faces[f]) & set(faces[g]):
+            continue
+        for one, other in ((f, g), (g, f)):
+            a, b, c = vertices[faces[other]]
+            if any(segment_crosses_triangle(vertices[faces[one][i]], vertices[faces[one][(i + 1) % 3]], a, b, c)
+                   for i in range(3)):
+                found.add((f, g))
+    return found
+
+
+def test_two_triangles_through_each_other_and_apart():
+    faces = np.array([[0, 1, 2], [3, 4, 5]])
+    crossing = np.array([[0, 0, 0], [2, 0, 0], [0, 2, 0], [0.5, 0.5, -1], [0.5, 0.5, 1], [3, 3, 0.2]], dtype=float)
+    assert intersecting_pairs(faces, crossing).tolist() == [[0, 1]]
+    apart = crossing + np.array([[0, 0, 0]] * 3 + [[5, 0, 0]] * 3)
+    assert intersecting_pairs(faces, apart).tolist() == []
+
+
+def test_faces_that_share_a_vertex_or_an_edge_are_not_intersecting():
+    verts, faces = grid_sheet(4, 4)
+    folded = fold(verts, 0.5, 3.1)  # folded flat onto itself along a line: every face meets its neighbours
+    assert not {(int(f), int(g)) for f, g in intersecting_pairs(faces, folded)} & {
+        (f, g) for f, g in itertools.combinations(range(len(faces)), 2) if set(faces[f]) & set(faces[g])}
+
+
+@settings(max_examples=40, deadline=None)
+@given(seed=st.integers(0, 2**31 - 1), m=st.integers(2, 14))
+def test_random_triangle_soups_agree_with_the_brute_force(seed, m):
+    rng = np.random.default_rng(seed)
+    vertices = rng.normal(size=(3 * m, 3))
+    faces = rng.permutation(3 * m).reshape(m, 3)
+    assert {tuple(p) for p in intersecting_pairs(faces, vertices).tolist()} == brute_force(faces, vertices)
+
+
+@settings(max_examples=25, deadline=None)
+@given(seed=st.integers(0, 2**31 - 1), angle=st.floats(2.0, 3.3))
+def test_folded_and_shaken_sheets_agree_with_the_brute_force(seed, angle):
+    verts, faces = grid_sheet(5, 5)
+    rng = np.random.default_rng(seed)
+    shaken = fold(verts, 0.5, angle) + rng.normal(scale=0.05, size=verts.shape)
+    assert {tuple(p) for p in intersecting_pairs(faces, shaken).tolist()} == brute_force(faces, shaken)
+
+
+def test_new_pairs_are_those_neither_end_has():
+    pairs = np.array([[0, 5], [1, 7], [2, 3]])
+    assert new_pairs(pairs, np.array([[0, 5]]), np.array([[2, 3], [4, 6]])).tolist() == [[1, 7]]
+    assert new_pairs(np.zeros((0, 2), dtype=np.int64), pairs).shape == (0, 2)
