@@ -37,11 +37,12 @@ QUICK = {  # the README's command -> the arguments run here (the same tables, th
     "python -m bench.core": ["--quick"],
     "python -m bench.order": [],
     "python -m bench.skeletons": [],
+    "python -m bench.contact": [],
     "python -m bench.stream": ["--quick"],
 }
 ELSEWHERE = {"python -m bench.assets"}
 MACHINE_LINE = {"python -m bench.compare", "python -m bench.core", "python -m bench.skeletons",
-                "python -m bench.stream"}
+                "python -m bench.contact", "python -m bench.stream"}
 ROUNDING = 1e-12  # figures both below this are rounding, not results
 # tables of which the README shows some rows: bench.core's first table there holds the polygons
 # alone (the other meshes' rows are bench.compare's, with more columns)

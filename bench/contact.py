@@ -1,0 +1,58 @@
+"""Self-intersections in between: how many face pairs of each frame pass through each other, and
+how many of them neither end pose has (new), for the default method against linear
+interpolation, on the pose pairs of ../shared/data that touch themselves. Prints one table.
+
+    python -m bench.contact
+
+A cell is "pairs / new" at that t (`shapespace.contact`: faces sharing no vertex, an edge of one
+crossing the other, by ipctk); "check (ms)" is the mean time of one frame's check.
+"""
+
+from __future__ import annotations
+
+import argparse
+import time
+
+import numpy as np
+
+from shapespace import MeshMorph, warmup
+from shapespace.contact import intersecting_pairs, new_pairs
+
+from . import machine
+from .cases import real_pair
+
+PAIRS = {"hand 0->10": ("meshes/hand/0.off", "meshes/hand/10.off"),
+         "horse-gallop 0001->0012": ("meshes/horse-gallop/0001.obj", "meshes/horse-gallop/0012.obj")}
+TIMES = (0.0, 0.25, 0.5, 0.75, 1.0)
+METHODS = {"linear": {"method": "linear"}, "lsq (default)": {}}
+
+
+def rows():
+    out = []
+    for label, (a, b) in PAIRS.items():
+        faces, pose0, pose1 = real_pair(a, b)
+        ends = [intersecting_pairs(faces, pose) for pose in (pose0, pose1)]
+        for name, options in METHODS.items():
+            frames = MeshMorph(faces, pose0, pose1, **options)(np.array(TIMES))
+            cells, seconds = [], 0.0
+            for frame in frames:
+                start = time.perf_counter()
+                pairs = intersecting_pairs(faces, frame)
+                seconds += time.perf_counter() - start
+                cells.append(f"{len(pairs)} / {len(new_pairs(pairs, *ends))}")
+            out.append((label, pose0.shape[0], name, cells, seconds / len(TIMES) * 1e3))
+    return out
+
+
+def main() -> None:
+    argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter).parse_args()
+    warmup.warm_up()
+    print(f"Measured on: {machine.describe()}\n")
+    print("| mesh | vertices | method | t = 0 | t = 1/4 | t = 1/2 | t = 3/4 | t = 1 | check (ms) |")
+    print("|---|---:|---|---:|---:|---:|---:|---:|---:|")
+    for label, n, name, cells, ms in rows():
+        print(f"| {label} | {n:,} | {name} | {' | '.join(cells)} | {ms:.0f} |")
+
+
+if __name__ == "__main__":
+    main()
