@@ -3,11 +3,18 @@ folded sheets, closed meshes, and readers of the real meshes in ../shared/data."
 
 from __future__ import annotations
 
+import functools
 from pathlib import Path
 
 import numpy as np
 
 DATA = Path(__file__).resolve().parents[1].parent / "shared" / "data"
+
+
+@functools.lru_cache(maxsize=None)
+def load(path: Path) -> bytes:
+    """A data file's bytes, read once per test session."""
+    return path.read_bytes()
 
 
 def random_tree(n: int, rng: np.random.Generator) -> np.ndarray:

@@ -4,24 +4,17 @@ joint, and bad files refused."""
 
 from __future__ import annotations
 
-import functools
-from pathlib import Path
 
 import numpy as np
 import pytest
 from scipy.spatial.transform import Rotation
 
 from shapespace.io import FileFormatError, bvh_poses, read_bvh
-from tests.shapes import DATA
+from tests.shapes import DATA, load
 
 BVH = DATA / "bvh" / "01_01.bvh"
 
 pytestmark = pytest.mark.skipif(not DATA.is_dir(), reason="shared test data not present")
-
-
-@functools.lru_cache(maxsize=None)
-def load(path: Path) -> bytes:
-    return path.read_bytes()
 
 
 # -- BVH ----------------------------------------------------------------------------------------

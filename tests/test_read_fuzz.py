@@ -5,12 +5,10 @@ time limit."""
 from __future__ import annotations
 
 import copy
-import functools
 import json
 import random
 import signal
 import struct
-from pathlib import Path
 
 import pytest
 
@@ -26,18 +24,13 @@ from shapespace.io import (
     skin_mesh,
 )
 from tests.glb import glb_from
-from tests.shapes import DATA
+from tests.shapes import DATA, load
 
 GLTF = DATA / "gltf"
 CUBE = GLTF / "AnimatedMorphCube" / "glTF" / "AnimatedMorphCube.gltf"
 BVH = DATA / "bvh" / "01_01.bvh"
 
 pytestmark = pytest.mark.skipif(not DATA.is_dir(), reason="shared test data not present")
-
-
-@functools.lru_cache(maxsize=None)
-def load(path: Path) -> bytes:
-    return path.read_bytes()
 
 
 # -- fuzzing ------------------------------------------------------------------------------------

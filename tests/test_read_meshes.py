@@ -4,7 +4,6 @@ and the files' own text, and bad files refused with `FileFormatError`."""
 
 from __future__ import annotations
 
-import functools
 import io
 import json
 from pathlib import Path
@@ -14,17 +13,12 @@ import pytest
 
 from shapespace.io import MESH_FORMATS, FileFormatError, read_mesh, read_morph_targets
 from tests.glb import Builder
-from tests.shapes import DATA
+from tests.shapes import DATA, load
 
 GLTF = DATA / "gltf"
 CUBE = GLTF / "AnimatedMorphCube" / "glTF" / "AnimatedMorphCube.gltf"
 
 pytestmark = pytest.mark.skipif(not DATA.is_dir(), reason="shared test data not present")
-
-
-@functools.lru_cache(maxsize=None)
-def load(path: Path) -> bytes:
-    return path.read_bytes()
 
 
 # -- meshes -------------------------------------------------------------------------------------

@@ -4,26 +4,19 @@ on small files built in memory, and broken or adversarial files refused."""
 
 from __future__ import annotations
 
-import functools
-from pathlib import Path
 
 import numpy as np
 import pytest
 
 from shapespace.io import FileFormatError, read_morph_targets
 from tests.glb import Builder, plain_accessor, split_gltf
-from tests.shapes import DATA
+from tests.shapes import DATA, load
 
 GLTF = DATA / "gltf"
 CUBE = GLTF / "AnimatedMorphCube" / "glTF" / "AnimatedMorphCube.gltf"
 SPHERE = GLTF / "AnimatedMorphSphere" / "glTF" / "AnimatedMorphSphere.gltf"
 
 pytestmark = pytest.mark.skipif(not DATA.is_dir(), reason="shared test data not present")
-
-
-@functools.lru_cache(maxsize=None)
-def load(path: Path) -> bytes:
-    return path.read_bytes()
 
 
 # -- morph targets ------------------------------------------------------------------------------

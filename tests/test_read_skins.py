@@ -4,9 +4,7 @@ the assets and on small files built in memory."""
 
 from __future__ import annotations
 
-import functools
 import struct
-from pathlib import Path
 
 import numpy as np
 import pytest
@@ -14,17 +12,12 @@ from scipy.spatial.transform import Rotation
 
 from shapespace.io import FileFormatError, animation_info, read_mesh, read_skin_poses, skin_mesh
 from tests.glb import Builder, plain_accessor, split_gltf
-from tests.shapes import DATA
+from tests.shapes import DATA, load
 
 GLTF = DATA / "gltf"
 CUBE = GLTF / "AnimatedMorphCube" / "glTF" / "AnimatedMorphCube.gltf"
 
 pytestmark = pytest.mark.skipif(not DATA.is_dir(), reason="shared test data not present")
-
-
-@functools.lru_cache(maxsize=None)
-def load(path: Path) -> bytes:
-    return path.read_bytes()
 
 
 # -- skins and animations -----------------------------------------------------------------------
