@@ -12,9 +12,9 @@ import json
 import pytest
 
 from shapespace.cli import build_parser
+from tests.glb import multi_mesh_glb
 from tests.shapes import DATA
 from tests.test_cli import BVH, HAND0, HAND10, shapespace
-from tests.test_roundtrip_multimesh import multi_mesh_glb
 
 pytestmark = pytest.mark.slow
 

@@ -9,7 +9,6 @@ reader of tests/oracles.py, valid for the Khronos validator, through the library
 from __future__ import annotations
 
 import json
-import struct
 import subprocess
 import sys
 from pathlib import Path
@@ -21,63 +20,11 @@ from shapespace.io.inputs import Upload, read_input
 from shapespace.jobs import mesh_job
 from shapespace.specs import Limits, Timing
 from tests import gltf_validator
+from tests.glb import multi_mesh_glb
 from tests.oracles import GLTF
 
 ROOT = Path(__file__).resolve().parents[1]
 needs_node = pytest.mark.skipif(not gltf_validator.node_available(), reason="node is not on PATH")
-
-TRIANGLE = np.array([[0, 0, 0], [1, 0, 0], [0, 1, 0]], dtype="<f4")
-QUAD = np.array([[0, 0, 0], [1, 0, 0], [1, 1, 0], [0, 1, 0]], dtype="<f4")
-# (name, positions, triangles, {target name: displacement})
-MESHES = [
-    ("plain", TRIANGLE, [[0, 1, 2]], {}),
-    ("second", TRIANGLE, [[0, 1, 2]], {"up": [[0, 0, 0], [0, 0, 0], [0, 0, 1]]}),
-    ("third", QUAD, [[0, 1, 2], [0, 2, 3]], {"slide": [[0, 0, 0], [0.5, 0, 0], [0.5, 0, 0], [0, 0, 0]],
-                                              "fold": [[0, 0, 0], [0, 0, 0], [0, 0, 0], [0, -1, 1]]}),
-]
-
-
-def multi_mesh_glb() -> bytes:
-    """A GLB of `MESHES`, node i drawing mesh i, all in the scene."""
-    blob = bytearray()
-    views, accessors = [], []
-
-    def add(values: np.ndarray, type_: str, component: int, target: int | None) -> int:
-        blob.extend(b"\x00" * (-len(blob) % 4))
-        view = {"buffer": 0, "byteOffset": len(blob), "byteLength": values.nbytes}
-        if target is not None:
-            view["target"] = target
-        blob.extend(values.tobytes())
-        views.append(view)
-        rows = values.reshape(len(values), -1)
-        accessor = {"bufferView": len(views) - 1, "componentType": component, "count": len(rows), "type": type_}
-        if component == 5126:
-            accessor.update(min=rows.min(axis=0).tolist(), max=rows.max(axis=0).tolist())
-        accessors.append(accessor)
-        return len(accessors) - 1
-
-    meshes = []
-    for name, positions, triangles, targets in MESHES:
-        primitive = {"attributes": {"POSITION": add(positions, "VEC3", 5126, 34962)},
-                     "indices": add(np.array(triangles, dtype="<u2").reshape(-1), "SCALAR", 5123, 34963)}
-        mesh = {"name": name, "primitives": [primitive]}
-        if targets:
-            primitive["targets"] = [{"POSITION": add(np.array(d, dtype="<f4"), "VEC3", 5126, 34962)}
-                                    for d in targets.values()]
-            mesh["weights"] = [0.0] * len(targets)
-            mesh["extras"] = {"targetNames": list(targets)}
-        meshes.append(mesh)
-    blob.extend(b"\x00" * (-len(blob) % 4))
-    doc = {"asset": {"version": "2.0"}, "scene": 0, "scenes": [{"nodes": [0, 1, 2]}],
-           "nodes": [{"name": f"node_{name}", "mesh": i, "translation": [2.0 * i, 0, 0]}
-                     for i, (name, *_) in enumerate(MESHES)],
-           "meshes": meshes, "accessors": accessors, "bufferViews": views, "buffers": [{"byteLength": len(blob)}]}
-    text = json.dumps(doc).encode()
-    text += b" " * (-len(text) % 4)
-    return b"".join([b"glTF", struct.pack("<II", 2, 12 + 8 + len(text) + 8 + len(blob)),
-                     struct.pack("<I", len(text)), b"JSON", text, struct.pack("<I", len(blob)), b"BIN\x00",
-                     bytes(blob)])
-
 
 def morphed(data: bytes, params: dict, k: int = 4) -> tuple[np.ndarray, bytes]:
     files = {"model": Upload("model", "multi.glb", data)}
