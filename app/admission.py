@@ -11,7 +11,9 @@ a glTF document, until the last byte is sent, the stream fails or the client goe
 When every slot is taken the request waits in a FIFO queue of at most `morph_queue_size`
 requests for at most `queue_timeout_seconds`; a slot freed by a finished request is handed to
 the oldest waiter directly. Only when the queue is full, or the wait runs out, the answer is
-503 problem+json with ``Retry-After`` (seconds, estimated from the recent hold times). Waiting
+503 problem+json with ``Retry-After`` (seconds, estimated from the recent hold times and, when every
+slot is taken, from how long the running requests have held theirs: a slot held longer than the
+recent average says the average is stale). Waiting
 requests hold their body in memory, so the bodies queued at once are bounded too
 (`max_queued_bytes`, 4 x `max_body_bytes`: beyond it a request is refused as if the queue were
 full). A waiter whose client disconnects leaves the queue at once (and the
@@ -88,18 +90,20 @@ class _Waiter:
 class Ticket:
     """A held slot (`slot` indexes its build thread); `release` is idempotent."""
 
-    __slots__ = ("_admission", "_since", "slot", "released")
+    __slots__ = ("_admission", "since", "slot", "released")
 
     def __init__(self, admission: Admission, slot: int):
         self._admission = admission
-        self._since = time.monotonic()
+        self.since = time.monotonic()
         self.slot = slot
         self.released = False
+        admission._held.add(self)
 
     def release(self) -> None:
         if not self.released:
             self.released = True
-            self._admission._release(self.slot, time.monotonic() - self._since)
+            self._admission._held.discard(self)
+            self._admission._release(self.slot, time.monotonic() - self.since)
 
 
 class RequestState:
@@ -174,6 +178,7 @@ class Admission:
         self._free = list(range(slots))[::-1]
         self._threads: dict[int, ThreadPoolExecutor] = {}
         self._hold = 1.0  # moving average of the seconds a slot is held, for Retry-After
+        self._held: set[Ticket] = set()  # the tickets out now
 
     @classmethod
     def from_settings(cls, settings: Settings, observer: Observer | None = None) -> Admission:
@@ -186,8 +191,13 @@ class Admission:
 
     def retry_after(self) -> int:
         """Seconds until a slot is likely free for one more request: the queue ahead, at the
-        recent hold time per slot."""
-        estimate = self._hold * (self.waiting + 1) / self.slots
+        recent hold time per slot, or, when every slot is taken and even the latest taken has been
+        held longer than that, at the time that one has been held (it is no shorter than that)."""
+        hold = self._hold
+        if len(self._held) >= self.slots:
+            now = time.monotonic()
+            hold = max(hold, min(now - ticket.since for ticket in self._held))
+        estimate = hold * (self.waiting + 1) / self.slots
         return int(min(RETRY_AFTER_MAX, max(1, math.ceil(estimate))))
 
     def _changed(self) -> None:

@@ -69,6 +69,9 @@ class Settings(BaseSettings):
     body_timeout_seconds: Annotated[float, Field(gt=0)] = Field(
         30.0, description="a morph's or encode's whole body must arrive within this, else 408 and the connection is "
         "closed")
+    stream_write_timeout_seconds: Annotated[float, Field(gt=0)] = Field(
+        10.0, description="a response (stream or document) whose client takes none of it for this long ends, and "
+        "the connection is closed: a client that stops reading frees its morph slot")
     max_concurrent_morphs: Annotated[int, Field(ge=1)] = Field(
         2, description="morph requests that run at once in one worker")
     morph_queue_size: Annotated[int, Field(ge=0)] = Field(

@@ -11,6 +11,13 @@ becomes a final error record (and no end record).
 Document formats (glb, gltf) are whole files: the frames are decoded in the same steps (the
 request's disconnection is polled between steps), then the output's writer makes the file.
 Which format is which, and its encoder or writer, is `shapespace.io.registry`'s.
+
+A client that stops reading holds its morph slot no longer than `stream_write_timeout_seconds`:
+every write of a response (a stream's step, a slice of a document) waits for the connection's
+buffer to drain (uvicorn's flow control: at most its high-water mark and one write are buffered),
+and a write still waiting after that time ends the response; the server closes the connection and
+the slot goes to the next request. A document is sent in slices of `DOCUMENT_SLICE` bytes, so it
+is held to the same rule as a stream.
 """
 
 from __future__ import annotations
@@ -34,6 +41,33 @@ from shapespace.jobs import Collected, MorphJob, stream_bytes
 log = logging.getLogger("app")
 
 STREAM_HEADERS = {"Cache-Control": "no-store", "X-Accel-Buffering": "no"}
+DOCUMENT_SLICE = 1 << 20
+
+
+class Stalled(Exception):
+    """A write of the response waited longer than the write timeout: the client reads nothing."""
+
+
+def timed_send(send, timeout: float):
+    """`send` that raises `Stalled` when one message is not taken within `timeout` s (the connection's
+    buffer did not drain: the client is not reading)."""
+
+    async def timed(message) -> None:
+        with anyio.move_on_after(timeout) as scope:
+            await send(message)
+        if scope.cancelled_caught:
+            raise Stalled(f"the client read nothing for {timeout:g} s (stream_write_timeout_seconds)")
+
+    return timed
+
+
+async def _ending_stalled(call) -> None:
+    """Run a response's ASGI call; a stalled write ends it (logged): returning before the response is
+    complete makes the server close the connection."""
+    try:
+        await call
+    except Stalled as exc:
+        log.warning("response ended: %s", exc)
 
 
 class Stats:
@@ -112,18 +146,43 @@ def _discard(future: asyncio.Future) -> None:
 
 
 class FrameStreamResponse(StreamingResponse):
-    """A StreamingResponse that closes its frame generator as soon as the response ends.
+    """A StreamingResponse that closes its frame generator as soon as the response ends, and ends
+    when one write waits more than `write_timeout` s (`timed_send`).
 
     Starlette cancels the sending task when the client disconnects, which can leave the
     generator suspended at a `yield` until garbage collection; closing it here ends the
     stream (and counts it) at once.
     """
 
+    def __init__(self, *args, write_timeout: float, **kwargs):
+        super().__init__(*args, **kwargs)
+        self.write_timeout = write_timeout
+
     async def __call__(self, scope, receive, send) -> None:
         try:
-            await super().__call__(scope, receive, send)
+            await _ending_stalled(super().__call__(scope, receive, timed_send(send, self.write_timeout)))
         finally:
             await self.body_iterator.aclose()
+
+
+class DocumentResponse(Response):
+    """A whole document sent in slices of `DOCUMENT_SLICE` bytes, each write within `write_timeout` s."""
+
+    def __init__(self, *args, write_timeout: float, **kwargs):
+        super().__init__(*args, **kwargs)
+        self.write_timeout = write_timeout
+
+    async def __call__(self, scope, receive, send) -> None:
+        async def sliced() -> None:
+            timed = timed_send(send, self.write_timeout)
+            await timed({"type": "http.response.start", "status": self.status_code, "headers": self.raw_headers})
+            body = memoryview(self.body)
+            for start in range(0, len(body), DOCUMENT_SLICE):
+                await timed({"type": "http.response.body", "body": bytes(body[start:start + DOCUMENT_SLICE]),
+                             "more_body": True})
+            await timed({"type": "http.response.body", "body": b"", "more_body": False})
+
+        await _ending_stalled(sliced())
 
 
 def cache_header(job: MorphJob) -> dict[str, str]:
@@ -135,11 +194,12 @@ def cache_header(job: MorphJob) -> dict[str, str]:
 async def respond(job: MorphJob, request: Request, stats: Stats) -> Response:
     """The response for a built job: a stream, or a whole document."""
     entry = output(job.format)
+    write_timeout = request.app.state.settings.stream_write_timeout_seconds
     if not entry.document:
         encoder = entry.encoder()
         header = encoder.header(job.header(), job.header_written())
         return FrameStreamResponse(frame_stream(job, encoder, header, stats), media_type=entry.media_type,
-                                   headers={**STREAM_HEADERS, **cache_header(job)})
+                                   headers={**STREAM_HEADERS, **cache_header(job)}, write_timeout=write_timeout)
     collected = Collected(job)
     batches = job.batches()
     while not await request.is_disconnected():
@@ -147,9 +207,9 @@ async def respond(job: MorphJob, request: Request, stats: Stats) -> Response:
         if batch is None:
             data = await anyio.to_thread.run_sync(collected.document)
             stats.add("documents")
-            return Response(data, media_type=entry.media_type,
-                            headers={"Content-Disposition": f'attachment; filename="{job.name}.{job.format}"',
-                                     **cache_header(job)})
+            return DocumentResponse(data, media_type=entry.media_type, write_timeout=write_timeout,
+                                    headers={"Content-Disposition": f'attachment; filename="{job.name}.{job.format}"',
+                                             **cache_header(job)})
         collected.add(batch)
     # Nobody reads this; 499 (nginx's "client closed request") keeps the access log honest.
     return Response(status_code=499)

@@ -1,0 +1,95 @@
+"""Hardening, second pass: a client that never reads its answer frees its morph slot, and a 503's
+Retry-After counts how long the slots have been held.
+
+The live test runs its own ``python -m app.main`` (`bench.load.Server`) with one slot and a short
+write timeout; the client's receive buffer is made small so that the server's writes stop being
+taken after a few hundred kilobytes.
+"""
+
+from __future__ import annotations
+
+import json
+import socket
+import time
+
+import anyio
+import httpx
+import pytest
+
+from app.admission import Admission, Overloaded
+from bench.load import Server
+from tests.shapes import fold, grid_sheet
+from tests.test_hardening import SKELETON, _addr
+from tests.test_ops_admission import gauge, wait_until
+
+WRITE_TIMEOUT = 2.0
+
+
+@pytest.fixture(scope="module")
+def stalling():
+    env = {"SHAPESPACE_MAX_CONCURRENT_MORPHS": "1", "SHAPESPACE_QUEUE_TIMEOUT_SECONDS": "20",
+           "SHAPESPACE_STREAM_WRITE_TIMEOUT_SECONDS": str(WRITE_TIMEOUT)}
+    with Server(workers=1, env=env) as server:
+        yield server
+
+
+def _unread(base: str, body: bytes, path: str) -> socket.socket:
+    """A connection that sends a morph request and then reads nothing (a 4 KiB receive buffer)."""
+    s = socket.socket()
+    s.setsockopt(socket.SOL_SOCKET, socket.SO_RCVBUF, 4096)
+    s.connect(_addr(base))
+    s.sendall(f"POST {path} HTTP/1.1\r\nHost: x\r\nContent-Type: application/json\r\n"
+              f"Content-Length: {len(body)}\r\n\r\n".encode() + body)
+    return s
+
+
+def _rest(s: socket.socket, timeout: float) -> bytes:
+    """Everything the server still sends until it closes the connection (or `timeout` passes)."""
+    s.settimeout(timeout)
+    out = b""
+    try:
+        while chunk := s.recv(1 << 20):
+            out += chunk
+    except OSError:
+        pass
+    return out
+
+
+def test_a_stream_nobody_reads_ends_and_frees_its_slot(stalling):
+    verts, faces = grid_sheet(99, 99)  # 10,000 vertices x 2,000 frames: about 600 MB of ndjson
+    body = json.dumps({"faces": faces.tolist(), "pose0": verts.tolist(), "pose1": fold(verts, 0.5, 1.3).tolist(),
+                       "frames": 2000, "format": "ndjson"}).encode()
+    stalled = _unread(stalling.base, body, "/v1/meshes/morph")
+    try:
+        wait_until(lambda: gauge(stalling, "shapespace_morphs_in_flight") == 1)
+        start = time.monotonic()
+        r = httpx.post(stalling.base + "/v1/skeletons/morph", json=SKELETON, timeout=60)
+        waited = time.monotonic() - start
+        # the write that stalls waits WRITE_TIMEOUT; the buffers fill within a few frames before it
+        assert r.status_code == 200 and waited < WRITE_TIMEOUT + 8, (r.status_code, waited, r.text[:300])
+        rest = _rest(stalled, 20)  # what was buffered, then the server closes the connection
+    finally:
+        stalled.close()
+    assert rest.startswith(b"HTTP/1.1 200") and b'"type":"end"' not in rest, rest[:200]
+    assert len(rest) < 100 * 2**20, len(rest)  # ended long before its 600 MB
+    assert any("stream_write_timeout_seconds" in str(r.get("message", "")) for r in stalling.log_records())
+
+
+def test_retry_after_counts_the_time_the_slots_have_been_held():
+    held = 1.5
+
+    async def main() -> int:
+        admission = Admission(slots=1, queue_size=1, timeout=0.5)
+        ticket = await admission.acquire()
+        await anyio.sleep(held - 0.5)
+        try:
+            await admission.acquire()
+        except Overloaded as exc:
+            return int(exc.headers["Retry-After"])
+        finally:
+            ticket.release()
+        raise AssertionError("the second request got a slot that was held")
+
+    # the slot has been held `held` s and nothing was released yet: 1 s (the initial average) is
+    # too short; a request held that long is expected to take at least as long again
+    assert anyio.run(main) >= held
