@@ -314,7 +314,8 @@ def _renamed(build: Callable[[], Any], rename: dict[str, str]) -> Any:
 def build_mesh(spec: MeshSpec, *, method: str | None = None, cache: PrecomputeCache | None = None) -> MeshMorph:
     """The core morph of a mesh spec (`method` overrides the spec's; encoding uses 'linear'),
     its pose-independent part looked up in and kept in `cache` when given."""
-    options = resolve_options({k: v for k, v in spec.options.items() if v is not None})
+    options = resolve_options({k: v for k, v in spec.options.items() if v is not None},
+                              None if method else spec.method)
     pose1 = spec.pose0 if spec.pose1 is None else spec.pose1
     return MeshMorph(spec.faces, spec.pose0, pose1, method=method or spec.method,
                      align=spec.align and spec.pose1 is not None, weld=spec.weld, cache=cache, **options)

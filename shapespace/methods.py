@@ -57,15 +57,31 @@ def method(name: str) -> Method:
                                  field="method") from None
 
 
-def resolve_options(given: dict[str, Any]) -> dict[str, int]:
+def resolve_options(given: dict[str, Any], method_name: str | None = None) -> dict[str, int]:
     """Every option with its value: the given ones checked against their ranges, the rest defaults.
+
+    With `method_name`, an option given that the method does not read is refused (InputShapeError
+    naming the method and the options it reads), so no option is ever silently ignored.
 
     >>> resolve_options({"iterations": 2})["iterations"], resolve_options({})["candidates"]
     (2, 4)
+    >>> resolve_options({"candidates": 8}, "lsq")
+    Traceback (most recent call last):
+    ...
+    shapespace.errors.InputShapeError: candidates is not read by method 'lsq' (it reads iterations, first_edges); drop it or choose a method that reads it (candidates: averaging)
     """
     unknown = sorted(set(given) - set(OPTIONS))
     if unknown:
         raise InputShapeError(f"unknown mesh option {unknown[0]!r}; expected one of {', '.join(OPTIONS)}",
                               field=unknown[0])
+    if method_name is not None:
+        reads = method(method_name).options
+        ignored = [name for name in OPTIONS if name in given and OPTIONS[name] not in reads]
+        if ignored:
+            name = ignored[0]
+            readers = ", ".join(m.name for m in METHODS.values() if OPTIONS[name] in m.options)
+            raise InputShapeError(f"{name} is not read by method {method_name!r} (it reads "
+                                  f"{', '.join(o.name for o in reads) or 'no option'}); drop it or choose a method "
+                                  f"that reads it ({name}: {readers})", field=name)
     return {name: option.check(given[name]) if name in given else option.default
             for name, option in OPTIONS.items()}

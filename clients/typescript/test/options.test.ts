@@ -229,4 +229,17 @@ describe("each option reaches the core", () => {
       }
     }
   });
+
+  test("an option the method does not read is a 422 naming the method, never ignored", async () => {
+    const info = await client.info();
+    for (const [method, options] of Object.entries(info.method_options)) {
+      for (const name of MESH_OPTIONS.filter((n) => !(n in options))) {
+        const body = { ...core.shapes.octahedron, frames: 2, method, [name]: 2 };
+        for (const answer of [() => client.morphMesh(body).header, () => client.download("mesh", body)]) {
+          await assert.rejects(answer, (e: unknown) => e instanceof APIError && e.status === 422 && e.field === name
+            && e.detail.includes(`${name} is not read by method '${method}'`), `${method} with ${name}`);
+        }
+      }
+    }
+  });
 });
