@@ -244,7 +244,7 @@ def check_output(fmt: str, kind: str, n: int, k: int, faces: int, limits: Limits
     document the output carries) is over the limit: `max_document_bytes` for a document (glb, gltf: built
     whole in memory), else `max_output_bytes`."""
     entry = output(fmt)
-    size = entry.estimate(kind, n, k, faces, orientations) + (extra if entry.document else 0)
+    size = entry.estimate(kind, n, k, faces, orientations) + (entry.carries(extra) if entry.document else 0)
     if entry.document and size > limits.max_document_bytes:
         raise OutputTooLargeError(f"the {fmt} document would be about {size:,} bytes ({k} frames of {n:,} points), "
                                   f"more than the limit of {limits.max_document_bytes:,} for documents, which are "
@@ -378,12 +378,13 @@ def skeleton_job(spec: SkeletonSpec, timing: Timing, fmt: str, limits: Limits = 
 
 
 def _document_bytes(spec: MeshSpec | SkeletonSpec, k: int) -> int:
-    """What an input document adds to a document output: its own size, and for a mesh the NORMAL and
-    TANGENT deltas of every frame (the POSITION deltas are in the output's own estimate)."""
+    """What an input document adds to a document output: what the writer copies and pads of it
+    (`SourceDocument.carried_bytes`), and for a mesh the NORMAL and TANGENT deltas of every frame
+    (the POSITION deltas are in the output's own estimate)."""
     document = spec.document
     if document is None:
         return 0
-    return int(document.size) + (k * 24 * int(spec.pose0.shape[0]) if isinstance(spec, MeshSpec) else 0)
+    return document.carried_bytes(k) + (k * 24 * int(spec.pose0.shape[0]) if isinstance(spec, MeshSpec) else 0)
 
 
 def _seam_bytes(spec: MeshSpec, k: int) -> int:

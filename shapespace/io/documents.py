@@ -64,5 +64,5 @@ DOCUMENT_OUTPUTS: dict[str, Output] = {o.name: o for o in (
     Output("glb", "model/gltf-binary", f"binary glTF 2.0: {_ANIMATION}", glb_bytes,
            {"type": "string", "format": "binary"}, write=_writer(True), suffixes=(".glb",)),
     Output("gltf", "model/gltf+json", f"glTF 2.0 JSON with the buffer embedded: {_ANIMATION}", gltf_bytes,
-           {"type": "object"}, write=_writer(False), suffixes=(".gltf",)),
+           {"type": "object"}, write=_writer(False), suffixes=(".gltf",), carries=lambda size: size * 4 // 3 + 4),
 )}

@@ -37,6 +37,8 @@ class Output:
     write: Callable[..., bytes] | None = None
     aliases: tuple[str, ...] = ()
     suffixes: tuple[str, ...] = ()
+    carries: Callable[[int], int] = int
+    """for a document: what bytes of an input document it carries come to in it (base64 for .gltf)"""
     header: Callable[..., dict] | None = None
     """for an encoder that draws a mesh's UVs: corner UVs (m, 3, 2) -> what the header record it gets adds
     (`MorphJob.header`; the encoder keeps it out of the bytes of its header)"""

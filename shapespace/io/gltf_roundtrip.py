@@ -3,8 +3,10 @@ morph added as one new animation.
 
 The input's JSON is copied as it is (meshes, skins, materials, textures, samplers, UVs, other
 animations, extensions, extras, names); every object keeps its index. Its buffers become the one
-buffer of the output (the GLB binary chunk, or one data: URI for .gltf): each bufferView's bytes
-are copied, 4-byte aligned, and external images read beside a .gltf are embedded as bufferViews.
+buffer of the output (the GLB binary chunk, or one data: URI for .gltf): each distinct buffer
+content is copied once, 4-byte aligned, and the bufferViews point into it (views that share bytes
+still share them; buffers that name one resource share one copy), and external images read beside
+a .gltf are embedded as bufferViews, each distinct image once.
 Then:
 
 * a skeleton morph (from a skin) animates the skin's joint nodes: per frame, each joint's local
@@ -113,21 +115,27 @@ def write_roundtrip(job, frames: np.ndarray, rotations: np.ndarray | None = None
 
 
 def _copy_buffers(doc: dict, blob: _Blob, source) -> None:
-    """Every bufferView's bytes into the one output buffer (indices kept); external images embedded."""
-    views = doc.get("bufferViews") or []
-    copied = []
-    for view in views:
-        start = int(view.get("byteOffset", 0))
-        data = source.buffers[int(view["buffer"])][start:start + int(view["byteLength"])]
+    """Every distinct buffer content into the one output buffer, once, and each bufferView moved onto
+    its copy (indices kept); external images embedded, each distinct one once."""
+    longest: dict[int, memoryview] = {}  # id of a content -> the longest prefix of it a buffer uses
+    for data in source.buffers.values():
+        if id(data.obj) not in longest or data.nbytes > longest[id(data.obj)].nbytes:
+            longest[id(data.obj)] = data
+    starts: dict[int, int] = {}
+    for key, data in longest.items():
         blob.data.extend(b"\x00" * (-len(blob.data) % 4))
-        copied.append(len(blob.data))
+        starts[key] = len(blob.data)
         blob.data.extend(data)
-    for view, offset in zip(views, copied):
-        view["buffer"], view["byteOffset"] = 0, offset
+    for view in doc.get("bufferViews") or []:
+        start = starts[id(source.buffers[int(view["buffer"])].obj)]
+        view["buffer"], view["byteOffset"] = 0, start + int(view.get("byteOffset", 0))
+    embedded: dict[int, int] = {}
     for i, (content, mime) in sorted(source.images.items()):
+        if id(content) not in embedded:
+            embedded[id(content)] = blob.view(content)
         image = doc["images"][i]
         image.pop("uri", None)
-        image["bufferView"], image["mimeType"] = blob.view(content), mime
+        image["bufferView"], image["mimeType"] = embedded[id(content)], mime
 
 
 # -- skeletons ------------------------------------------------------------------------------
@@ -223,10 +231,13 @@ def _add_mesh(doc, blob, source, job, frames, rows, time_accessor, animation, in
     for n in drawing:
         if "weights" in doc["nodes"][n]:
             doc["nodes"][n]["weights"] = list(doc["nodes"][n]["weights"]) + [0.0] * k
+    written: dict[int, int] = {}  # one padded accessor per distinct output (samplers may share one)
     for (a, s), values in sorted(source.weight_outputs.items()):
-        padded = np.zeros((values.size // max(old, 1), total))
-        padded[:, :old] = values.reshape(-1, old)
-        doc["animations"][a]["samplers"][s]["output"] = blob.accessor(padded.reshape(-1, 1), "SCALAR")
+        if id(values) not in written:
+            padded = np.zeros((values.size // max(old, 1), total))
+            padded[:, :old] = values.reshape(-1, old)
+            written[id(values)] = blob.accessor(padded.reshape(-1, 1), "SCALAR")
+        doc["animations"][a]["samplers"][s]["output"] = written[id(values)]
     if not drawing:  # a mesh no node draws: a node of its own, in the scene, to play it
         doc.setdefault("nodes", []).append({"name": mesh.get("name", "morph"), "mesh": source.mesh})
         drawing = [len(doc["nodes"]) - 1]

@@ -50,6 +50,7 @@ class ExternalFiles:
         self.resources: Mapping[str, bytes] | None = base_dir if isinstance(base_dir, Mapping) else None
         self.base_dir = None if base_dir is None or self.resources is not None else Path(base_dir)
         self._error = error
+        self._read: dict[Path, bytes] = {}  # files already read from base_dir: a file named twice is read once
 
     @property
     def readable(self) -> bool:
@@ -73,7 +74,9 @@ class ExternalFiles:
         if not path.is_relative_to(base):
             raise self._error(f"the file {uri[:100]!r} lies outside the base directory {str(base)!r}", where)
         try:
-            return path.read_bytes()
+            if path not in self._read:
+                self._read[path] = path.read_bytes()
+            return self._read[path]
         except OSError as exc:
             raise self._error(f"cannot read the external file {uri[:100]!r} ({exc.strerror or exc})", where) from exc
 
