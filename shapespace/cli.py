@@ -37,6 +37,7 @@ import argparse
 import json
 import math
 import os
+import re
 import sys
 import time
 from collections.abc import Callable, Iterator, Sequence
@@ -49,7 +50,7 @@ import numpy as np
 import orjson
 
 from shapespace import __version__
-from shapespace.errors import ShapeSpaceError
+from shapespace.errors import LimitExceededError, ShapeSpaceError
 from shapespace.io.entries import Input, Parameter, whole_number
 from shapespace.io.errors import FileFormatError
 from shapespace.io.inputs import FILE_TYPE, Upload, choose_input, read_with
@@ -59,11 +60,11 @@ from shapespace.io.registry import INPUTS, MESH_FORMATS, OUTPUTS, parameters
 from shapespace.jobs import Batch, mesh_encoding, mesh_job, skeleton_encoding, skeleton_job, stream_bytes
 from shapespace.mesh import WELD_DEFAULT
 from shapespace.methods import DEFAULT_METHOD, METHODS, OPTIONS
-from shapespace.specs import DEFAULT_ANIMATION, INTERPOLATIONS, TIMELINES, Limits, MeshSpec, SkeletonSpec, Timing
+from shapespace.specs import (DEFAULT_ANIMATION, INTERPOLATIONS, TIMELINES, Limits, MeshSpec, SkeletonSpec, Timing,
+                             setting_variable)
 
 PROG = "shapespace"
 DEFAULT_FRAMES = 30
-LIMITS = Limits()
 DOCUMENTS = tuple(name for name, entry in OUTPUTS.items() if entry.document)
 FORMATS = tuple(OUTPUTS)
 OUTPUT_SUFFIXES = {suffix: name for name, entry in OUTPUTS.items() for suffix in entry.suffixes}
@@ -377,7 +378,7 @@ def _options(args: argparse.Namespace) -> dict[str, int]:
 
 def read_spec(inputs: Inputs, args: argparse.Namespace, *, encode: bool = False) -> MeshSpec | SkeletonSpec:
     """The spec of the files and flags, read by the same file inputs the service uses."""
-    spec = read_with(inputs.input, inputs.uploads(), inputs.params, LIMITS, need_pose1=not encode)
+    spec = read_with(inputs.input, inputs.uploads(), inputs.params, Limits.local(os.environ), need_pose1=not encode)
     if inputs.kind == "skeleton":
         return replace(spec, align=args.align)
     weld = WELD_DEFAULT if args.weld is None else args.weld
@@ -512,7 +513,7 @@ def _morph_local(args, inputs: Inputs, fmt: str, progress: Progress) -> None:
     timing = Timing(_frame_count(args), None, float(args.fps), *clip) if args.times is None else \
         Timing(None, tuple(args.times), float(args.fps), *clip)
     build = mesh_job if inputs.kind == "mesh" else skeleton_job
-    job = build(spec, timing, fmt, LIMITS, on_decode=progress.update)
+    job = build(spec, timing, fmt, Limits.local(os.environ), on_decode=progress.update)
     if fmt in DOCUMENTS:
         _write_bytes(args.output, job.render())
         return
@@ -625,7 +626,7 @@ def cmd_encode(args: argparse.Namespace) -> int:
                                                 align=spec.align)
     else:
         encode = mesh_encoding if inputs.kind == "mesh" else skeleton_encoding
-        result = encode(spec, LIMITS)
+        result = encode(spec, Limits.local(os.environ))
     if args.pretty:
         text = json.dumps(json_ready(result), indent=2).encode() + b"\n"
     else:
@@ -670,12 +671,29 @@ def _one_line(text: str) -> str:
     return " ".join(str(text).split()) or "failed"
 
 
+LIMIT_SLUGS = ("limit-exceeded", "output-too-large", "work-budget-exceeded")
+"""The service's problem types of a request over one of its limits."""
+
+
+def _raise_it(message: str, *, local: bool) -> str:
+    """What to change for a run over a limit: the setting the message names, as its variable."""
+    setting = re.search(r"\((max_[a-z_]+)\)", message)
+    if setting is None:
+        return ""
+    variable = setting_variable(setting.group(1))
+    if local:
+        return f"; local runs have no limit but the ones set: raise or unset {variable}"
+    return f"; this is the service's limit: raise {variable} where it runs, or run without --server"
+
+
 def exit_status(exc: BaseException) -> tuple[int, str]:
     """(exit status, one-line message) for an exception: 2 for bad input, 1 otherwise."""
     if isinstance(exc, CLIError):
         return exc.code, str(exc)
     if isinstance(exc, FileNotFoundError):
         return 2, f"{exc.filename}: no such file"
+    if isinstance(exc, LimitExceededError):
+        return 2, f"{exc}{_raise_it(str(exc), local=True)}"
     if isinstance(exc, ShapeSpaceError):
         return 2, str(exc)
     if isinstance(exc, FileFormatError):
@@ -683,7 +701,9 @@ def exit_status(exc: BaseException) -> tuple[int, str]:
     client = sys.modules.get("shapespace_client")
     if client is not None and isinstance(exc, client.APIError):
         where = "" if exc.is_client_error else f"the service answered {exc.status} {exc.title}: "
-        return (2 if exc.is_client_error else 1), where + (exc.detail or exc.title)
+        detail = exc.detail or exc.title
+        hint = _raise_it(detail, local=False) if exc.slug in LIMIT_SLUGS else ""
+        return (2 if exc.is_client_error else 1), where + detail + hint
     if client is not None and isinstance(exc, client.ShapespaceError):
         return 1, str(exc)
     if isinstance(exc, OSError):

@@ -8,7 +8,8 @@ the core checks the geometry.
 
 from __future__ import annotations
 
-from dataclasses import dataclass, field
+from collections.abc import Mapping
+from dataclasses import dataclass, field, fields
 from typing import Any
 
 import numpy as np
@@ -35,6 +36,37 @@ class Limits:
     """frames x points (vertices or joints): the compute budget of one morph"""
     max_document_bytes: int = 128 * MIB
     """estimated size of a glb/gltf document, which is built whole in memory (about 7x its size)"""
+
+    @classmethod
+    def local(cls, environ: Mapping[str, str]) -> Limits:
+        """The limits of a run on the user's own machine (the command line): none (`UNLIMITED`)
+        but those set in `environ` as the service's settings are, ``SHAPESPACE_MAX_VERTICES=400000``.
+
+        >>> Limits.local({"SHAPESPACE_MAX_FRAMES": "50"}).max_frames, Limits.local({}).max_vertices == UNLIMITED
+        (50, True)
+        """
+        values = {}
+        for name in (f.name for f in fields(cls)):
+            variable = setting_variable(name)
+            text = environ.get(variable)
+            if text is None:
+                continue
+            try:
+                values[name] = int(text)
+            except ValueError:
+                values[name] = 0
+            if values[name] < 1:
+                raise ChoiceError(f"{variable}={text!r} is not a positive integer", field=variable)
+        return cls(**{f.name: UNLIMITED for f in fields(cls)} | values)
+
+
+UNLIMITED = 2**53
+"""A limit no run reaches (exact as a float, and 8 times it still an int64): local runs' default."""
+
+
+def setting_variable(name: str) -> str:
+    """The environment variable of a limit (or any service setting): SHAPESPACE_ and its name in capitals."""
+    return "SHAPESPACE_" + name.upper()
 
 
 MAX_COORDINATE = 1e15
