@@ -10,7 +10,8 @@ each with STEP and LINEAR interpolation. GLB and NDJSON come from the same comma
 morph ... -o x.glb` and `-o x.ndjson`) or the same JSON body (`format` glb and ndjson).
 
 The oracle is the NDJSON frames (glTF and Godot are both Y-up, right-handed, metres: no axis
-change) on the clip of docs/api.md: key i at i / fps, a closing key at k / fps holding frame k - 1.
+change; a mesh's frames are its vertices, placed in the scene by its node's transform, which the
+test reads from the input glTF and Godot reports for its MeshInstance) on the clip of docs/api.md: key i at i / fps, a closing key at k / fps holding frame k - 1.
 What Godot must show at time t is `expected_at`: under STEP frame floor(t * fps), under LINEAR the
 blend of the two frames around t. Sample times: STEP clips the middle of every frame, (i + 0.5) /
 fps, and the closing key; LINEAR clips every key and, for meshes, the middle of every frame too
@@ -50,6 +51,7 @@ from pathlib import Path
 import numpy as np
 import pytest
 from fastapi.testclient import TestClient
+from scipy.spatial.transform import Rotation
 
 from app.main import create_app
 from app.settings import Settings
@@ -149,13 +151,45 @@ def sample_times(kind: str, interpolation: str, fps: float, k: int) -> list[floa
 
 @dataclass
 class Played:
-    """One case: the NDJSON header and frames (k, n, 3), the times sampled and Godot's answer."""
+    """One case: the NDJSON header and frames (k, n, 3), the 4x4 transform that places them in the
+    scene, the times sampled and Godot's answer."""
 
     kind: str
     header: dict
     frames: np.ndarray
+    to_scene: np.ndarray
     times: list[float]
     answer: dict
+
+
+def node_matrix(node: dict) -> np.ndarray:
+    """A glTF node's local transform (4x4), from its matrix (column-major) or its T * R * S."""
+    if "matrix" in node:
+        return np.asarray(node["matrix"], dtype=np.float64).reshape(4, 4).T
+    out = np.eye(4)
+    out[:3, :3] = Rotation.from_quat(node.get("rotation", [0, 0, 0, 1])).as_matrix() * np.asarray(node.get("scale", [1, 1, 1]))
+    out[:3, 3] = node.get("translation", [0, 0, 0])
+    return out
+
+
+def mesh_to_scene(case: Case) -> np.ndarray:
+    """Where a mesh morph's vertices sit in the scene: a mesh file's at the origin, a glTF's where the
+    input's node of the mesh (mesh 0, the one with the morph targets) and its ancestors put them.
+    Skeleton frames are in the scene already."""
+    if case.kind == "skeleton" or not case.files[0].endswith(".gltf"):
+        return np.eye(4)
+    doc = json.loads((DATA / case.files[0]).read_text())
+    parent = {child: i for i, node in enumerate(doc["nodes"]) for child in node.get("children", [])}
+    (at,) = [i for i, node in enumerate(doc["nodes"]) if node.get("mesh") == 0]
+    out = np.eye(4)
+    while at is not None:
+        out = node_matrix(doc["nodes"][at]) @ out
+        at = parent.get(at)
+    return out
+
+
+def placed(to_scene: np.ndarray, points: np.ndarray) -> np.ndarray:
+    return points @ to_scene[:3, :3].T + to_scene[:3, 3]
 
 
 @pytest.fixture(scope="module")
@@ -183,7 +217,7 @@ def played(tmp_path_factory) -> dict[str, Played]:
         assert records[-1] == {"type": "end", "frames": FRAMES}
         frames = np.asarray([r["positions"] for r in records[:-1]], dtype=np.float64)
         times = sample_times(case.kind, interpolation, header["fps"], header["frames"])
-        out[name] = Played(case.kind, header, frames, times, {})
+        out[name] = Played(case.kind, header, frames, mesh_to_scene(case), times, {})
         requests.append({"scene": f"res://{name}.glb", "animation": header["name"], "times": times})
     (scratch / "requests.json").write_text(json.dumps(requests))
     started = time.monotonic()
@@ -219,7 +253,8 @@ def normalised(name: str) -> str:
 
 
 def shown(played: Played) -> np.ndarray:
-    """What Godot shows at each sample time (times, n, 3): the blended mesh, or the joints."""
+    """What Godot shows at each sample time (times, n, 3), in the scene: the blended mesh placed by
+    its MeshInstance's global transform, or the joints."""
     answer = played.answer
     if played.kind == "mesh":
         (mesh,) = answer["meshes"]
@@ -228,7 +263,11 @@ def shown(played: Played) -> np.ndarray:
         base = np.asarray(surface["base"]["vertices"])
         shapes = np.asarray([s["vertices"] for s in surface["shapes"]])
         weights = np.asarray([s["weights"][0] for s in answer["samples"]])
-        return base * (1 - weights.sum(axis=1))[:, None, None] + np.einsum("sj,jnd->snd", weights, shapes)
+        x, y, z, origin = np.asarray(mesh["transform"])
+        to_scene = np.eye(4)
+        to_scene[:3, :3], to_scene[:3, 3] = np.stack([x, y, z], axis=1), origin
+        local = base * (1 - weights.sum(axis=1))[:, None, None] + np.einsum("sj,jnd->snd", weights, shapes)
+        return placed(to_scene, local)
     bones = {normalised(b): i for i, b in enumerate(answer["bones"])}
     assert len(bones) == len(answer["bones"]), answer["bones"]
     names = played.header["names"]
@@ -240,7 +279,7 @@ def shown(played: Played) -> np.ndarray:
 def check(played: Played) -> None:
     """AssertionError unless every frame Godot shows at the sample times is within TOLERANCE of the
     size of what the NDJSON's frames say the clip shows then."""
-    header, frames = played.header, played.frames
+    header, frames = played.header, placed(played.to_scene, played.frames)
     fps = header["fps"]
     size = float(np.ptp(frames.reshape(-1, 3), axis=0).max())
     expected = expected_at(frames, fps, header["interpolation"], played.times)
@@ -310,11 +349,11 @@ def flipped(frames: np.ndarray) -> np.ndarray:
 
 
 CORRUPTIONS = {
-    "axis": lambda p: Played(p.kind, p.header, flipped(p.frames), p.times, p.answer),
-    "frame offset": lambda p: Played(p.kind, p.header, np.concatenate([p.frames[:1], p.frames[:-1]]), p.times,
-                                     p.answer),
+    "axis": lambda p: Played(p.kind, p.header, flipped(p.frames), p.to_scene, p.times, p.answer),
+    "frame offset": lambda p: Played(p.kind, p.header, np.concatenate([p.frames[:1], p.frames[:-1]]), p.to_scene,
+                                     p.times, p.answer),
     "fps": lambda p: Played(p.kind, {**p.header, "fps": 30.0, "key_times": (np.arange(FRAMES) / 30).tolist()},
-                            p.frames, p.times, p.answer),
+                            p.frames, p.to_scene, p.times, p.answer),
 }
 
 

@@ -3,7 +3,8 @@
 # after `--export-pack` has imported the project's .glb files. REQUESTS is a list of
 # {"scene": "res://x.glb", "animation": name, "times": [seconds]}; ANSWERS has, per request, the
 # animation's length, loop flag and tracks, every mesh with blend shapes as Godot stores it (the
-# base surface and each blend shape's absolute vertices and normals, and its blend shape mode),
+# base surface and each blend shape's absolute vertices and normals, its blend shape mode, and the
+# MeshInstance's global transform: basis columns x, y, z, then origin),
 # every Skeleton's bone names, and at each time (AnimationPlayer.seek(t, true)) the blend shape
 # weights and each bone's position in the scene (Skeleton global transform times the bone's
 # global pose). Numbers are written with "%.10f" (to_json keeps about 6 digits).
@@ -52,8 +53,10 @@ func describe_mesh(node):
 	var names = PoolStringArray()
 	for j in range(mesh.get_blend_shape_count()):
 		names.append(quoted(mesh.get_blend_shape_name(j)))
-	return "{\"node\":%s,\"mode\":%d,\"names\":[%s],\"surfaces\":[%s]}" % [
-		quoted(node.name), mesh.blend_shape_mode, names.join(","), surfaces.join(",")]
+	var to_scene = node.global_transform
+	return "{\"node\":%s,\"transform\":%s,\"mode\":%d,\"names\":[%s],\"surfaces\":[%s]}" % [
+		quoted(node.name), vecs([to_scene.basis.x, to_scene.basis.y, to_scene.basis.z, to_scene.origin]),
+		mesh.blend_shape_mode, names.join(","), surfaces.join(",")]
 
 
 func answer(request):
