@@ -5,13 +5,27 @@ share a vertex or an edge meet there by construction, which is contact, not inte
 Real poses often touch themselves already; what a morph must not do is add pairs that neither
 end pose has (`new_pairs`). The pairs are found with ipctk (PyPI `ipctk`, the IPC toolkit):
 its LBVH broad phase proposes the edge-face pairs whose bounding boxes overlap, and
-`is_edge_intersecting_triangle` decides each one exactly enough for float64 frames.
+`is_edge_intersecting_triangle` decides each one with its robust orientation predicates.
+
+`SelfIntersections(faces)` is the precompute (the edges, which faces hold each) shared by every
+frame of one topology; calling it on a frame is the solve. Between the two phases a vectorised
+sign test (`_cannot_cross`) drops the candidates whose edge surely misses the face, by margins
+far above the float64 error of its determinants, so only pairs that can cross reach
+the exact test.
 """
 
 from __future__ import annotations
 
+import operator
+
 import ipctk
 import numpy as np
+
+_EDGE_ID, _FACE_ID = operator.attrgetter("edge_id"), operator.attrgetter("face_id")
+
+# Shewchuk's bound for a float64 orient3d is about 7.8e-16 of its permanent; a side is trusted
+# only beyond 1e-13 of it, so rounding never drops a candidate that the exact test would keep.
+_SIDE_MARGIN = 1e-13
 
 
 def mesh_edges(faces: np.ndarray) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
@@ -25,30 +39,79 @@ def mesh_edges(faces: np.ndarray) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
     return edges, offsets, np.repeat(np.arange(len(faces)), 3)[order]
 
 
+def _orientation(a: np.ndarray, b: np.ndarray, c: np.ndarray, d: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+    """The orientation determinants (k,) of the tetrahedra a, b, c, d (each (k, 3)), as
+    Shewchuk's orient3d computes them in float64, and for each a bound that its rounding error
+    cannot reach: `_SIDE_MARGIN` times its permanent."""
+    u, v, w = a - d, b - d, c - d
+    det = (u * np.cross(v, w)).sum(axis=1)
+    permanent = (np.abs(u) * (np.abs(v[:, [1, 2, 0]] * w[:, [2, 0, 1]]) + np.abs(v[:, [2, 0, 1]] * w[:, [1, 2, 0]]))).sum(axis=1)
+    return det, _SIDE_MARGIN * permanent
+
+
+def _cannot_cross(a: np.ndarray, b: np.ndarray, p: np.ndarray, q: np.ndarray, r: np.ndarray) -> np.ndarray:
+    """(k,) True where the segment a-b surely misses the triangle p, q, r (each (k, 3)): both ends
+    strictly on one side of its plane, or the segment's line strictly on opposite sides of two of
+    its edges. Signs within their rounding bound are taken as zero, so a candidate that the exact
+    test would keep is never dropped. A triangle with no plane (corners on one line, within
+    rounding) is crossed by no edge: ipctk's test answers yes for it whatever the edge, and its
+    own edges still meet the faces they cross."""
+    def sign(det: np.ndarray, bound: np.ndarray) -> np.ndarray:
+        return np.where(det > bound, 1, np.where(det < -bound, -1, 0))
+
+    side_a, side_b = sign(*_orientation(a, p, q, r)), sign(*_orientation(b, p, q, r))
+    normal = np.cross(q - p, r - p)
+    flat = (np.abs(normal) <= _SIDE_MARGIN * (np.abs(q - p)[:, [1, 2, 0]] * np.abs(r - p)[:, [2, 0, 1]]
+                                             + np.abs(q - p)[:, [2, 0, 1]] * np.abs(r - p)[:, [1, 2, 0]])).all(axis=1)
+    around = [sign(*_orientation(a, b, x, y)) for x, y in ((p, q), (q, r), (r, p))]
+    one_side = (side_a * side_b) > 0
+    split = np.zeros(len(a), dtype=bool)
+    for i, j in ((0, 1), (1, 2), (2, 0)):
+        split |= (around[i] * around[j]) < 0
+    return one_side | split | flat
+
+
+class SelfIntersections:
+    """The self-intersecting face pairs of frames of one triangle mesh, faces (m, 3)."""
+
+    def __init__(self, faces: np.ndarray):
+        self.faces = np.asarray(faces, dtype=np.int64)
+        self.edges, self._offsets, self._holders = mesh_edges(self.faces)
+        self._edges32 = np.asfortranarray(self.edges, dtype=np.int32)
+        self._faces32 = np.asfortranarray(self.faces, dtype=np.int32)
+
+    def __call__(self, vertices: np.ndarray) -> np.ndarray:
+        """The pairs (k, 2) of faces that pass through each other at `vertices` (n, 3), each pair
+        once (lower face first), sorted."""
+        none = np.zeros((0, 2), dtype=np.int64)
+        if len(self.faces) < 2:
+            return none
+        vertices = np.asfortranarray(vertices, dtype=np.float64)
+        broad = ipctk.LBVH()
+        broad.build(vertices, self._edges32, self._faces32)
+        candidates = broad.detect_edge_face_candidates()
+        edge = np.fromiter(map(_EDGE_ID, candidates), np.int64, len(candidates))
+        face = np.fromiter(map(_FACE_ID, candidates), np.int64, len(candidates))
+        ends, corners = self.edges[edge], self.faces[face]
+        apart = ~(ends[:, :, None] == corners[:, None, :]).any(axis=(1, 2))  # the edge shares no vertex
+        edge, face, ends, corners = edge[apart], face[apart], ends[apart], corners[apart]
+        x = vertices
+        crossing = ~_cannot_cross(x[ends[:, 0]], x[ends[:, 1]], x[corners[:, 0]], x[corners[:, 1]], x[corners[:, 2]])
+        pairs = set()
+        for e, g in zip(edge[crossing].tolist(), face[crossing].tolist()):
+            a, b = self.edges[e]
+            if not ipctk.is_edge_intersecting_triangle(x[a], x[b], *x[self.faces[g]]):
+                continue
+            for f in self._holders[self._offsets[e]:self._offsets[e + 1]].tolist():
+                if not np.isin(self.faces[f], self.faces[g]).any():
+                    pairs.add((min(f, g), max(f, g)))
+        return np.array(sorted(pairs), dtype=np.int64).reshape(-1, 2) if pairs else none
+
+
 def intersecting_pairs(faces: np.ndarray, vertices: np.ndarray) -> np.ndarray:
-    """The pairs (k, 2) of faces (m, 3) that pass through each other at `vertices` (n, 3), each pair
-    once (lower face first), sorted."""
-    faces = np.asarray(faces, dtype=np.int64)
-    vertices = np.asfortranarray(vertices, dtype=np.float64)
-    if len(faces) < 2:
-        return np.zeros((0, 2), dtype=np.int64)
-    edges, offsets, holders = mesh_edges(faces)
-    broad = ipctk.LBVH()
-    broad.build(vertices, np.asfortranarray(edges, dtype=np.int32), np.asfortranarray(faces, dtype=np.int32))
-    found = np.array([(c.edge_id, c.face_id) for c in broad.detect_edge_face_candidates()], dtype=np.int64)
-    if found.size == 0:
-        return np.zeros((0, 2), dtype=np.int64)
-    ends, corners = edges[found[:, 0]], faces[found[:, 1]]
-    apart = ~(ends[:, :, None] == corners[:, None, :]).any(axis=(1, 2))  # the edge shares no vertex
-    pairs = set()
-    for e, g in found[apart].tolist():
-        a, b = edges[e]
-        if not ipctk.is_edge_intersecting_triangle(vertices[a], vertices[b], *vertices[faces[g]]):
-            continue
-        for f in holders[offsets[e]:offsets[e + 1]].tolist():
-            if not np.isin(faces[f], faces[g]).any():
-                pairs.add((min(f, g), max(f, g)))
-    return np.array(sorted(pairs), dtype=np.int64).reshape(-1, 2)
+    """The pairs (k, 2) of faces (m, 3) that pass through each other at `vertices` (n, 3); one
+    frame's `SelfIntersections`."""
+    return SelfIntersections(faces)(vertices)
 
 
 def new_pairs(pairs: np.ndarray, *ends: np.ndarray) -> np.ndarray:

@@ -7,7 +7,7 @@ from __future__ import annotations
 import itertools
 
 import numpy as np
-from hypothesis import given, settings
+from hypothesis import assume, given, settings
 from hypothesis import strategies as st
 
 from shapespace.contact import intersecting_pairs, new_pairs
@@ -80,3 +80,40 @@ def test_new_pairs_are_those_neither_end_has():
     pairs = np.array([[0, 5], [1, 7], [2, 3]])
     assert new_pairs(pairs, np.array([[0, 5]]), np.array([[2, 3], [4, 6]])).tolist() == [[1, 7]]
     assert new_pairs(np.zeros((0, 2), dtype=np.int64), pairs).shape == (0, 2)
+
+
+
+def predicate_brute_force(faces: np.ndarray, vertices: np.ndarray) -> set[tuple[int, int]]:
+    """Every pair of faces sharing no vertex, each edge of one put to ipctk's predicate against
+    the other (a face with no plane, corners on one line, is crossed by no edge): no broad phase,
+    no filter."""
+    import ipctk
+
+    found = set()
+    for f, g in itertools.combinations(range(len(faces)), 2):
+        if set(faces[f]) & set(faces[g]):
+            continue
+        for one, other in ((f, g), (g, f)):
+            p, q, r = vertices[faces[other]]
+            if not np.cross(q - p, r - p).any():
+                continue
+            for i in range(3):
+                a, b = sorted((faces[one][i], faces[one][(i + 1) % 3]))
+                if ipctk.is_edge_intersecting_triangle(vertices[a], vertices[b], p, q, r):
+                    found.add((f, g))
+    return found
+
+
+@settings(max_examples=80, deadline=None)
+@given(seed=st.integers(0, 2**31 - 1), m=st.integers(2, 10), power=st.sampled_from([-30, 0, 30]))
+def test_degenerate_soups_lose_no_pair_to_the_broad_phase_or_the_sign_filter(seed, m, power):
+    """Distinct corners on a small integer grid, scaled by a power of two (exactly): edges through
+    other faces' corners and edges, in their planes, faces with no plane, boxes that only touch,
+    where rounding decides; the candidates the LBVH and the sign filter drop must be none that
+    the exact predicate keeps."""
+    rng = np.random.default_rng(seed)
+    grid = rng.integers(-3, 4, size=(3 * m, 3))
+    assume(len(np.unique(grid, axis=0)) == 3 * m)
+    vertices = grid.astype(float) * 2.0**power
+    faces = rng.permutation(3 * m).reshape(m, 3)
+    assert {tuple(p) for p in intersecting_pairs(faces, vertices).tolist()} == predicate_brute_force(faces, vertices)
