@@ -53,6 +53,7 @@ from shapespace import __version__
 from shapespace.errors import LimitExceededError, ShapeSpaceError
 from shapespace.io.entries import Input, Parameter, whole_number
 from shapespace.io.errors import FileFormatError
+from shapespace.io.gltf.container import Container
 from shapespace.io.inputs import FILE_TYPE, Upload, choose_input, read_with
 from shapespace.io.meshes import read_textured_mesh
 from shapespace.io.obj_stream import frame_text
@@ -617,6 +618,10 @@ def cmd_encode(args: argparse.Namespace) -> int:
     """``shapespace encode``: the shape-space point as the service's encode JSON."""
     inputs = choose(args, encode=True)
     spec = read_spec(inputs, args, encode=True)
+    model = inputs.uploads().get("model") if inputs.kind == "mesh" and inputs.params.get("target") is None else None
+    if model is not None and Container(model.data, model.filename, model.origin).items("skins"):
+        print(f"{PROG} encode: note: {model.filename} has a skin; this is the point of its mesh, --time0 S gives its "
+              "skeleton's at S seconds", file=sys.stderr)
     if args.server:
         with _client().Client(args.server, args.api_key, timeout=args.timeout) as client:
             if inputs.kind == "mesh":

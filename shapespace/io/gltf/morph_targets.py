@@ -50,6 +50,10 @@ def read_morph_targets(
     target_lists = [getattr(p, "targets", None) or [] for p in primitives]
     counts = {len(t) if isinstance(t, list) else -1 for t in target_lists}
     if counts == {0}:
+        if doc.file.items("skins"):
+            raise doc.file.error("has no morph targets, but the file has a skin: morph its skeleton between two "
+                                 "animation times (POST /v1/skeletons/morph with time0 and time1; shapespace morph "
+                                 "FILE --time0 S --time1 S)", label)
         raise doc.file.error("has no morph targets", label)
     if len(counts) != 1 or -1 in counts:
         per_primitive = [len(t) for t in target_lists]

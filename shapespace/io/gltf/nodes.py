@@ -138,7 +138,12 @@ class Nodes:
         """The index of skin ``value`` and its joints (node indices, in the skin's order)."""
         file = self._file
         if not file.items("skins"):
-            raise file.error("has no skins", "skin")
+            targets = any(getattr(p, "targets", None) for m in file.items("meshes") for p in m.primitives or [])
+            raise file.error("has no skins" + (
+                ", but its mesh has morph targets: morph the mesh to one of them (POST /v1/meshes/morph with the file as "
+                "model; shapespace morph FILE, --target NAME to choose one)" if targets else
+                ", so no skeleton to morph: morph its mesh between two files of it (POST /v1/meshes/morph with pose0 "
+                "and pose1; shapespace morph FILE0 FILE1)"), "skin")
         i = file.index(value, "skins", "skin")
         joints = getattr(file.items("skins")[i], "joints", None)
         here = f"skin {i}"
