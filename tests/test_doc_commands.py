@@ -3,9 +3,12 @@
 The ```sh and ```python blocks of README.md, docs/*.md and the Python client's README are
 extracted and run from a scratch copy of the repository's place (so ``../shared/data`` is the
 sample data and files the examples write land in a temporary folder), with the service they
-talk to, ``localhost:8000``, replaced by the session's live uvicorn. curl gets
-``--fail-with-body``, so an example answered with a problem fails here. Commands that a test of
-their own runs are named in SKIPPED with that test; nothing else is skipped.
+talk to, ``localhost:8000``, replaced by the session's live uvicorn. Every curl example carries
+``--fail-with-body`` as written (a reader's copy exits non-zero on a problem instead of saving it
+as the output file), so an example answered with a problem fails here too. Commands that a test
+of their own runs are named in SKIPPED with that test; nothing else is skipped. What the
+examples write is ignored by the repository's .gitignore, so following the docs from the
+checkout leaves it clean.
 """
 
 from __future__ import annotations
@@ -84,8 +87,13 @@ def place(tmp_path_factory, server) -> dict:
 
 
 def localised(command: str, url: str) -> str:
-    command = command.replace("http://localhost:8000", url).replace("localhost:8000", url)
-    return re.sub(r"^curl ", "curl --fail-with-body ", command)
+    return command.replace("http://localhost:8000", url).replace("localhost:8000", url)
+
+
+def test_every_curl_example_fails_on_an_error_status():
+    curls = [(where, command) for where, command in SHELL if command.startswith("curl ")]
+    assert len(curls) >= 20
+    assert [where for where, command in curls if "--fail-with-body" not in command.split()] == []
 
 
 def test_the_docs_have_examples_of_every_kind():
@@ -113,3 +121,15 @@ def test_python_example(place, where, code):
                           .replace("http://127.0.0.1:8000", place["url"])],
                          cwd=place["cwd"], env=place["env"], capture_output=True, text=True, timeout=300)
     assert run.returncode == 0, f"{where}\n{run.stderr[-3000:]}"
+
+
+def test_what_the_examples_write_is_ignored_by_git(place):
+    """Run after the examples (this module's order): every file they left in their folder is one
+    git ignores at the repository's root, where a reader runs them."""
+    written = sorted(str(p.relative_to(place["cwd"])) for p in place["cwd"].rglob("*") if p.is_file())
+    if not written:
+        pytest.skip("the examples have not run in this session (run the whole module)")
+    check = subprocess.run(["git", "check-ignore", "--no-index", "--verbose", "--non-matching", *written], cwd=ROOT,
+                           capture_output=True, text=True)
+    kept = [line.split("\t", 1)[1] for line in check.stdout.splitlines() if line.startswith("::")]
+    assert kept == [], f"the examples leave files git would list: {kept}"
