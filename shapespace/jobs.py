@@ -26,12 +26,14 @@ from typing import Any
 import numpy as np
 
 from .cache import PrecomputeCache
-from .errors import MissingInputError, NonFiniteError, OutputTooLargeError, ShapeSpaceError, WorkLimitError
-from .io.registry import check_kind, output
+from .contact import ContactReport
+from .errors import (LimitExceededError, MissingInputError, NonFiniteError, OutputTooLargeError, ShapeSpaceError,
+                     WorkLimitError)
+from .io.registry import OUTPUTS, check_kind, output
 from .io.texcoords import split_seams
 from .kinematics import continuous_quaternions
 from .mesh import MeshMorph
-from .methods import resolve_options
+from .methods import method, resolve_options
 from .skeleton import SkeletonMorph
 from .specs import MAX_COORDINATE, Limits, MeshSpec, SkeletonSpec, Timing, check_count
 from .topology import spans
@@ -42,12 +44,14 @@ SKELETON_BATCH_POINTS = 20_000
 @dataclass(frozen=True, eq=False)
 class Batch:
     """Consecutive frames `start` .. `start + len(times) - 1`: positions (b, n, 3) and, for a
-    skeleton with orientations, unit quaternions (b, n, 4) xyzw, else None."""
+    skeleton with orientations, unit quaternions (b, n, 4) xyzw, else None; `reports`: each
+    frame's intersections report (`ContactReport.frame`) when the job makes one."""
 
     start: int
     times: np.ndarray
     positions: np.ndarray
     rotations: np.ndarray | None
+    reports: tuple[dict[str, Any], ...] | None = None
 
 
 @dataclass(eq=False)
@@ -86,6 +90,9 @@ class MorphJob:
     walks: dict[float, Future] = dataclass_field(default_factory=dict)
     """work the decoder began for the stream while the first frame was checked (`MeshMorph.first_frame`), by t:
     handed back to `MeshMorph.frames`"""
+    contacts: ContactReport | None = None
+    """the intersections report of a mesh morph that asked for one (`MeshSpec.intersections`), filled frame by
+    frame as `batches` decodes them"""
 
     @property
     def interpolation(self) -> str:
@@ -185,8 +192,10 @@ class MorphJob:
                                         self.walks)
             for k, t in enumerate(self.times.tolist()):
                 early = self.checked.get(t)
-                frame = next(decoded) if early is None else early.result()
-                yield Batch(k, self.times[k:k + 1], self._checked(frame[None]), None)
+                frame = self._checked((next(decoded) if early is None else early.result())[None])
+                report = None if self.contacts is None else (
+                    self.contacts.frame(k, frame[0], end=int(t) if self.morph.is_end(t) else None),)
+                yield Batch(k, self.times[k:k + 1], frame, None, report)
             return
         previous = None
         for start in range(0, self.times.size, self.batch):
@@ -234,8 +243,15 @@ def stream_bytes(encoder: Any, batch: Batch) -> bytes:
     """One batch's frames as a stream encoder's bytes (`shapespace.io.streams.Encoder.frame` per frame):
     the one place a batch becomes stream bytes, for the service's streams and the command line's."""
     return b"".join(encoder.frame(batch.start + i, float(t), batch.positions[i],
-                                  None if batch.rotations is None else batch.rotations[i])
+                                  None if batch.rotations is None else batch.rotations[i],
+                                  None if batch.reports is None else batch.reports[i])
                     for i, t in enumerate(batch.times))
+
+
+def stream_end(encoder: Any, job: MorphJob, frames: int) -> bytes:
+    """The closing record of a stream of `frames` frames, with the job's intersections summary
+    when it made one (`ContactReport.summary`)."""
+    return encoder.end(frames, None if job.contacts is None else job.contacts.summary())
 
 
 def check_output(fmt: str, kind: str, n: int, k: int, faces: int, limits: Limits, *, orientations: bool,
@@ -256,13 +272,59 @@ def check_output(fmt: str, kind: str, n: int, k: int, faces: int, limits: Limits
                                   "ask for fewer frames or a more compact format", field="frames")
 
 
-def check_work(frames: int, points: int, limits: Limits, *, what: str) -> None:
-    """WorkLimitError when frames x points is over the compute budget `max_work`."""
-    work = frames * points
+def check_work(frames: int, points: int, limits: Limits, *, what: str, weight: float = 1.0,
+               options: dict[str, int] | None = None) -> None:
+    """WorkLimitError when frames x points x `weight` (the work of a frame per point, in walks of the
+    mesh, which its method's `options` set: `Decoder.weight`) is over the compute budget `max_work`."""
+    work = int(np.ceil(frames * points * weight))
     if work > limits.max_work:
-        raise WorkLimitError(f"{frames:,} frames of {points:,} {what} is {work:,} {what[:-1]}-frames of work, more "
-                             f"than the budget of {limits.max_work:,} (max_work); ask for fewer frames",
+        named = ", ".join(f"{name} {value}" for name, value in (options or {}).items())
+        walks = f" at {weight:.3g} walks a frame ({named})" if weight != 1 else ""
+        lower = f" or lower {' or '.join(options)}" if options else ""
+        unit = "vertex" if what == "vertices" else what[:-1]
+        raise WorkLimitError(f"{frames:,} frames of {points:,} {what}{walks} is {work:,} {unit}-frames of work, more "
+                             f"than the budget of {limits.max_work:,} (max_work); ask for fewer frames{lower}",
                              field="frames")
+
+
+CONTACT_WEIGHT = 8.0
+"""The intersections report's check of a frame (`shapespace.contact.SelfIntersections`) in walks of the
+mesh (`check_work`'s unit): measured at 6 to 8 walks on ../shared's hand and horse (bench.contact)."""
+
+
+def check_contact_work(frames: int, points: int, limits: Limits) -> None:
+    """WorkLimitError when the intersections report's checks of `frames` frames (and the two poses)
+    of `points` vertices, at `CONTACT_WEIGHT` walks each, are over the compute budget `max_work`."""
+    work = int(np.ceil((frames + 2) * points * CONTACT_WEIGHT))
+    if work > limits.max_work:
+        raise WorkLimitError(f"the intersections report checks {frames + 2:,} frames of {points:,} vertices at about "
+                             f"{CONTACT_WEIGHT:g} walks each: {work:,} vertex-frames of work, more than the budget "
+                             f"of {limits.max_work:,} (max_work); ask for fewer frames or leave intersections off",
+                             field="intersections")
+
+
+def check_reports(fmt: str) -> None:
+    """ShapeSpaceError when the output format cannot carry the intersections report."""
+    if not output(fmt).reports:
+        carry = ", ".join(name for name, entry in OUTPUTS.items() if entry.reports)
+        raise ShapeSpaceError(f"the {fmt} output cannot carry the intersections report; ask for one of {carry}, "
+                              "or leave intersections off", field="intersections")
+
+
+WALK_MEMORY = 4
+"""A mesh morph's walks beyond the first (`first_edges`) each take about 1/5 of the memory of the
+morph with one (peak resident growth, measured at 10,000 and 40,000 vertices); counted as 1/4."""
+
+
+def check_walk_memory(n: int, first_edges: int, limits: Limits) -> None:
+    """LimitExceededError when `first_edges` walks of n vertices take the memory of more vertices than
+    `max_vertices` (each walk beyond the first counted as 1/`WALK_MEMORY` of the n)."""
+    size = int(np.ceil(n * (1 + (first_edges - 1) / WALK_MEMORY)))
+    if first_edges > 1 and size > limits.max_vertices:
+        raise LimitExceededError(f"first_edges {first_edges} keeps {first_edges} walks of {n:,} vertices, the memory "
+                                 f"of about {size:,} vertices (each walk beyond the first about 1/{WALK_MEMORY} of a "
+                                 f"morph); the limit is {limits.max_vertices:,} (max_vertices); lower first_edges",
+                                 field="first_edges")
 
 
 def check_coordinates(field: str, *arrays: np.ndarray | None) -> None:
@@ -349,9 +411,20 @@ def mesh_job(spec: MeshSpec, timing: Timing, fmt: str, limits: Limits = Limits()
     check_output(fmt, "mesh", n, times.size, int(spec.faces.shape[0]), limits, orientations=False,
                  extra=_document_bytes(spec, times.size) + (_seam_bytes(spec, times.size) if output(fmt).document
                                                             else 0))
-    check_work(times.size, n, limits, what="vertices")
+    options = resolve_options({k: v for k, v in spec.options.items() if v is not None}, spec.method)
+    decoder = method(spec.method).decoder
+    named = {o.name: options[o.name] for o in decoder.options if o.name != "budget"}
+    check_work(times.size, n, limits, what="vertices", weight=decoder.weight(options), options=named)
+    check_walk_memory(n, options["first_edges"], limits)
+    if spec.intersections:
+        check_reports(fmt)
+        check_contact_work(times.size, n, limits)
     job = MorphJob("mesh", build_mesh(spec, cache=cache), times, timing.fps, fmt, spec.name, None, on_decode,
                    spec.diagnostics or None, timing, spec.document, corner_uvs=spec.corner_uvs)
+    if spec.intersections:
+        job.contacts = ContactReport(spec.faces, spec.pose0, spec.pose1)
+    built = job.morph.decoder  # what only the built decoder knows (the exponential walk's candidates)
+    check_work(times.size, n, limits, what="vertices", weight=built.frame_work() / max(n, 1), options=named)
     _check_not_collapsed(job, spec.pose0, spec.pose1)
     return job
 

@@ -20,6 +20,11 @@ class Auto:
         return Polygon if space.is_polygon else LeastSquares
 
     @classmethod
+    def weight(cls, options):
+        """Before the mesh is known, the costlier of the two (`lsq`'s)."""
+        return LeastSquares.weight(options)
+
+    @classmethod
     def begin(cls, faces, valid, n_vertices, cached, options):
         """`LeastSquares.begin` unless the faces may be a triangulated polygon (n - 2 faces, all valid)."""
         if faces.shape[0] == n_vertices - 2 and valid.all():

@@ -82,6 +82,18 @@ class Decoder(ABC):
         `begun`. None (nothing) by default."""
         return None
 
+    @classmethod
+    def weight(cls, options: dict[str, int]) -> float:
+        """The work of one frame per vertex in the compute budget's unit (one walk of the mesh: 1), from
+        the options alone, before anything is built (`shapespace.jobs.check_work`): by default one walk
+        from each of the `first_edges` root faces."""
+        return float(options["first_edges"])
+
+    def frame_work(self) -> float:
+        """The work of one frame in vertex-frames, once built: `weight` times the vertices, unless the
+        built decoder knows better (`Exponential`: its candidate count)."""
+        return self.weight(self.values) * self.morph.pose0.shape[0]
+
     def cached_part(self) -> Any:
         """What the topology cache keeps of this decoder for the next morph of the same faces
         (`Precompute.solver`), or None."""

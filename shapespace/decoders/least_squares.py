@@ -65,6 +65,12 @@ class LeastSquares(Decoder):
         else:
             self.solver = self._new_solver()
 
+    @classmethod
+    def weight(cls, options):
+        """A walk from each root face, and each refinement iteration about 1.5 walks (a local step and a
+        back-substitution; 0.75 to 1.3 measured at 10,000 and 40,000 vertices): counted as 2."""
+        return float(options["first_edges"] + 2 * options["iterations"])
+
     def _new_solver(self) -> LeastSquaresSolver:
         space = self.morph.space
         return LeastSquaresSolver(space.faces, space.valid, space.n_vertices)

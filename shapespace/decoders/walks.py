@@ -25,6 +25,11 @@ from ..options import BUDGET, CANDIDATES, FIRST_EDGES
 from .base import Decoder
 
 
+CANDIDATES_PER_VERTEX = 8
+"""Candidates of the exponential walk that cost about one vertex of another walk (about 110 ns against
+1 us, measured; rounded towards more work)."""
+
+
 class _Walk(Decoder):
     """A walk of each space of the morph, the results averaged over the spaces."""
 
@@ -61,6 +66,11 @@ class Averaging(_Walk):
     summary = "Section 6, with the candidate budget K"
     options = (CANDIDATES, FIRST_EDGES)
 
+    @classmethod
+    def weight(cls, options):
+        """More candidates cost more per walk, by less than their number (64 cost 2.4 times 4, measured)."""
+        return options["first_edges"] * max(1.0, options["candidates"] / 16)
+
     def walk(self, i, space, point, fallback):
         return space.averaged_walk(point, self.values["candidates"], fallback)
 
@@ -75,6 +85,12 @@ class Exponential(_Walk):
         # each vertex's candidate slots, from the topology alone: refused here, before any geometry
         self.offsets = [np.concatenate([[0], np.cumsum(space.candidate_counts(options["budget"]))]).astype(np.int64)
                         for space in morph.spaces]
+
+    def frame_work(self):
+        """Each walk pairs its candidates: a frame's work is its candidates (`CANDIDATES_PER_VERTEX` to a
+        vertex-frame), and never less than a walk of the vertices."""
+        n = self.morph.pose0.shape[0]
+        return float(sum(max(n, int(offsets[-1]) / CANDIDATES_PER_VERTEX) for offsets in self.offsets))
 
     def walk(self, i, space, point, fallback):
         return space.exponential_walk(point, self.offsets[i], fallback)
