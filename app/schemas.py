@@ -315,6 +315,9 @@ class MorphHeader(BaseModel):
         None, description="skeletons: whether the morph has joint orientations (json, ndjson and sse frames then "
         "carry them; f32 frames never do); absent for meshes")
     faces: list[tuple[int, int, int]] | None = Field(None, description="mesh triangles, caller's vertex order")
+    cache: Literal["hit", "miss", "off"] | None = Field(
+        None, description="meshes: whether the worker's topology cache had the morph's pose-independent part (hit), "
+        "built and kept it (miss), or has no cache (off); absent for skeletons")
     diagnostics: dict[str, Any] = Field(description="what the core found and repaired")
 
 

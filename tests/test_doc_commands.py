@@ -123,6 +123,50 @@ def test_python_example(place, where, code):
     assert run.returncode == 0, f"{where}\n{run.stderr[-3000:]}"
 
 
+OUTPUT_LINE = re.compile(r"^# (?=[\[{\"])")
+"""A comment line that shows what the command above it prints (JSON), ``...`` for what varies."""
+
+
+def documented_outputs() -> list[tuple[str, str, list[str]]]:
+    """(where, command, the lines the docs show it printing) for every command followed by them."""
+    found = []
+    for where, text in blocks("sh"):
+        pending, shown = [], []
+        for line in [*text.splitlines(), ""]:
+            if OUTPUT_LINE.match(line):
+                shown.append(OUTPUT_LINE.sub("", line))
+                continue
+            if shown:
+                found.append((where, commands("\n".join(pending))[-1], shown))
+                pending, shown = [], []
+            pending.append(line)
+    return found
+
+
+OUTPUTS = documented_outputs()
+
+
+def shown_as(shown: str) -> re.Pattern:
+    """The printed line `shown` stands for: itself, each ``...`` any text."""
+    return re.compile(".*?".join(re.escape(part) for part in shown.split("...")))
+
+
+def test_the_output_examples_are_found():
+    assert {c.split()[0] for _, c, _ in OUTPUTS} == {"curl"} and len(OUTPUTS) >= 4
+    assert shown_as('{"a":1,...}').fullmatch('{"a":1,"b":2}') and not shown_as('{"a":1}').fullmatch('{"a":1.0}')
+
+
+@pytest.mark.parametrize("where, command, shown", OUTPUTS, ids=[f"{w}:{c[:40]}" for w, c, _ in OUTPUTS])
+def test_documented_output_is_what_the_command_prints(place, where, command, shown):
+    run = subprocess.run(["bash", "-c", f"set -euo pipefail\n{localised(command, place['url'])}\n"],
+                         cwd=place["cwd"], env=place["env"], capture_output=True, text=True, timeout=300)
+    assert run.returncode == 0, f"{where}: {command}\n{run.stderr[-2000:]}"
+    printed = run.stdout.splitlines()
+    assert len(printed) == len(shown), f"{where}: {len(printed)} lines printed, {len(shown)} shown\n{run.stdout}"
+    for line, expected in zip(printed, shown):
+        assert shown_as(expected).fullmatch(line), f"{where}: shown\n  {expected}\nprinted\n  {line}"
+
+
 def test_what_the_examples_write_is_ignored_by_git(place):
     """Run after the examples (this module's order): every file they left in their folder is one
     git ignores at the repository's root, where a reader runs them."""
