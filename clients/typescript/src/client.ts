@@ -161,6 +161,7 @@ export class Client {
 
   /** POST /v1/skeletons/encode: the shape-space point of a skeleton pose (and of pose1, aligned). */
   encodeSkeleton(request: SkeletonEncodeRequest, options?: CallOptions): Promise<SkeletonEncoding> {
+    knownFields(request, SKELETON_ENCODE_FIELDS, "encodeSkeleton");
     const body = {
       ...topology(request),
       pose0: points(request.pose0, "pose0"),
@@ -172,6 +173,7 @@ export class Client {
 
   /** POST /v1/meshes/encode: the shape-space point of a mesh pose (and of pose1, aligned). */
   async encodeMesh(request: MeshEncodeRequest, options?: CallOptions): Promise<MeshEncoding> {
+    knownFields(request, MESH_ENCODE_FIELDS, "encodeMesh");
     const body = {
       ...meshFaces(request),
       pose0: points(request.pose0, "pose0"),
@@ -251,6 +253,7 @@ export class Client {
   }
 
   private skeletonBody(request: SkeletonMorphRequest | SkeletonDocumentRequest, format: string): string {
+    knownFields(request, SKELETON_MORPH_FIELDS, "a skeleton morph");
     return JSON.stringify({
       ...topology(request),
       pose0: points(request.pose0, "pose0"),
@@ -265,6 +268,7 @@ export class Client {
   }
 
   private meshBody(request: MeshMorphRequest | MeshDocumentRequest, format: string): string {
+    knownFields(request, MESH_MORPH_FIELDS, "a mesh morph");
     return JSON.stringify({
       ...meshFaces(request),
       pose0: points(request.pose0, "pose0"),
@@ -355,6 +359,24 @@ function topology(request: SkeletonEncodeRequest | SkeletonMorphRequest | Skelet
 /** The clip fields given in `request` (undefined ones are left out of the JSON, so the service's defaults apply). */
 function clip(request: { timeline?: string; interpolation?: string; name?: string }): object {
   return { timeline: request.timeline, interpolation: request.interpolation, name: request.name };
+}
+
+const CLIP_FIELDS = ["frames", "times", "align", "fps", "timeline", "interpolation", "name", "format"] as const;
+const SKELETON_ENCODE_FIELDS: readonly string[] = ["parents", "names", "joints", "pose0", "pose1", "align"];
+const MESH_ENCODE_FIELDS: readonly string[] = ["faces", "topology", "pose0", "pose1", "align", "weld"];
+const SKELETON_MORPH_FIELDS: readonly string[] = ["parents", "names", "joints", "pose0", "pose1", ...CLIP_FIELDS];
+const MESH_MORPH_FIELDS: readonly string[] = ["faces", "topology", "pose0", "pose1", "method", "weld", ...MESH_OPTIONS,
+  "intersections", ...CLIP_FIELDS];
+
+/**
+ * TypeError naming the first field of `request` (with a value) that the call does not send, as
+ * the Python client's TypeError and the service's 422 do: a misspelt `frame: 3` is never dropped.
+ */
+function knownFields(request: object, known: readonly string[], call: string): void {
+  const unknown = Object.entries(request).find(([name, value]) => value !== undefined && !known.includes(name));
+  if (unknown !== undefined) {
+    throw new TypeError(`${call} has no field ${JSON.stringify(unknown[0])}; its fields are ${known.join(", ")}`);
+  }
 }
 
 /** The mesh options given in `request` (integers; undefined ones left out, so the service's defaults apply). */

@@ -59,7 +59,7 @@ describe("topology ids", () => {
 
   test("a morph by topology gives the frames of the morph with faces, and sends the header", async () => {
     const mesh = grid(6, 5);
-    const withFaces = await collect(client.morphMesh({ ...mesh, frames: 4 }));
+    const withFaces = await collect(client.morphMesh({ faces: mesh.faces, pose0: mesh.pose0, pose1: mesh.pose1, frames: 4 }));
     assert.equal(sent.at(-1)!.headers[TOPOLOGY_HEADER], sha(mesh.faces)); // computed from the faces
     assert.ok(Array.isArray(sent.at(-1)!.body["faces"]));
     const id = sha(mesh.faces); // the service kept the faces of that morph
