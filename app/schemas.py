@@ -162,6 +162,11 @@ class _Mesh(_Strict):
         WELD_DEFAULT, description="merge vertices coincident in both poses (UV seams); a number is the tolerance")
 
 
+_INTERSECTIONS_HELP = ("report in every frame record the face pairs that pass through each other and those that "
+                       "neither pose has (new_pairs), and a summary in the end record (json, ndjson, sse) or the "
+                       "animation's extras (glb, gltf)")
+
+
 class MeshMorphRequest(_Timing, _Mesh, _JSONMeshOptions):
     """Morph a triangle mesh between two poses (JSON body of POST /v1/meshes/morph)."""
 
@@ -173,6 +178,7 @@ class MeshMorphRequest(_Timing, _Mesh, _JSONMeshOptions):
     ]})
 
     pose1: Annotated[list[Point], Field(min_length=1)]
+    intersections: bool = Field(False, description=_INTERSECTIONS_HELP)
     method: MethodName = DEFAULT_METHOD
 
 
@@ -252,6 +258,7 @@ class MeshUploadForm(_FormMeshOptions):
     file_type: str | None = _parameter("mesh", "file_type")
     target: str | None = _parameter("mesh", "target")
     mesh: str | None = _parameter("mesh", "mesh")
+    intersections: bool = Field(False, description=_INTERSECTIONS_HELP)
 
     @field_validator("weld", mode="before")
     @classmethod
@@ -327,6 +334,20 @@ class MorphFrame(BaseModel):
     positions: list[tuple[float, float, float]]
     orientations: list[tuple[float, float, float, float]] | None = Field(
         None, description="skeletons with orientations: world joint orientations, quaternions [x, y, z, w]")
+    intersections: int | None = Field(
+        None, description="with intersections: how many face pairs of this frame pass through each other")
+    new_intersections: int | None = Field(None, description="with intersections: how many of them neither pose has")
+    new_pairs: list[tuple[int, int]] | None = Field(
+        None, description="with intersections: those pairs, face indices (lower first)")
+
+
+class IntersectionsSummary(BaseModel):
+    """The intersections report of the whole morph (`intersections: true`)."""
+
+    ends: tuple[int, int] = Field(description="face pairs through each other in pose0 and in pose1")
+    frames_with_new: int = Field(description="frames with a pair neither pose has")
+    most_new: int = Field(description="the most such pairs in one frame")
+    frame_most_new: int | None = Field(description="the first frame with that many (null: none)")
 
 
 class StreamError(BaseModel):
@@ -341,6 +362,7 @@ class MorphDocument(BaseModel):
 
     header: MorphHeader
     frames: list[MorphFrame]
+    intersections: IntersectionsSummary | None = Field(None, description="with intersections: the summary")
     error: StreamError | None = None
 
 

@@ -36,7 +36,7 @@ from fastapi.responses import Response, StreamingResponse
 from app.problems import Problem, problem_of
 from shapespace.io.registry import output
 from shapespace.io.streams import Encoder
-from shapespace.jobs import Collected, MorphJob, stream_bytes
+from shapespace.jobs import Collected, MorphJob, stream_bytes, stream_end
 
 log = logging.getLogger("app")
 
@@ -132,7 +132,7 @@ async def frame_stream(job: MorphJob, encoder: Encoder, header: bytes, stats: St
             yield encoder.error(error_record(problem_of(exc)))
             return
         outcome = "streams_completed"
-        yield encoder.end(int(job.times.size))
+        yield stream_end(encoder, job, int(job.times.size))
     finally:
         if pending is not None and not pending.done():
             # the client left: the step in flight finishes on its thread; nobody reads its result

@@ -219,6 +219,10 @@ def build_parser() -> argparse.ArgumentParser:
         options.add_argument(f"--{option.name.replace('_', '-')}", dest=option.name, type=_integer(option.minimum, option.maximum),
                              help=f"{option.help}; {option.minimum}..{option.maximum}, default {option.default} "
                              f"(methods {users})")
+    morph.add_argument("--intersections", action="store_true",
+                       help="mesh: report every frame's face pairs that pass through each other and those neither "
+                       "pose has, and a summary at the end (json, ndjson, sse) or in the animation's extras (glb, "
+                       "gltf); a summary line on stderr (default: off)")
     morph.add_argument("--fps", type=_fps, default=30.0, help="glTF playback rate: frame i at i / fps s (default 30)")
     morph.add_argument("--timeline", choices=TIMELINES, default="uniform",
                        help="where frame i sits on the clip: uniform (i / fps, the default) or times "
@@ -384,7 +388,7 @@ def read_spec(inputs: Inputs, args: argparse.Namespace, *, encode: bool = False)
         return replace(spec, align=args.align)
     weld = WELD_DEFAULT if args.weld is None else args.weld
     return replace(spec, method=getattr(args, "method", DEFAULT_METHOD), align=args.align, weld=weld,
-                   options=_options(args))
+                   options=_options(args), intersections=bool(getattr(args, "intersections", False)))
 
 
 # -- progress -----------------------------------------------------------------------------------
@@ -453,7 +457,7 @@ def _client_call(client: Any, inputs: Inputs, args: argparse.Namespace, transpor
     if inputs.kind == "mesh":
         weld = WELD_DEFAULT if args.weld is None else args.weld
         mesh = {"method": args.method, "weld": weld, "file_type": inputs.params["file_type"], **_options(args),
-                **common}
+                "intersections": bool(args.intersections), **common}
         if "pose1" in inputs.paths:
             return client.morph_mesh_files(inputs.paths["pose0"], inputs.paths["pose1"], **mesh)
         return client.morph_mesh_files(inputs.paths["model"], target=inputs.value("target"),
@@ -491,9 +495,9 @@ def cmd_morph(args: argparse.Namespace) -> int:
     if fmt in DOCUMENTS and not args.output and sys.stdout.isatty():
         raise CLIError(f"{fmt} is a binary/large document: give -o FILE (or redirect stdout)")
     if inputs.kind == "skeleton" and (args.method != DEFAULT_METHOD or _options(args) or args.weld is not None
-                                      or args.file_type):
-        raise CLIError("--method, the method options, --weld and --file-type are mesh options; the input is a "
-                       "skeleton")
+                                      or args.file_type or args.intersections):
+        raise CLIError("--method, the method options, --weld, --file-type and --intersections are mesh options; the "
+                       "input is a skeleton")
     total = _frame_count(args) if args.times is None else len(args.times)
     progress = Progress(total, "morph", enabled=False if args.quiet else None)
     try:
@@ -515,10 +519,12 @@ def _morph_local(args, inputs: Inputs, fmt: str, progress: Progress) -> None:
         Timing(None, tuple(args.times), float(args.fps), *clip)
     build = mesh_job if inputs.kind == "mesh" else skeleton_job
     job = build(spec, timing, fmt, Limits.local(os.environ), on_decode=progress.update)
+    summary = (lambda: None) if job.contacts is None else job.contacts.summary
     if fmt in DOCUMENTS:
         _write_bytes(args.output, job.render())
-        return
-    _write_frames(fmt, args.output, job.header(), job.batches())
+    else:
+        _write_frames(fmt, args.output, job.header(), job.batches(), summary)
+    _say_intersections(summary(), int(job.times.size), progress)
 
 
 def _morph_remote(args, inputs: Inputs, fmt: str, progress: Progress) -> None:
@@ -527,10 +533,29 @@ def _morph_remote(args, inputs: Inputs, fmt: str, progress: Progress) -> None:
     with _client().Client(args.server, args.api_key, timeout=args.timeout) as client:
         stream = _client_call(client, inputs, args, args.transport)
         if fmt in DOCUMENTS:
-            _write_bytes(args.output, stream.download(fmt))
+            data = stream.download(fmt)
+            _write_bytes(args.output, data)
+            extras = Container(data, f"morph.{fmt}", None).raw["animations"][-1].get("extras") or {}
+            _say_intersections(extras.get("shapespace", {}).get("intersections"), _frame_count(args)
+                               if args.times is None else len(args.times), progress)
             return
         with stream:
-            _write_frames(fmt, args.output, _with_uvs(fmt, inputs, args, stream.header), _received(stream, progress))
+            _write_frames(fmt, args.output, _with_uvs(fmt, inputs, args, stream.header), _received(stream, progress),
+                          lambda: stream.intersections)
+        _say_intersections(stream.intersections, stream.frames_read, progress)
+
+
+def _say_intersections(summary: dict[str, Any] | None, frames: int, progress: Progress) -> None:
+    """The intersections report's summary as one line on stderr (nothing when none was asked for)."""
+    if summary is None:
+        return
+    progress.close()
+    ends = summary["ends"]
+    added = (f"{summary['frames_with_new']} of {frames} frames have face pairs through each other that neither pose "
+             f"has (most {summary['most_new']}, first at frame {summary['frame_most_new']})"
+             if summary["frames_with_new"] else f"no frame of {frames} has face pairs through each other that "
+             "neither pose has")
+    print(f"{PROG} morph: intersections: {added}; pose0 has {ends[0]}, pose1 {ends[1]}", file=sys.stderr)
 
 
 def _with_uvs(fmt: str, inputs: Inputs, args, header: dict) -> dict:
@@ -553,7 +578,7 @@ def _received(frames: Iterator[Any], progress: Progress) -> Iterator[Batch]:
     each is written."""
     for f in frames:
         rotations = None if f.orientations is None else f.orientations[None]
-        yield Batch(f.index, np.array([f.t]), f.positions[None], rotations)
+        yield Batch(f.index, np.array([f.t]), f.positions[None], rotations, None if f.report is None else (f.report,))
         progress.update()
 
 
@@ -573,17 +598,20 @@ def _is_folder(output: str) -> bool:
     return Path(output).is_dir() or not Path(output).suffix or output.endswith(("/", os.sep))
 
 
-def _write_frames(fmt: str, output: str | None, header: dict, batches: Iterator[Batch]) -> None:
-    """A stream output's records to `output` (None: stdout), or for obj with a folder one file a frame."""
+def _write_frames(fmt: str, output: str | None, header: dict, batches: Iterator[Batch],
+                  summary: Callable[[], dict | None]) -> None:
+    """A stream output's records to `output` (None: stdout), or for obj with a folder one file a frame;
+    `summary()`, once the batches are drained: the intersections summary of the end record, or None."""
     if fmt == "obj" and output is not None and _is_folder(output):
         _write_obj_folder(Path(output), header, batches)
     else:
-        _write_stream(OUTPUTS[fmt].encoder(), output, header, batches)
+        _write_stream(OUTPUTS[fmt].encoder(), output, header, batches, summary)
 
 
-def _write_stream(encoder: Any, output: str | None, header: dict, batches: Iterator[Batch]) -> None:
+def _write_stream(encoder: Any, output: str | None, header: dict, batches: Iterator[Batch],
+                  summary: Callable[[], dict | None]) -> None:
     """The records of a stream format, as the service sends them: header, each frame
-    (`stream_bytes`), end."""
+    (`stream_bytes`), end (with `summary()`)."""
     stream = sys.stdout.buffer if output is None else open(output, "wb")
     try:
         stream.write(encoder.header(header))
@@ -591,7 +619,7 @@ def _write_stream(encoder: Any, output: str | None, header: dict, batches: Itera
         for batch in batches:
             stream.write(stream_bytes(encoder, batch))
             count += batch.times.size
-        stream.write(encoder.end(count))
+        stream.write(encoder.end(count, summary()))
         stream.flush()
     finally:
         if output is not None:

@@ -17,6 +17,7 @@ the exact test.
 from __future__ import annotations
 
 import operator
+from typing import Any
 
 import ipctk
 import numpy as np
@@ -119,3 +120,40 @@ def new_pairs(pairs: np.ndarray, *ends: np.ndarray) -> np.ndarray:
     pairs) has: the intersections the morph added."""
     known = {tuple(p) for end in ends for p in np.asarray(end).tolist()}
     return np.array([p for p in np.asarray(pairs).tolist() if tuple(p) not in known], dtype=np.int64).reshape(-1, 2)
+
+
+class ContactReport:
+    """What the `intersections` option reports of a mesh morph, faces (m, 3) between poses pose0
+    and pose1 (n, 3): per frame the face pairs that pass through each other and those of them
+    that neither pose has (new), kept by frame index for the end's summary and a document's
+    extras. The poses' own pairs are found once, here."""
+
+    def __init__(self, faces: np.ndarray, pose0: np.ndarray, pose1: np.ndarray):
+        self.check = SelfIntersections(faces)
+        self.ends = (self.check(pose0), self.check(pose1))
+        self._known = {tuple(p) for end in self.ends for p in end.tolist()}
+        self.counts: dict[int, tuple[int, int]] = {}
+
+    def frame(self, index: int, vertices: np.ndarray, end: int | None = None) -> dict[str, Any]:
+        """The record fields of frame `index` at `vertices` (n, 3): "intersections" (the pairs
+        through each other), "new_intersections" and "new_pairs" (k, 2) face index pairs, lower
+        first. `end` 0 or 1: the frame is that pose (its pairs are known, none new)."""
+        pairs = self.ends[end] if end is not None else self.check(vertices)
+        new = [p for p in pairs.tolist() if tuple(p) not in self._known]
+        self.counts[index] = (len(pairs), len(new))
+        return {"intersections": len(pairs), "new_intersections": len(new), "new_pairs": new}
+
+    def summary(self) -> dict[str, Any]:
+        """The report of every frame seen so far: the poses' own counts ("ends"), how many frames
+        have new pairs, the most new pairs of one frame and the first frame that has that many."""
+        order = sorted(self.counts)
+        new = [self.counts[i][1] for i in order]
+        most = max(new, default=0)
+        return {"ends": [len(end) for end in self.ends], "frames_with_new": sum(1 for k in new if k),
+                "most_new": most, "frame_most_new": order[new.index(most)] if most else None}
+
+    def per_frame(self) -> dict[str, Any]:
+        """The summary with every frame's counts, in frame order: a document's extras."""
+        order = sorted(self.counts)
+        return {**self.summary(), "intersections": [self.counts[i][0] for i in order],
+                "new_intersections": [self.counts[i][1] for i in order]}

@@ -153,6 +153,8 @@ class MeshSpec:
     align: bool = True
     weld: bool | float = WELD_DEFAULT
     options: dict[str, Any] = field(default_factory=dict)
+    intersections: bool = False
+    """report every frame's self-intersecting face pairs and those neither pose has (`shapespace.contact`)"""
     name: str = "mesh-morph"
     source: str = "pose0"
     diagnostics: dict[str, Any] = field(default_factory=dict)

@@ -49,6 +49,7 @@ CASES = {
     "--budget": (("MULTI", "--mesh", "third", "--frames", 3, "--method", "exponential"), ("--budget", 1)),
     "--iterations": (HAND, ("--iterations", 2)),
     "--first-edges": (HAND, ("--first-edges", 2)),
+    "--intersections": ((HAND0, HAND10, "--times", "0,0.75,1"), ("--intersections",)),
     "--fps": (HAND, ("--fps", 12)),
     "--timeline": ((HAND0, HAND10, "--times", "0,0.3,1"), ("--timeline", "times")),
     "--interpolation": (HAND, ("--interpolation", "LINEAR")),

@@ -34,10 +34,13 @@ def gltf_bytes(kind: str, n: int, k: int, faces: int, orientations: bool) -> int
 
 def clip(job) -> dict:
     """The job's clip as writer keywords: key times on the timeline, the closing key at
-    frames / fps, the interpolation, the animation's name and its extras (fps, timeline, frames)."""
+    frames / fps, the interpolation, the animation's name and its extras (fps, timeline, frames, and
+    the intersections report when the job made one: `ContactReport.per_frame`)."""
     seconds, duration = job.key_times()
     extras = {"shapespace": {"fps": float(job.fps), "timeline": job.timing.timeline, "frames": int(job.times.size),
                              "times": [float(t) for t in job.times], "interpolation": job.interpolation}}
+    if job.contacts is not None:
+        extras["shapespace"]["intersections"] = job.contacts.per_frame()
     return {"times": seconds, "duration": duration, "interpolation": job.interpolation,
             "animation_name": job.animation, "extras": extras}
 
@@ -62,7 +65,8 @@ _ANIMATION = ("an animation at fps: meshes as one morph target per frame stepped
 
 DOCUMENT_OUTPUTS: dict[str, Output] = {o.name: o for o in (
     Output("glb", "model/gltf-binary", f"binary glTF 2.0: {_ANIMATION}", glb_bytes,
-           {"type": "string", "format": "binary"}, write=_writer(True), suffixes=(".glb",)),
+           {"type": "string", "format": "binary"}, write=_writer(True), suffixes=(".glb",), reports=True),
     Output("gltf", "model/gltf+json", f"glTF 2.0 JSON with the buffer embedded: {_ANIMATION}", gltf_bytes,
-           {"type": "object"}, write=_writer(False), suffixes=(".gltf",), carries=lambda size: size * 4 // 3 + 4),
+           {"type": "object"}, write=_writer(False), suffixes=(".gltf",), carries=lambda size: size * 4 // 3 + 4,
+           reports=True),
 )}

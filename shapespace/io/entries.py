@@ -39,6 +39,9 @@ class Output:
     suffixes: tuple[str, ...] = ()
     carries: Callable[[int], int] = int
     """for a document: what bytes of an input document it carries come to in it (base64 for .gltf)"""
+    reports: bool = False
+    """True when it carries a mesh morph's intersections report (`MeshSpec.intersections`): frame records'
+    fields and the end's summary, or the animation's extras"""
     header: Callable[..., dict] | None = None
     """for an encoder that draws a mesh's UVs: corner UVs (m, 3, 2) -> what the header record it gets adds
     (`MorphJob.header`; the encoder keeps it out of the bytes of its header)"""

@@ -84,11 +84,12 @@ class OBJEncoder(Encoder):
         return (b"# shapespace " + orjson.dumps(shown, option=orjson.OPT_SERIALIZE_NUMPY) + b"\n"
                 + texcoord_lines(head).encode())
 
-    def frame(self, index: int, t: float, positions: np.ndarray, orientations: np.ndarray | None = None) -> bytes:
-        """Positions (and a mesh's normals) only: OBJ has no joint orientations."""
+    def frame(self, index: int, t: float, positions: np.ndarray, orientations: np.ndarray | None = None,
+              report: dict | None = None) -> bytes:
+        """Positions (and a mesh's normals) only: OBJ has no joint orientations and no reports."""
         return frame_text(index, t, np.asarray(positions), self.head, index * self.count, texcoords=False).encode()
 
-    def end(self, frames: int) -> bytes:
+    def end(self, frames: int, summary: dict | None = None) -> bytes:
         return f"# end {frames} frames\n".encode()
 
     def error(self, record: dict) -> bytes:

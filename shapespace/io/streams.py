@@ -65,11 +65,18 @@ def _padded(data: bytes) -> bytes:
     return data + b" " * (-len(data) % 4)
 
 
-def _frame_record(record: dict[str, Any], positions: np.ndarray, orientations: np.ndarray | None) -> dict[str, Any]:
+def _frame_record(record: dict[str, Any], positions: np.ndarray, orientations: np.ndarray | None,
+                  report: dict[str, Any] | None) -> dict[str, Any]:
     record["positions"] = positions
     if orientations is not None:
         record["orientations"] = orientations
+    if report is not None:
+        record.update(report)
     return record
+
+
+def _end_record(frames: int, summary: dict[str, Any] | None) -> dict[str, Any]:
+    return {"type": "end", "frames": frames, **({} if summary is None else {"intersections": summary})}
 
 
 class Encoder(ABC):
@@ -82,13 +89,16 @@ class Encoder(ABC):
         formats whose header is JSON."""
 
     @abstractmethod
-    def frame(self, index: int, t: float, positions: np.ndarray, orientations: np.ndarray | None = None) -> bytes:
+    def frame(self, index: int, t: float, positions: np.ndarray, orientations: np.ndarray | None = None,
+              report: dict[str, Any] | None = None) -> bytes:
         """One frame: its index, its time, its (n, 3) float64 positions and, for a skeleton
-        with orientations, its (n, 4) unit quaternions xyzw."""
+        with orientations, its (n, 4) unit quaternions xyzw; `report`: further fields of its
+        record (`shapespace.contact.ContactReport.frame`), for the formats that carry them."""
 
     @abstractmethod
-    def end(self, frames: int) -> bytes:
-        """The closing record after the last frame."""
+    def end(self, frames: int, summary: dict[str, Any] | None = None) -> bytes:
+        """The closing record after the last frame; `summary`: the intersections report's
+        (`ContactReport.summary`), for the formats that carry it."""
 
     @abstractmethod
     def error(self, record: dict) -> bytes:
@@ -101,12 +111,13 @@ class JSONEncoder(Encoder):
     def header(self, head: dict, written: dict | None = None) -> bytes:
         return b'{"header":' + _header_json(head, written) + b',"frames":['
 
-    def frame(self, index: int, t: float, positions: np.ndarray, orientations: np.ndarray | None = None) -> bytes:
-        record = _json(_frame_record({"index": index, "t": t}, positions, orientations))
+    def frame(self, index: int, t: float, positions: np.ndarray, orientations: np.ndarray | None = None,
+              report: dict[str, Any] | None = None) -> bytes:
+        record = _json(_frame_record({"index": index, "t": t}, positions, orientations, report))
         return record if index == 0 else b"," + record
 
-    def end(self, frames: int) -> bytes:
-        return b"]}"
+    def end(self, frames: int, summary: dict[str, Any] | None = None) -> bytes:
+        return b"]}" if summary is None else b'],"intersections":' + _json(summary) + b"}"
 
     def error(self, record: dict) -> bytes:
         return b'],"error":' + _json(record) + b"}"
@@ -118,11 +129,12 @@ class NDJSONEncoder(Encoder):
     def header(self, head: dict, written: dict | None = None) -> bytes:
         return _header_json(head, written) + b"\n"
 
-    def frame(self, index: int, t: float, positions: np.ndarray, orientations: np.ndarray | None = None) -> bytes:
-        return _json(_frame_record({"type": "frame", "index": index, "t": t}, positions, orientations)) + b"\n"
+    def frame(self, index: int, t: float, positions: np.ndarray, orientations: np.ndarray | None = None,
+              report: dict[str, Any] | None = None) -> bytes:
+        return _json(_frame_record({"type": "frame", "index": index, "t": t}, positions, orientations, report)) + b"\n"
 
-    def end(self, frames: int) -> bytes:
-        return _json({"type": "end", "frames": frames}) + b"\n"
+    def end(self, frames: int, summary: dict[str, Any] | None = None) -> bytes:
+        return _json(_end_record(frames, summary)) + b"\n"
 
     def error(self, record: dict) -> bytes:
         return _json(record) + b"\n"
@@ -138,12 +150,13 @@ class SSEEncoder(NDJSONEncoder):
     def header(self, head: dict, written: dict | None = None) -> bytes:
         return self._event("header", super().header(head, written))
 
-    def frame(self, index: int, t: float, positions: np.ndarray, orientations: np.ndarray | None = None) -> bytes:
-        line = super().frame(index, t, positions, orientations)
+    def frame(self, index: int, t: float, positions: np.ndarray, orientations: np.ndarray | None = None,
+              report: dict[str, Any] | None = None) -> bytes:
+        line = super().frame(index, t, positions, orientations, report)
         return b"id: " + str(index).encode() + b"\n" + self._event("frame", line)
 
-    def end(self, frames: int) -> bytes:
-        return self._event("end", super().end(frames))
+    def end(self, frames: int, summary: dict[str, Any] | None = None) -> bytes:
+        return self._event("end", super().end(frames, summary))
 
     def error(self, record: dict) -> bytes:
         return self._event("error", super().error(record))
@@ -159,13 +172,14 @@ class F32Encoder(Encoder):
         text = _padded(_header_json(head, written))
         return self.MAGIC + struct.pack("<I", len(text)) + text
 
-    def frame(self, index: int, t: float, positions: np.ndarray, orientations: np.ndarray | None = None) -> bytes:
-        """Positions only: orientations are not part of the f32 layout (the header's
+    def frame(self, index: int, t: float, positions: np.ndarray, orientations: np.ndarray | None = None,
+              report: dict[str, Any] | None = None) -> bytes:
+        """Positions only: orientations and reports are not part of the f32 layout (the header's
         ``"orientations"`` says whether the morph has them; ask json, ndjson or sse for them)."""
         data = np.ascontiguousarray(positions, dtype="<f4").tobytes()
         return struct.pack("<IIIId", self.FRAME, 16 + len(data), index, 0, t) + data
 
-    def end(self, frames: int) -> bytes:
+    def end(self, frames: int, summary: dict[str, Any] | None = None) -> bytes:
         return struct.pack("<III", self.END, 4, frames)
 
     def error(self, record: dict) -> bytes:
@@ -192,13 +206,14 @@ _SSF1 = {"type": "string", "format": "binary", "description": (
 
 STREAM_OUTPUTS: dict[str, Output] = {o.name: o for o in (
     Output("json", "application/json", 'one document {"header", "frames": [{"index", "t", "positions"}]}',
-           text_bytes, {"$ref": "#/components/schemas/MorphDocument"}, encoder=JSONEncoder, suffixes=(".json",)),
+           text_bytes, {"$ref": "#/components/schemas/MorphDocument"}, encoder=JSONEncoder, suffixes=(".json",),
+           reports=True),
     Output("ndjson", "application/x-ndjson", "a header record, one frame record per frame as it is decoded, "
            "then end (or a final error)", text_bytes, _RECORDS, encoder=NDJSONEncoder,
            aliases=("application/jsonl", "application/jsonlines", "application/x-jsonlines"),
-           suffixes=(".ndjson", ".jsonl")),
+           suffixes=(".ndjson", ".jsonl"), reports=True),
     Output("sse", "text/event-stream", "the same records as server-sent events", text_bytes, _SSE_EVENT,
-           encoder=SSEEncoder, suffixes=(".sse",)),
+           encoder=SSEEncoder, suffixes=(".sse",), reports=True),
     Output("f32", "application/octet-stream", "little-endian binary framing: JSON header, then per frame "
            "index, t and float32 positions; for large meshes", f32_bytes, _SSF1, encoder=F32Encoder,
            suffixes=(".f32", ".ssf")),

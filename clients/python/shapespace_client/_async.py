@@ -195,7 +195,7 @@ class AsyncClient(BaseClient):
                    weld: bool | float = True, candidates: int | None = None,
                    iterations: int | None = None, first_edges: int | None = None, budget: int | None = None,
                    fps: float = 30.0, format: str | None = None, timeline: str | None = None,
-                   interpolation: str | None = None, name: str | None = None) -> AsyncFrameStream:
+                   interpolation: str | None = None, name: str | None = None, intersections: bool = False) -> AsyncFrameStream:
         """Morph a triangle mesh between two poses: a stream of `Frame` (vertex positions).
 
         Parameters
@@ -244,6 +244,11 @@ class AsyncClient(BaseClient):
             The animation's name in glTF output and in every header (default ``shapespace-morph``).
 
             These three are sent only when given.
+        intersections : bool
+            Report self-intersections: every `Frame` gets a ``report`` (face pairs through each
+            other, and those neither pose has), the stream's ``intersections`` the summary at its
+            end, a glTF document the counts in its animation's extras; the auto format is then
+            NDJSON (f32 cannot carry them). Sent only when True.
 
         Returns
         -------
@@ -253,7 +258,7 @@ class AsyncClient(BaseClient):
             faces, pose0, pose1, frames=frames, times=times, method=method, align=align, weld=weld,
             fps=fps, format=format, options=dict(candidates=candidates, iterations=iterations,
                                                  first_edges=first_edges, budget=budget),
-            clip=dict(timeline=timeline, interpolation=interpolation, name=name)))
+            clip=dict(timeline=timeline, interpolation=interpolation, name=name), intersections=intersections))
 
     def morph_mesh_files(self, path0: FileSource, path1: FileSource | None = None, *, frames: int | None = None,
                          times: Sequence[float] | None = None, method: str = "auto", align: bool = True,
@@ -262,7 +267,7 @@ class AsyncClient(BaseClient):
                          fps: float = 30.0, target: str | int | None = None, mesh: str | int | None = None,
                          file_type: str | None = None,
                          format: str | None = None, timeline: str | None = None,
-                   interpolation: str | None = None, name: str | None = None) -> AsyncFrameStream:
+                   interpolation: str | None = None, name: str | None = None, intersections: bool = False) -> AsyncFrameStream:
         """Morph a mesh given as files: two poses (OBJ, PLY, OFF, STL, GLB, glTF), or one
         glTF/GLB with morph targets.
 
@@ -323,6 +328,11 @@ class AsyncClient(BaseClient):
             The animation's name in glTF output and in every header (default ``shapespace-morph``).
 
             These three are sent only when given.
+        intersections : bool
+            Report self-intersections: every `Frame` gets a ``report`` (face pairs through each
+            other, and those neither pose has), the stream's ``intersections`` the summary at its
+            end, a glTF document the counts in its animation's extras; the auto format is then
+            NDJSON (f32 cannot carry them). Sent only when True.
 
         Returns
         -------
@@ -332,7 +342,7 @@ class AsyncClient(BaseClient):
             path0, path1, target=target, mesh=mesh, file_type=file_type, frames=frames, times=times, method=method,
             align=align, weld=weld, fps=fps, format=format,
             options=dict(candidates=candidates, iterations=iterations, first_edges=first_edges, budget=budget),
-            clip=dict(timeline=timeline, interpolation=interpolation, name=name)))
+            clip=dict(timeline=timeline, interpolation=interpolation, name=name), intersections=intersections))
 
     def morph_skeleton_file(self, path: FileSource, *, frame0: int | None = None, frame1: int | None = None,
                             time0: float | None = None, time1: float | None = None,

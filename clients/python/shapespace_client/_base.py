@@ -162,7 +162,8 @@ def _mesh_options(options: Mapping[str, Any] | None) -> dict[str, int]:
 
 
 def _stream_format(fmt: str | None, count: int | None, threshold: int) -> str:
-    """The stream format: `fmt` if given, else f32 above `threshold` points, else ndjson."""
+    """The stream format: `fmt` if given, else f32 above `threshold` points, else ndjson (`count`
+    None: ndjson; an intersections report, which f32 cannot carry, asks that way)."""
     if fmt is None or fmt == "auto":
         return "f32" if count is not None and count > threshold else "ndjson"
     if fmt in DOCUMENT_FORMATS:
@@ -465,26 +466,31 @@ class BaseClient:
                             json=body)
 
     def _mesh_request(self, faces, pose0, pose1, *, frames, times, method, align, weld, fps, format,
-                      options: Mapping[str, Any] | None = None, clip: Mapping[str, Any] | None = None
-                      ) -> MorphRequest:
+                      options: Mapping[str, Any] | None = None, clip: Mapping[str, Any] | None = None,
+                      intersections: bool = False) -> MorphRequest:
         pose0 = _points("pose0", pose0)
         faces = _indices("faces", faces, 3)
         body: dict[str, Any] = {"faces": faces, "pose0": pose0, "pose1": _points("pose1", pose1),
                                 **_timing(frames, times), "method": method, "align": bool(align),
                                 "weld": weld if isinstance(weld, bool) else float(weld), "fps": float(fps),
                                 **_mesh_options(options), **_clip(**(clip or {}))}
-        return MorphRequest("mesh", "/v1/meshes/morph", _stream_format(format, len(pose0), self.F32_THRESHOLD),
+        if intersections:
+            body["intersections"] = True
+        return MorphRequest("mesh", "/v1/meshes/morph",
+                            _stream_format(format, None if intersections else len(pose0), self.F32_THRESHOLD),
                             json=body, topology=topology_id(faces))
 
     def _mesh_files_request(self, path0, path1, *, target, mesh, file_type, frames, times, method, align, weld, fps,
                             format, options: Mapping[str, Any] | None = None,
-                            clip: Mapping[str, Any] | None = None) -> MorphRequest:
+                            clip: Mapping[str, Any] | None = None, intersections: bool = False) -> MorphRequest:
         fields = {k: _form_value(v) for k, v in _timing(frames, times).items()}
         fields.update(_clip(**(clip or {})))
         fields.update(method=method, align=_form_value(bool(align)), weld=_form_value(weld), fps=_form_value(fps))
         fields.update({name: str(value) for name, value in _mesh_options(options).items()})
         if file_type is not None:
             fields["file_type"] = str(file_type)
+        if intersections:
+            fields["intersections"] = "true"
         first = read_upload(path0)
         if path1 is None:
             if (file_type or _suffix(first[0])) not in GLTF_SUFFIXES:
@@ -498,7 +504,7 @@ class BaseClient:
             if target is not None or mesh is not None:
                 raise ValueError("target and mesh go with one glTF/GLB file that has morph targets, not with two files")
             files = [("pose0", first), ("pose1", read_upload(path1))]
-        count = count_vertices(first[0], first[1], file_type)
+        count = None if intersections else count_vertices(first[0], first[1], file_type)
         return MorphRequest("mesh", "/v1/meshes/morph", _stream_format(format, count, self.F32_THRESHOLD),
                             fields=fields, files=files)
 

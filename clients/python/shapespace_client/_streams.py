@@ -101,6 +101,13 @@ class _StreamBase:
         return self._reader is not None and self._reader.done
 
     @property
+    def intersections(self) -> dict[str, Any] | None:
+        """With ``intersections=True``, once the stream is done: the end record's summary (``ends``,
+        the pairs through each other in pose0 and pose1; ``frames_with_new``; ``most_new``;
+        ``frame_most_new``); else None."""
+        return None if self._reader is None or self._reader.end is None else self._reader.end.get("intersections")
+
+    @property
     def response(self) -> httpx.Response | None:
         """The httpx response (status, headers) once open; its body belongs to the stream."""
         return self._response

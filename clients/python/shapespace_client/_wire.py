@@ -56,12 +56,17 @@ class Frame:
     orientations : numpy.ndarray or None
         (n, 4) joint orientations as quaternions (x, y, z, w) when the service sends them,
         else None (the current service sends positions only).
+    report : dict or None
+        With ``intersections=True``: ``intersections`` (face pairs of this frame that pass
+        through each other), ``new_intersections`` (of those, the ones neither pose has) and
+        ``new_pairs`` (those pairs of face indices); else None.
     """
 
     index: int
     t: float
     positions: np.ndarray
     orientations: np.ndarray | None = None
+    report: dict | None = None
 
     def __repr__(self) -> str:
         p = self.positions
@@ -72,6 +77,9 @@ class Frame:
 END = object()
 """Returned by `StreamReader.next` once the end record has been read."""
 
+REPORT_FIELDS = ("intersections", "new_intersections", "new_pairs")
+"""The fields of a frame record that make its `Frame.report` (a morph asked with intersections)."""
+
 
 def _frame_from_record(record: dict) -> Frame:
     positions = np.asarray(record["positions"], dtype=np.float64)
@@ -80,7 +88,8 @@ def _frame_from_record(record: dict) -> Frame:
     orientations = record.get("orientations")
     if orientations is not None:
         orientations = np.asarray(orientations, dtype=np.float64).reshape(-1, 4)
-    return Frame(int(record["index"]), float(record["t"]), positions, orientations)
+    report = {key: record[key] for key in REPORT_FIELDS if key in record} or None
+    return Frame(int(record["index"]), float(record["t"]), positions, orientations, report)
 
 
 class _Decoder(abc.ABC):
@@ -292,7 +301,10 @@ class JSONDocumentDecoder(_Decoder):
         if doc.get("error") is not None:
             out.append(("error", doc["error"]))
         else:
-            out.append(("end", {"type": "end", "frames": len(doc["frames"])}))
+            end = {"type": "end", "frames": len(doc["frames"])}
+            if doc.get("intersections") is not None:
+                end["intersections"] = doc["intersections"]
+            out.append(("end", end))
         return out
 
 
@@ -311,6 +323,7 @@ class StreamReader:
         self.header: dict | None = None
         self.frames = 0
         self.done = False
+        self.end: dict | None = None
 
     def feed(self, chunk: bytes) -> None:
         """Hand over the next chunk of the body."""
@@ -374,6 +387,7 @@ class StreamReader:
                     raise self._fail(f"the end record says {value.get('frames')} frames; {self._expected()} "
                                      "were received")
                 self.done = True
+                self.end = value
                 return END
             if kind == "error":
                 raise self._error(value)

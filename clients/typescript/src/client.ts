@@ -214,7 +214,8 @@ export class Client {
    */
   morphMesh(request: MeshMorphRequest, options?: CallOptions): MorphStream<MeshHeader> {
     const format = request.format === undefined || request.format === "auto"
-      ? (pointCount(request.pose0) > F32_THRESHOLD ? "f32" : "ndjson") : request.format;
+      ? (pointCount(request.pose0) > F32_THRESHOLD && request.intersections !== true ? "f32" : "ndjson")
+      : request.format;
     if (format !== "f32" && format !== "ndjson") {
       throw new TypeError(`morphMesh streams ndjson or f32, not ${String(format)}: use download() for glb/gltf`);
     }
@@ -279,6 +280,7 @@ export class Client {
       align: request.align,
       weld: request.weld,
       ...meshOptions(request),
+      intersections: request.intersections === true ? true : undefined,
       fps: request.fps,
       ...clip(request),
       format,

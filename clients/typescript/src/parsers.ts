@@ -12,12 +12,12 @@
  */
 
 import { type ErrorRecord, StreamError } from "./errors.js";
-import type { Frame, MorphHeader } from "./types.js";
+import type { Frame, FrameReport, IntersectionsSummary, MorphHeader } from "./types.js";
 
 export type StreamRecord =
   | { type: "header"; header: MorphHeader }
   | { type: "frame"; frame: Frame }
-  | { type: "end"; frames: number }
+  | { type: "end"; frames: number; intersections?: IntersectionsSummary }
   | { type: "error"; error: ErrorRecord };
 
 export interface RecordParser {
@@ -174,6 +174,13 @@ export class NDJSONParser implements RecordParser {
         if (record["orientations"] !== undefined && record["orientations"] !== null) {
           frame.orientations = flatten(record["orientations"], this.count, 4, "orientations", this.frames);
         }
+        if (typeof record["intersections"] === "number") {
+          frame.report = {
+            intersections: record["intersections"],
+            new_intersections: record["new_intersections"],
+            new_pairs: record["new_pairs"],
+          } as FrameReport;
+        }
         this.frames++;
         out.push({ type: "frame", frame });
         return;
@@ -181,7 +188,10 @@ export class NDJSONParser implements RecordParser {
       case "end": {
         this.finished = true;
         const frames = record["frames"];
-        out.push({ type: "end", frames: typeof frames === "number" ? frames : -1 });
+        const end: { type: "end"; frames: number; intersections?: IntersectionsSummary } =
+          { type: "end", frames: typeof frames === "number" ? frames : -1 };
+        if (isObject(record["intersections"])) end.intersections = record["intersections"] as unknown as IntersectionsSummary;
+        out.push(end);
         return;
       }
       case "error":

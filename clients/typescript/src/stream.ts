@@ -8,7 +8,7 @@
 
 import { type ErrorRecord, StreamError, TransportError } from "./errors.js";
 import { F32Parser, NDJSONParser, type RecordParser, type StreamRecord } from "./parsers.js";
-import type { Frame, MorphHeader, StreamFormat } from "./types.js";
+import type { Frame, IntersectionsSummary, MorphHeader, StreamFormat } from "./types.js";
 
 const noop = (): void => {};
 
@@ -26,6 +26,8 @@ export class MorphStream<H extends MorphHeader = MorphHeader> implements AsyncIt
   framesReceived = 0;
   /** True once the end record was read and checked. */
   completed = false;
+  /** With `intersections: true`, once completed: the end record's summary. */
+  intersections: IntersectionsSummary | undefined;
 
   private readonly controller = new AbortController();
   private readonly parser: RecordParser;
@@ -141,6 +143,7 @@ export class MorphStream<H extends MorphHeader = MorphHeader> implements AsyncIt
                 + `${this.framesReceived} arrived`, this.framesReceived));
             }
             this.completed = true;
+            this.intersections = record.intersections;
             this.close(false);
             return { done: true, value: undefined };
           case "error":

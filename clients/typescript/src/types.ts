@@ -98,7 +98,13 @@ export type MeshMorphRequest = Timing & CommonMorph & MeshOptions & MeshFaces & 
   method?: string;
   /** Merge vertices that coincide in both poses (UV seams); a number is the tolerance; default true (the service's). */
   weld?: boolean | number;
-  /** "auto" (default): f32 above 5,000 vertices, else ndjson. */
+  /**
+   * Report self-intersections (default false): every frame gets a `report`, the stream's `intersections`
+   * the summary at its end, a glTF document the counts in its animation's extras. The auto format is
+   * then ndjson (f32 cannot carry them).
+   */
+  intersections?: boolean;
+  /** "auto" (default): f32 above 5,000 vertices (ndjson with `intersections`), else ndjson. */
   format?: StreamFormat | "auto";
 };
 
@@ -163,6 +169,30 @@ export interface Frame {
   positions: Float32Array;
   /** count * 4 quaternion components (x, y, z, w), only when the service sends joint orientations. */
   orientations?: Float32Array;
+  /** With `intersections: true`: this frame's self-intersections. */
+  report?: FrameReport;
+}
+
+/** A frame's self-intersections (a mesh morph asked with `intersections: true`). */
+export interface FrameReport {
+  /** Face pairs of this frame that pass through each other. */
+  intersections: number;
+  /** Of those, the pairs neither pose has: what the morph added. */
+  new_intersections: number;
+  /** Those pairs, face indices of the header's faces, lower first. */
+  new_pairs: Array<[number, number]>;
+}
+
+/** The end record's summary of a morph asked with `intersections: true`. */
+export interface IntersectionsSummary {
+  /** Face pairs through each other in pose0 and in pose1. */
+  ends: [number, number];
+  /** Frames with a pair neither pose has. */
+  frames_with_new: number;
+  /** The most such pairs in one frame. */
+  most_new: number;
+  /** The first frame with that many, null when none adds any. */
+  frame_most_new: number | null;
 }
 
 export interface Health {

@@ -316,3 +316,57 @@ describe("cancellation", () => {
     assert.equal(frames.length, 2);
   });
 });
+
+/** A 7 x 5 sheet over [0, 1]^2 with the part beyond x = hinge turned by `angle` about the line x = hinge. */
+function foldedSheet(hinge: number, angle: number): { faces: Array<[number, number, number]>; pose: Array<[number, number, number]> } {
+  const pose: Array<[number, number, number]> = [];
+  for (let i = 0; i <= 6; i++) {
+    for (let j = 0; j <= 4; j++) {
+      const x = i / 6, y = j / 4, dx = x - hinge;
+      pose.push(dx > 1e-12 ? [hinge + dx * Math.cos(angle), y, dx * Math.sin(angle)] : [x, y, 0]);
+    }
+  }
+  const faces: Array<[number, number, number]> = [];
+  for (let i = 0; i < 6; i++) {
+    for (let j = 0; j < 4; j++) {
+      const a = i * 5 + j, b = a + 5, c = b + 1, d = a + 1;
+      faces.push([a, b, c], [a, c, d]);
+    }
+  }
+  return { faces, pose };
+}
+
+describe("intersections", () => {
+  const { faces, pose: pose0 } = foldedSheet(0.4, 3.35);
+  const pose1 = foldedSheet(0.4, 1.2).pose;
+  const times = [0, 1 / 6, 2 / 6, 0.5, 4 / 6, 5 / 6, 1];
+
+  test("every frame carries its report and the stream the summary", async () => {
+    const stream = client.morphMesh({ faces, pose0, pose1, times, intersections: true, method: "lsq" });
+    const reports = [];
+    for await (const frame of stream) reports.push(frame.report!);
+    assert.equal(stream.format, "ndjson");
+    const added = reports.map((r) => r.new_intersections);
+    assert.ok(Math.max(...added) > 0, "lsq folds the sheet through itself between these poses");
+    for (const report of reports) {
+      assert.equal(report.new_pairs.length, report.new_intersections);
+      assert.ok(report.new_intersections <= report.intersections);
+      for (const [f, g] of report.new_pairs) {
+        assert.ok(f < g && !faces[f]!.some((v) => faces[g]!.includes(v)), "pairs share no vertex, lower first");
+      }
+    }
+    assert.deepEqual([added[0], added[added.length - 1]], [0, 0]);
+    const most = Math.max(...added);
+    assert.deepEqual(stream.intersections, {
+      ends: [reports[0]!.intersections, reports[reports.length - 1]!.intersections],
+      frames_with_new: added.filter((k) => k > 0).length, most_new: most, frame_most_new: added.indexOf(most),
+    });
+  });
+
+  test("without it frames have no report; f32 cannot carry one (422 naming the field)", async () => {
+    const { frames } = await client.morphMesh({ faces, pose0, pose1, times }).collect();
+    assert.ok(frames.every((frame) => frame.report === undefined));
+    await assert.rejects(client.morphMesh({ faces, pose0, pose1, times, intersections: true, format: "f32" }).header,
+      (e: unknown) => e instanceof APIError && e.status === 422 && e.field === "intersections");
+  });
+});
