@@ -100,10 +100,15 @@ def quaternions(seed: int) -> list[list[float]]:
     return (q / np.linalg.norm(q, axis=1, keepdims=True)).tolist()
 
 
+LOOPING = "json-LINEAR"
+"""the case whose clip is named to loop in Godot (a name that begins or ends with loop or cycle)"""
+
+
 def json_body(interpolation: str, fmt: str) -> dict:
     return {"joints": [{"name": n, "parent": p} for n, p in JOINTS], "pose0": POSE0, "pose1": POSE1,
             "rotations0": quaternions(0), "rotations1": quaternions(1), "frames": FRAMES, "fps": FPS,
-            "interpolation": interpolation, "format": fmt}
+            "interpolation": interpolation, "format": fmt,
+            **({"name": "idle-loop"} if f"json-{interpolation}" == LOOPING else {})}
 
 
 def godot() -> tuple[str | None, str]:
@@ -206,7 +211,7 @@ def played(tmp_path_factory) -> dict[str, Played]:
     env = godot_env(scratch / "home")
     started = time.monotonic()
     run = subprocess.run([binary, "--path", str(project), "--export-pack", "pack", str(scratch / "morphs.pck")],
-                         capture_output=True, text=True, timeout=300, env=env)
+                         capture_output=True, text=True, timeout=300, env=env, stdin=subprocess.DEVNULL)
     imported = time.monotonic() - started
     assert run.returncode == 0, run.stdout[-3000:] + run.stderr[-3000:]
     missing = [name for name in CASES if not (project / f"{name}.glb.import").exists()]
@@ -223,11 +228,12 @@ def played(tmp_path_factory) -> dict[str, Played]:
     started = time.monotonic()
     run = subprocess.run([binary, "--path", str(project), "--script", "dump.gd",
                           str(scratch / "requests.json"), str(scratch / "answers.json")],
-                         capture_output=True, text=True, timeout=300, env=env)
+                         capture_output=True, text=True, timeout=300, env=env, stdin=subprocess.DEVNULL)
     dumped = time.monotonic() - started
     assert run.returncode == 0 and (scratch / "answers.json").exists(), run.stdout[-3000:] + run.stderr[-3000:]
     print(f"Godot: import {imported:.1f} s, play {dumped:.1f} s, {len(CASES)} GLBs")
     for played_case, answer in zip(out.values(), json.loads((scratch / "answers.json").read_text())):
+        assert "error" not in answer, answer
         played_case.answer = answer
     return out
 
@@ -364,3 +370,10 @@ def test_the_comparison_fails_on_a_wrong_expectation(played, name, corruption):
     frame, or on a 30 fps clip fails."""
     with pytest.raises(AssertionError):
         check(CORRUPTIONS[corruption](played[name]))
+
+
+def test_godot_loops_a_clip_whose_name_says_so(played):
+    """Godot's importer loops an animation whose name begins or ends with "loop" or "cycle"
+    (`name`: "idle-loop") and no other; looping, the clip still shows its last frame at k / fps."""
+    assert {name: p.answer["loop"] for name, p in played.items()} == {name: name == LOOPING for name in CASES}
+    assert played[LOOPING].header["name"] == "idle-loop"

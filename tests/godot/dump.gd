@@ -7,7 +7,9 @@
 # MeshInstance's global transform: basis columns x, y, z, then origin),
 # every Skeleton's bone names, and at each time (AnimationPlayer.seek(t, true)) the blend shape
 # weights and each bone's position in the scene (Skeleton global transform times the bone's
-# global pose). Numbers are written with "%.10f" (to_json keeps about 6 digits).
+# global pose); or {"error": why} for a scene without that animation (a script error would stop
+# Godot in its debugger, waiting for input). Numbers are written with "%.10f" (to_json keeps about
+# 6 digits).
 extends SceneTree
 
 
@@ -62,7 +64,12 @@ func describe_mesh(node):
 func answer(request):
 	var scene = load(request["scene"]).instance()
 	root.add_child(scene)
-	var player = find_all(scene, "AnimationPlayer", [])[0]
+	var players = find_all(scene, "AnimationPlayer", [])
+	if players.empty() or not players[0].has_animation(request["animation"]):
+		var names = PoolStringArray(players[0].get_animation_list() if not players.empty() else [])
+		scene.free()
+		return "{\"error\":%s}" % quoted("no animation %s; the scene has: %s" % [request["animation"], names.join(", ")])
+	var player = players[0]
 	var anim = player.get_animation(request["animation"])
 	var tracks = PoolStringArray()
 	for i in range(anim.get_track_count()):
