@@ -35,7 +35,8 @@ class Limits:
     max_work: int = 200_000_000
     """frames x points (vertices or joints): the compute budget of one morph"""
     max_document_bytes: int = 128 * MIB
-    """estimated size of a glb/gltf document, which is built whole in memory (about 7x its size)"""
+    """estimated size of a glb/gltf document, which is built whole in memory (writing one takes up to about 3x
+    its size for a mesh, 7x for a skeleton: docs/operations.md)"""
 
     @classmethod
     def local(cls, environ: Mapping[str, str]) -> Limits:

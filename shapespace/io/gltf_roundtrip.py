@@ -32,6 +32,7 @@ from __future__ import annotations
 
 import base64
 import json
+import secrets
 import struct
 
 import numpy as np
@@ -102,11 +103,13 @@ def write_roundtrip(job, frames: np.ndarray, rotations: np.ndarray | None = None
         _add_mesh(doc, blob, source, job, frames, rows, time_accessor, animation, interpolation)
     doc.setdefault("animations", []).append(animation)
     blob.data.extend(b"\x00" * (-len(blob.data) % 4))
-    data = bytes(blob.data)
+    data = blob.data  # copied once, into the output
     doc["buffers"] = [{"byteLength": len(data)}]
-    if not binary:
-        doc["buffers"][0]["uri"] = "data:application/octet-stream;base64," + base64.b64encode(data).decode("ascii")
-        return json.dumps(doc, allow_nan=False, separators=(",", ":")).encode()
+    if not binary:  # the buffer's base64 spliced in where a mark no input can know stands for its uri
+        mark = f"shapespace-buffer-{secrets.token_hex(16)}"
+        doc["buffers"][0]["uri"] = mark
+        head, _, tail = json.dumps(doc, allow_nan=False, separators=(",", ":")).encode().partition(mark.encode())
+        return b"".join([head, b"data:application/octet-stream;base64,", base64.b64encode(data), tail])
     text = json.dumps(doc, allow_nan=False, separators=(",", ":")).encode()
     text += b" " * (-len(text) % 4)
     total = 12 + 8 + len(text) + 8 + len(data)

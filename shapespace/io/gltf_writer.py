@@ -10,12 +10,13 @@ input is refused up front rather than written as invalid JSON.
 
 from __future__ import annotations
 
-import io
+import base64
+import secrets
+import struct
 from collections.abc import Sequence
 
 import numpy as np
 from gltflib import (
-    GLTF,
     Accessor,
     AccessorType,
     Animation,
@@ -23,13 +24,11 @@ from gltflib import (
     AnimationTargetPath,
     Asset,
     Attributes,
-    Base64Resource,
     Buffer,
     BufferTarget,
     BufferView,
     Channel,
     ComponentType,
-    GLBResource,
     GLTFModel,
     Interpolation,
     Mesh,
@@ -55,6 +54,7 @@ _COMPONENT_TYPES = {
     np.dtype("<u4"): ComponentType.UNSIGNED_INT,
 }
 _COMPONENTS = {"SCALAR": 1, "VEC2": 2, "VEC3": 3, "VEC4": 4, "MAT4": 16}
+_URI_PREFIX = b"data:application/octet-stream;base64,"
 
 
 def mesh_animation(faces, base, frames, *, fps=30.0, times=None, binary=True, name="shapespace", duration=None,
@@ -107,25 +107,26 @@ def mesh_animation(faces, base, frames, *, fps=30.0, times=None, binary=True, na
     doc = _Document()
     position = doc.add_accessor(_float32("base", base[written]), "VEC3", BufferTarget.ARRAY_BUFFER)
     index_accessor = doc.add_accessor(indices, "SCALAR", BufferTarget.ELEMENT_ARRAY_BUFFER)
-    displacements = _float32("frames - base", frames[:, written] - base[None, written])
     base_normal = normal_accessor = None
     if normals:
         base_normal = vertex_normals(np.asarray(faces), base)
-        frame_normals = vertex_normals(np.asarray(faces), frames, fallback=base_normal)[:, written]
-        base_normal = base_normal[written]
-        normal_accessor = doc.add_accessor(_float32("base normals", base_normal), "VEC3", BufferTarget.ARRAY_BUFFER)
-        normal_deltas = _float32("normal deltas", frame_normals) - _float32("base normals", base_normal)[None]
+        normal_accessor = doc.add_accessor(_float32("base normals", base_normal[written]), "VEC3",
+                                           BufferTarget.ARRAY_BUFFER)
     uv_accessor = None
     if uvs is not None:
         count = n if source is None else len(source)
         uv_accessor = doc.add_accessor(_float32("uvs", _float_array("uvs", uvs, (count, 2))), "VEC2",
                                        BufferTarget.ARRAY_BUFFER)
-    targets = [
-        Attributes(POSITION=doc.add_accessor(displacements[i], "VEC3", BufferTarget.ARRAY_BUFFER),
-                   NORMAL=None if not normals else doc.add_accessor(normal_deltas[i], "VEC3",
-                                                                    BufferTarget.ARRAY_BUFFER))
-        for i in range(k)
-    ]
+    targets = []
+    for i in range(k):  # frame by frame into the buffer: no temporaries of every frame
+        displacement = _float32("frames - base", frames[i, written] - base[written])
+        target = Attributes(POSITION=doc.add_accessor(displacement, "VEC3", BufferTarget.ARRAY_BUFFER))
+        if normals:
+            frame_normals = vertex_normals(np.asarray(faces), frames[i], fallback=base_normal)[written]
+            target.NORMAL = doc.add_accessor(_float32("normal deltas", frame_normals)
+                                             - _float32("base normals", base_normal[written]), "VEC3",
+                                             BufferTarget.ARRAY_BUFFER)
+        targets.append(target)
     time_accessor = doc.add_accessor(key_times, "SCALAR")
     weights = np.eye(k, dtype="<f4")[_key_rows(k, key_times)]
     weights_accessor = doc.add_accessor(weights.reshape(-1), "SCALAR")
@@ -310,15 +311,11 @@ class _Document:
         return [self._accessor(view, j * step, data[j], type_) for j in range(data.shape[0])]
 
     def finish(self, *, nodes, scene_nodes, meshes, animations, binary, name, skins=None) -> bytes:
+        """The document: the JSON (gltflib's model of it) and the buffer, copied once into the output
+        (GLB chunks, or the base64 of the buffer spliced into the .gltf's data: URI)."""
         self.blob.extend(b"\x00" * (-len(self.blob) % 4))
-        data = bytes(self.blob)
-        if binary:
-            buffer = Buffer(byteLength=len(data))
-            resources = [GLBResource(data)]
-        else:
-            resource = Base64Resource(data, "application/octet-stream")
-            buffer = Buffer(uri=resource.uri, byteLength=len(data))
-            resources = [resource]
+        mark = f"shapespace-buffer-{secrets.token_hex(16)}"  # no name can know it
+        buffer = Buffer(byteLength=len(self.blob), uri=None if binary else mark)
         model = GLTFModel(
             asset=Asset(version="2.0", generator=GENERATOR),
             scene=0,
@@ -332,14 +329,13 @@ class _Document:
             buffers=[buffer],
         )
         # gltflib's own dumps allows NaN and would emit invalid JSON; fail here instead.
-        model.to_json(allow_nan=False)
-        stream = io.BytesIO()
-        gltf = GLTF(model=model, resources=resources)
-        if binary:
-            gltf.write_glb(stream, save_file_resources=False)
-        else:
-            gltf.write_gltf(stream, save_file_resources=False)
-        return stream.getvalue()
+        if not binary:  # the buffer's base64 spliced in where the mark stands for its uri
+            head, _, tail = model.to_json(allow_nan=False).encode().partition(mark.encode())
+            return b"".join([head, _URI_PREFIX, base64.b64encode(self.blob), tail])
+        text = model.to_json(allow_nan=False, separators=(",", ":")).encode()
+        text += b" " * (-len(text) % 4)
+        return b"".join([b"glTF", struct.pack("<III", 2, 28 + len(text) + len(self.blob), len(text)), b"JSON", text,
+                         struct.pack("<I", len(self.blob)), b"BIN\x00", self.blob])
 
 
 def _float_array(label: str, value, shape: tuple[int | None, ...]) -> np.ndarray:
