@@ -19,8 +19,8 @@ fps, and the closing key; LINEAR clips every key and, for meshes, the middle of 
 the keys only).
 
 What Godot 3.2.3 does, and how tests/godot/project.godot answers it: the importer bakes bone tracks
-into LINEAR transform keys at `animation/fps` (default 15) and thins them (errors of 0.1), so the
-project bakes at twice the clip's fps with the optimizer off: a STEP bone track is then held at
+into LINEAR transform keys at `animation/fps` (default 15) and thins them, so the project bakes at
+twice the clip's fps with the optimizer off (and mesh compression off, which packs normals): a STEP bone track is then held at
 every frame's middle, though Godot blends over the last 1 / (2 fps) of each frame (and its key-time
 arithmetic in float32 can put the blend's start a little before the key: sampling exactly at a key
 may show the previous frame). Weights tracks are not baked: STEP becomes Godot's NEAREST (which
