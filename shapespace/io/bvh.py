@@ -188,7 +188,7 @@ def read_bvh(data: bytes, *, filename: str | None = None, max_joints: int | None
             site_line = tokens.expect("Site")
             if not stack:
                 raise tokens.error("End Site outside any joint", site_line)
-            _add_joint(tokens, names, seen, f"{names[stack[-1]]}_end", site_line, max_joints)
+            _add_joint(tokens, names, seen, f"{names[stack[-1]]}_end", site_line, max_joints, given=False)
             parents.append(stack[-1])
             tokens.expect("{")
             tokens.expect("OFFSET")
@@ -265,8 +265,10 @@ def read_bvh(data: bytes, *, filename: str | None = None, max_joints: int | None
 
 
 def _add_joint(tokens: _Tokens, names: list[str], seen: set[str], name: str, lineno: int,
-               max_joints: int | None) -> None:
-    if len(name) > MAX_JOINT_NAME:
+               max_joints: int | None, given: bool = True) -> None:
+    """Add a joint's name: a `given` one (ROOT, JOINT) of at most `MAX_JOINT_NAME` characters; an End
+    Site's, made from its joint's, may have the 4 of ``_end`` more."""
+    if given and len(name) > MAX_JOINT_NAME:
         raise tokens.error(f"joint name {name[:40]!r}... has {len(name):,} characters, at most {MAX_JOINT_NAME}",
                            lineno)
     if name in seen:

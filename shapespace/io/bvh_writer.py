@@ -26,6 +26,7 @@ are written as the shortest text that reads back as the same float64.
 
 from __future__ import annotations
 
+import unicodedata
 import warnings
 from dataclasses import dataclass
 
@@ -34,6 +35,7 @@ from scipy.spatial.transform import Rotation
 
 from ..kinematics import world_to_local
 from ..sphere import least_rotations, normalize
+from .bvh import MAX_JOINT_NAME
 from .entries import Output
 from .streams import HEADER_OVERHEAD, TEXT_COORDINATE
 
@@ -66,14 +68,18 @@ def _clip_hierarchy(clip) -> Hierarchy:
 
 
 def _safe_names(names: list[str] | None, n: int) -> list[str]:
-    """Joint names a BVH reader takes back: no whitespace or braces, never empty, unique."""
+    """Joint names the BVH reader (`shapespace.io.bvh`) takes back: no whitespace, braces, control
+    characters (a NUL makes the file binary data) or lone surrogates (not UTF-8), never empty, at most
+    `MAX_JOINT_NAME` characters, unique."""
     out, seen = [], set()
     for j in range(n):
         raw = names[j] if names is not None and j < len(names) and names[j] else f"joint_{j}"
-        name = "".join("_" if c.isspace() or c in "{}" else c for c in str(raw))
+        name = "".join("_" if c.isspace() or c in "{}" or unicodedata.category(c) in ("Cc", "Cs") else c
+                       for c in str(raw))[:MAX_JOINT_NAME]
         base, i = name, 1
         while name in seen:
-            name, i = f"{base}_{i}", i + 1
+            suffix = f"_{i}"
+            name, i = base[:MAX_JOINT_NAME - len(suffix)] + suffix, i + 1
         seen.add(name)
         out.append(name)
     return out
@@ -233,23 +239,25 @@ def bvh_text(h: Hierarchy, table: np.ndarray, frame_time: float) -> str:
         if p >= 0:
             children[p].append(j)
     lines = ["HIERARCHY"]
-
-    def joint(j: int, depth: int) -> None:
+    # depth first with a stack of its own (no recursion: a chain may be max_joints deep); a negative
+    # entry closes the block of joint ~entry at its depth
+    stack = [(int(root), 0) for root in np.flatnonzero(h.parents < 0).tolist()[::-1]]
+    while stack:
+        j, depth = stack.pop()
+        if j < 0:
+            lines.append("\t" * depth + "}")
+            continue
         pad = "\t" * depth
         offset = " ".join(_number(v) for v in h.offsets[j])
         if not h.channels[j] and not children[j] and h.parents[j] >= 0:
             lines.extend([f"{pad}End Site", f"{pad}{{", f"{pad}\tOFFSET {offset}", f"{pad}}}"])
-            return
+            continue
         lines.append(f"{pad}{'ROOT' if h.parents[j] < 0 else 'JOINT'} {h.names[j]}")
         lines.extend([f"{pad}{{", f"{pad}\tOFFSET {offset}"])
         if h.channels[j] or h.parents[j] < 0:
             lines.append(f"{pad}\tCHANNELS {len(h.channels[j])} {' '.join(h.channels[j])}".rstrip())
-        for c in children[j]:
-            joint(c, depth + 1)
-        lines.append(f"{pad}}}")
-
-    for root in np.flatnonzero(h.parents < 0).tolist():
-        joint(int(root), 0)
+        stack.append((~j, depth))
+        stack.extend((c, depth + 1) for c in reversed(children[j]))
     lines += ["MOTION", f"Frames: {table.shape[0]}", f"Frame Time: {_number(frame_time)}"]
     lines += [" ".join(_number(v) for v in row) for row in table.tolist()]
     return "\n".join(lines) + "\n"

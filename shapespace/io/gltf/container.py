@@ -22,6 +22,7 @@ from typing import Any
 from urllib.parse import unquote_to_bytes
 
 import numpy as np
+import orjson
 
 from ...errors import LimitExceededError
 from ..errors import FileFormatError
@@ -120,7 +121,20 @@ class Container:
             raise self.error("not a glTF file: the JSON is nested too deeply") from exc
         if not isinstance(raw, dict):
             raise self.error(f"not a glTF file: the JSON top level is a {type(raw).__name__}, not an object")
+        self._check_unicode(raw)
         return raw
+
+    def _check_unicode(self, raw: dict) -> None:
+        """A string escaped as a lone surrogate (``"\\ud800"``) is not Unicode text: refused, as a JSON
+        body with one is, before any name reaches an output (which must be UTF-8)."""
+        try:
+            orjson.dumps(raw)  # fast; refuses surrogates, and also integers over 64 bits and deep nesting
+        except TypeError:
+            try:
+                json.dumps(raw, ensure_ascii=False).encode("utf-8")
+            except UnicodeEncodeError as exc:
+                raise self.error("a string in the JSON is not Unicode text: it has a lone surrogate escape "
+                                 f"(\\u{ord(exc.object[exc.start]):04x})") from None
 
     # -- checked access to the collections -------------------------------------------------
 
