@@ -5,7 +5,8 @@ interpolation, on the pose pairs of ../shared/data that touch themselves. Prints
     python -m bench.contact
 
 A cell is "pairs / new" at that t (`shapespace.contact`: faces sharing no vertex, an edge of one
-crossing the other, by ipctk); "check (ms)" is the mean time of one frame's check.
+crossing the other, by ipctk); "check (ms)" is the mean time of one frame's check and "frame
+(ms)" of one frame's decode by the method at the same times, measured in the same run.
 """
 
 from __future__ import annotations
@@ -16,7 +17,7 @@ import time
 import numpy as np
 
 from shapespace import MeshMorph, warmup
-from shapespace.contact import intersecting_pairs, new_pairs
+from shapespace.contact import SelfIntersections, new_pairs
 
 from . import machine
 from .cases import real_pair
@@ -31,16 +32,22 @@ def rows():
     out = []
     for label, (a, b) in PAIRS.items():
         faces, pose0, pose1 = real_pair(a, b)
-        ends = [intersecting_pairs(faces, pose) for pose in (pose0, pose1)]
+        check = SelfIntersections(faces)
+        ends = [check(pose) for pose in (pose0, pose1)]
+        inside = np.array(TIMES[1:-1])
         for name, options in METHODS.items():
-            frames = MeshMorph(faces, pose0, pose1, **options)(np.array(TIMES))
+            morph = MeshMorph(faces, pose0, pose1, **options)
+            frames = morph(np.array(TIMES))
+            start = time.perf_counter()
+            morph(inside)
+            decode = (time.perf_counter() - start) / inside.size
             cells, seconds = [], 0.0
             for frame in frames:
                 start = time.perf_counter()
-                pairs = intersecting_pairs(faces, frame)
+                pairs = check(frame)
                 seconds += time.perf_counter() - start
                 cells.append(f"{len(pairs)} / {len(new_pairs(pairs, *ends))}")
-            out.append((label, pose0.shape[0], name, cells, seconds / len(TIMES) * 1e3))
+            out.append((label, pose0.shape[0], name, cells, seconds / len(TIMES) * 1e3, decode * 1e3))
     return out
 
 
@@ -48,10 +55,10 @@ def main() -> None:
     argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter).parse_args()
     warmup.warm_up()
     print(f"Measured on: {machine.describe()}\n")
-    print("| mesh | vertices | method | t = 0 | t = 1/4 | t = 1/2 | t = 3/4 | t = 1 | check (ms) |")
-    print("|---|---:|---|---:|---:|---:|---:|---:|---:|")
-    for label, n, name, cells, ms in rows():
-        print(f"| {label} | {n:,} | {name} | {' | '.join(cells)} | {ms:.0f} |")
+    print("| mesh | vertices | method | t = 0 | t = 1/4 | t = 1/2 | t = 3/4 | t = 1 | check (ms) | frame (ms) |")
+    print("|---|---:|---|---:|---:|---:|---:|---:|---:|---:|")
+    for label, n, name, cells, ms, frame in rows():
+        print(f"| {label} | {n:,} | {name} | {' | '.join(cells)} | {ms:.0f} | {frame:.1f} |")
 
 
 if __name__ == "__main__":

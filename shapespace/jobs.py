@@ -287,9 +287,9 @@ def check_work(frames: int, points: int, limits: Limits, *, what: str, weight: f
                              field="frames")
 
 
-CONTACT_WEIGHT = 8.0
+CONTACT_WEIGHT = 25.0
 """The intersections report's check of a frame (`shapespace.contact.SelfIntersections`) in walks of the
-mesh (`check_work`'s unit): measured at 6 to 8 walks on ../shared's hand and horse (bench.contact)."""
+mesh (`check_work`'s unit, an lsq frame): measured at 11 to 27 lsq frames on ../shared's hand and horse (bench.contact)."""
 
 
 def check_contact_work(frames: int, points: int, limits: Limits) -> None:

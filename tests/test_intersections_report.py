@@ -156,3 +156,19 @@ def test_the_command_line_says_the_summary_locally_and_through_the_service(serve
         f"pose has; pose0 has {summary['ends'][0]}, pose1 {summary['ends'][1]}")
     refused = shapespace("morph", HAND0, HAND10, "--frames", 3, "--intersections", "--format", "f32")
     assert refused.returncode != 0 and "intersections" in refused.stderr
+
+
+def test_the_check_counts_in_the_compute_budget():
+    from shapespace.errors import WorkLimitError
+    from shapespace.jobs import CONTACT_WEIGHT
+    from shapespace.specs import Limits
+
+    n = len(VERTS)
+    plain = (len(TIMES) + 2) * n * CONTACT_WEIGHT  # what the report's checks (every frame and both poses) cost
+    limits = Limits(max_work=int(plain) - 1)
+    mesh_job(MeshSpec(FACES, *CASES["adds"]), Timing(times=TIMES), "ndjson", limits)  # fits without the report
+    with pytest.raises(WorkLimitError) as refused:
+        mesh_job(MeshSpec(FACES, *CASES["adds"], intersections=True), Timing(times=TIMES), "ndjson", limits)
+    assert refused.value.field == "intersections"
+    mesh_job(MeshSpec(FACES, *CASES["adds"], intersections=True), Timing(times=TIMES), "ndjson",
+             Limits(max_work=int(plain)))

@@ -470,3 +470,30 @@ def test_with_api_keys_the_page_asks_for_the_key_next_to_its_field_then_works(br
         assert page.foreign_requests() == [] and page.errors == [] and page.shown_errors() == []
     finally:
         page.close()
+
+
+@pytest.mark.slow
+def test_self_intersections_mark_the_frames_and_the_faces_the_service_reports(tab, server):
+    """With the box ticked, each frame's tick under the slider is red exactly where the service's
+    NDJSON says the frame has face pairs neither pose has, and on such a frame the red faces are
+    the faces of those pairs."""
+    page = tab().open()
+    page.upload_hand()
+    page.page.fill("input[name=frames]", "5")
+    page.page.check("input[name=intersections]")
+    state = page.morph()
+    with HAND0.open("rb") as a, HAND10.open("rb") as b:
+        answer = httpx.post(server + "/v1/meshes/morph", files={"pose0": ("0.off", a), "pose1": ("10.off", b)},
+                            data={"frames": "5", "intersections": "true", "format": "ndjson"}, timeout=120)
+    records = [json.loads(line) for line in answer.content.splitlines()][1:-1]
+    expected = [r["new_intersections"] for r in records]
+    assert state["newIntersections"] == expected and max(expected) > 0, (state, expected)
+    ticks = page.page.eval_on_selector_all("#contact-marks span", "spans => spans.map(s => s.className)")
+    assert [c == "new" for c in ticks] == [k > 0 for k in expected]
+    for index, record in enumerate(records):
+        page.move_slider(index)
+        assert page.state()["markedFaces"] == len({f for pair in record["new_pairs"] for f in pair}), index
+        assert f"{record['new_intersections']} new intersecting face pairs" in page.page.inner_text("#t-readout")
+    page.move_slider(expected.index(max(expected)))
+    page.shot("mesh-intersections")
+    assert page.errors == [] and page.shown_errors() == []

@@ -8,7 +8,7 @@
 
 import "./viewer.css";
 import { APIError, type MorphStream, StreamError, TransportError } from "../../clients/typescript/src/index.js";
-import type { MorphHeader, StreamFormat } from "../../clients/typescript/src/types.js";
+import type { FrameReport, MorphHeader, StreamFormat } from "../../clients/typescript/src/types.js";
 import { glb, info, type Kind, morphStream, type ServiceInfo } from "./api.js";
 import { type Compare, type Topology, View } from "./scene.js";
 
@@ -37,6 +37,8 @@ const downloadButton = $<HTMLButtonElement>("download");
 const statusLine = $("status");
 const diagnosticsList = $("diagnostics");
 const labels = $("labels");
+const intersectionsBox = $<HTMLInputElement>("intersections");
+const contactMarks = $("contact-marks");
 const view = new View($<HTMLCanvasElement>("canvas"), $("viewport"), labels);
 
 let service: ServiceInfo | undefined;
@@ -61,6 +63,8 @@ interface Run {
   streams: Array<MorphStream<MorphHeader>>;
   shown: number | undefined;
   q: { shape: number | undefined; linear: number | undefined };
+  /** With intersections: each frame's report (face pairs through each other, those neither pose has). */
+  reports: Array<FrameReport | undefined>;
 }
 
 let run: Run | undefined;
@@ -242,6 +246,7 @@ function body(method?: string): FormData | null {
   if (MODE_KIND[current] === "mesh") {
     data.set("method", method ?? methodSelect.value);
     data.set("weld", String($<HTMLInputElement>("weld").checked));
+    if (method === undefined && intersectionsBox.checked) data.set("intersections", "true");
     if (method === undefined) {
       for (const input of optionsBox.querySelectorAll<HTMLInputElement>("input")) data.set(input.name, input.value.trim());
     }
@@ -282,7 +287,8 @@ async function morph(): Promise<void> {
   run?.controller.abort();
   stop();
   const controller = new AbortController();
-  const format = (formatSelect.value || "ndjson") as StreamFormat;
+  // the report travels in NDJSON records (f32 cannot carry it)
+  const format = (kind === "mesh" && intersectionsBox.checked ? "ndjson" : formatSelect.value || "ndjson") as StreamFormat;
   const method = kind === "mesh" ? methodSelect.value : "";
   const wantLinear = kind === "mesh" && method !== "linear" && service.methods.includes("linear");
   status("morphing…");
@@ -303,7 +309,10 @@ async function morph(): Promise<void> {
     kind, header, method: header.method ?? "skeleton", shape: new Array(header.frames), received: 0, complete: false,
     linear: new Array(header.frames), linearSource: kind === "skeleton" ? "ends" : wantLinear ? "stream" : "none",
     linearComplete: false, edges: uniqueEdges(header), controller, streams: [stream], shown: undefined, q: { shape: undefined, linear: undefined },
+    reports: new Array(header.frames),
   };
+  contactMarks.replaceChildren();
+  contactMarks.hidden = true;
   run = current;
   runs++;
   const topology: Topology = header.kind === "mesh" ? { kind: "mesh", faces: header.faces.flat() }
@@ -328,6 +337,7 @@ async function morph(): Promise<void> {
     for await (const frame of stream) {
       if (run !== current) return;
       current.shape[frame.index] = frame.positions;
+      if (frame.report !== undefined) markFrame(current, frame.index, frame.report);
       current.received++;
       if (current.received === 1) view.fit(frame.positions);
       status(`${current.received} of ${header.frames} frames received (${format})`);
@@ -419,6 +429,23 @@ function energy(current: Run, positions: Float32Array, t: number): number | unde
   return q;
 }
 
+/** Keep a frame's intersections report and draw its tick under the slider (red: it adds pairs). */
+function markFrame(current: Run, index: number, report: FrameReport): void {
+  current.reports[index] = report;
+  if (contactMarks.childElementCount !== current.header.frames) {
+    contactMarks.replaceChildren(...Array.from({ length: current.header.frames }, () => document.createElement("span")));
+  }
+  contactMarks.hidden = false;
+  const tick = contactMarks.children[index] as HTMLElement;
+  tick.className = report.new_intersections > 0 ? "new" : report.intersections > 0 ? "touching" : "clear";
+  tick.title = `frame ${index + 1}: ${report.intersections} face pairs through each other, ${report.new_intersections} new`;
+}
+
+/** The faces of a frame's new pairs, each once. */
+function newFaces(report: FrameReport | undefined): number[] {
+  return report === undefined ? [] : [...new Set(report.new_pairs.flat())];
+}
+
 function display(): void {
   const current = run;
   if (current === undefined) return;
@@ -430,11 +457,14 @@ function display(): void {
   current.shown = index;
   const frameT = current.header.times[index]!;
   const linear = linearAt(current, index);
+  view.shape.mark(newFaces(current.reports[index]));
   view.show(positions, linear);
   current.q.shape = energy(current, positions, frameT);
   current.q.linear = linear === undefined ? undefined : energy(current, linear, frameT);
   const waiting = index !== want ? ` (frame ${want + 1} still streaming)` : "";
-  readout.value = `t = ${frameT.toFixed(3)} · frame ${index + 1} of ${current.header.frames}${waiting}`;
+  const report = current.reports[index];
+  const contact = report === undefined ? "" : ` · ${report.new_intersections} new intersecting face pairs`;
+  readout.value = `t = ${frameT.toFixed(3)} · frame ${index + 1} of ${current.header.frames}${contact}${waiting}`;
   slider.setAttribute("aria-valuetext", readout.value);
   const q = document.getElementById("q-value");
   if (q !== null) q.textContent = qText(current);
@@ -686,6 +716,8 @@ window.shapespace = {
       frames: current?.header.frames ?? 0, received: current?.received ?? 0, complete: current?.complete ?? false,
       linearComplete: current === undefined ? false : current.linearSource === "ends" ? current.complete : current.linearComplete,
       bones: current?.kind === "skeleton" ? view.shape.visibleBones : 0, q: current?.q ?? null, playing,
+      newIntersections: current?.reports.map((r) => r?.new_intersections ?? null) ?? [],
+      markedFaces: view.shape.markedFaces,
     };
   },
 };

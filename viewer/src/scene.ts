@@ -36,6 +36,7 @@ export type Topology = { kind: "mesh"; faces: ArrayLike<number> } | { kind: "ske
 
 const SHAPE_COLOR = new Color(0x3fb6a8);
 const LINEAR_COLOR = new Color(0xf08c3a);
+const CONTACT_COLOR = new Color(0xe0314b);
 
 /** A bone: a long octahedron from the parent joint (y = 0) to the child (y = 1), as in DCC tools. */
 function boneGeometry(): BufferGeometry {
@@ -56,6 +57,8 @@ class Figure {
   readonly root = new Object3D();
   private readonly materials: MeshStandardMaterial[] = [];
   private mesh: Mesh | undefined;
+  /** The faces marked as passing through another (`mark`), drawn over the mesh in red. */
+  private marked: Mesh | undefined;
   private bones: InstancedMesh | undefined;
   private joints: InstancedMesh | undefined;
   private topology: Topology | undefined;
@@ -76,7 +79,14 @@ class Figure {
       geometry.setIndex(new BufferAttribute(Uint32Array.from(topology.faces), 1));
       const material = this.material();
       this.mesh = new Mesh(geometry, material);
-      this.root.add(this.mesh);
+      const marks = new BufferGeometry();
+      marks.setAttribute("position", position);  // shared: the marks move with the mesh
+      marks.setIndex(new BufferAttribute(new Uint32Array(0), 1));
+      this.marked = new Mesh(marks, new MeshStandardMaterial({
+        color: CONTACT_COLOR, emissive: CONTACT_COLOR, emissiveIntensity: 0.4, side: DoubleSide,
+        polygonOffset: true, polygonOffsetFactor: -1, polygonOffsetUnits: -1,
+      }));
+      this.root.add(this.mesh, this.marked);
     } else {
       const bones = topology.parents.filter((p) => p >= 0).length;
       this.bones = new InstancedMesh(boneGeometry(), this.material(), Math.max(bones, 1));
@@ -94,6 +104,23 @@ class Figure {
 
   setWireframe(on: boolean): void {
     for (const material of this.materials) material.wireframe = on;
+  }
+
+  /** Mark these faces (indices into the topology's triangles) in red; an empty list clears. */
+  mark(faces: ArrayLike<number>): void {
+    const topology = this.topology;
+    if (this.marked === undefined || topology === undefined || topology.kind !== "mesh") return;
+    const index = new Uint32Array(faces.length * 3);
+    for (let k = 0; k < faces.length; k++) {
+      for (let c = 0; c < 3; c++) index[3 * k + c] = topology.faces[3 * faces[k]! + c]!;
+    }
+    this.marked.geometry.setIndex(new BufferAttribute(index, 1));
+    this.marked.geometry.computeBoundingSphere();
+  }
+
+  /** Faces marked now (`mark`). */
+  get markedFaces(): number {
+    return this.marked === undefined ? 0 : (this.marked.geometry.getIndex()?.count ?? 0) / 3;
   }
 
   draw(positions: Float32Array): void {
@@ -159,8 +186,9 @@ class Figure {
       mesh.geometry?.dispose();
     }
     for (const material of this.materials) (material as Material).dispose();
+    ((this.marked?.material) as Material | undefined)?.dispose();
     this.materials.length = 0;
-    this.mesh = this.bones = this.joints = undefined;
+    this.mesh = this.marked = this.bones = this.joints = undefined;
     this.topology = undefined;
     this.visibleBones = 0;
   }
