@@ -6,6 +6,7 @@
     shapespace morph POSE0 [POSE1] [--frames N | --times T,T,...] [--format glb|gltf|ndjson|obj] [-o OUT]
                      [--method M] [--weld/--no-weld] [--align/--no-align] [--fps F] [--server URL] ...
     shapespace encode POSE0 [POSE1] [--align/--no-align] [--weld/--no-weld] [--server URL] ...
+    shapespace warmup
 
 `morph` runs the core in this process, or, with ``--server URL``, sends the files to a
 service through the Python client (``shapespace_client``); the flags, the checks and the
@@ -63,6 +64,7 @@ from shapespace.mesh import WELD_DEFAULT
 from shapespace.methods import DEFAULT_METHOD, METHODS, OPTIONS
 from shapespace.specs import (DEFAULT_ANIMATION, INTERPOLATIONS, TIMELINES, Limits, MeshSpec, SkeletonSpec, Timing,
                              setting_variable)
+from shapespace.warmup import warm_up
 
 PROG = "shapespace"
 DEFAULT_FRAMES = 30
@@ -249,6 +251,12 @@ def build_parser() -> argparse.ArgumentParser:
     encode.add_argument("-o", "--output", metavar="OUT", help="write the JSON here instead of stdout")
     encode.add_argument("--pretty", action="store_true", help="indent the JSON")
     encode.set_defaults(run=cmd_encode)
+
+    warm = commands.add_parser(
+        "warmup", help="compile the kernels into numba's cache once, so that no later start waits for them",
+        description="Compile every numba kernel into numba's cache (NUMBA_CACHE_DIR, else beside the installed "
+        "package): about 20 s once after an install; every later serve, morph or encode loads them in under a second.")
+    warm.set_defaults(run=cmd_warmup)
     return parser
 
 
@@ -694,6 +702,12 @@ def cmd_serve(args: argparse.Namespace) -> int:
     from app.main import run
 
     run()
+    return 0
+
+
+def cmd_warmup(args: argparse.Namespace) -> int:
+    """``shapespace warmup``: `shapespace.warmup.warm_up`, which fills numba's cache, timed."""
+    print(f"{PROG} warmup: kernels ready in {warm_up():.2f} s", file=sys.stderr)
     return 0
 
 

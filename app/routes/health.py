@@ -84,6 +84,9 @@ async def warm_up_worker(app: FastAPI) -> None:
         return
     state.started = time.monotonic()
     state.error = None
+    logging.getLogger("app").info("compiling the kernels: about 20 s into an empty numba cache (the first start "
+                                  "after an install; `shapespace warmup` fills it ahead), under a second from a "
+                                  "filled one; until then /readyz is 503 and a morph waits for the kernels it needs")
     try:
         seconds = await asyncio.to_thread(warmup.warm_up)
     except Exception as exc:  # stay live but never ready; the log says why
