@@ -67,7 +67,14 @@ class BodyTooLarge(problems.Problem):
 
 
 class BodySizeLimit:
-    """Refuse request bodies over `max_bytes` with a 413 problem, declared or chunked."""
+    """Refuse request bodies over `max_bytes` with a 413 problem, declared or chunked; and close the
+    connection after any answer given before the request's body was read to its end.
+
+    A route that does not read a body (``/healthz``, ``/v1/info``, a 404, 405 or 401) would leave the
+    rest of it to the connection, where every trickled byte kept the connection open (the body timeout
+    times only the routes that read one): its answer says ``Connection: close``, and the server closes
+    the connection once it is sent.
+    """
 
     def __init__(self, app: ASGIApp, max_bytes: int):
         self.app = app
@@ -83,19 +90,25 @@ class BodySizeLimit:
             return
         received = 0
         started = False
+        unread = declared not in (None, b"0") or any(k == b"transfer-encoding" for k, _ in scope["headers"])
 
         async def limited_receive() -> Message:
-            nonlocal received
+            nonlocal received, unread
             message = await receive()
             if message["type"] == "http.request":
                 received += len(message.get("body", b""))
                 if received > self.max_bytes:
                     raise BodyTooLarge(self.max_bytes)
+                unread = unread and message.get("more_body", False)
             return message
 
         async def watched_send(message: Message) -> None:
             nonlocal started
-            started = started or message["type"] == "http.response.start"
+            if message["type"] == "http.response.start":
+                started = True
+                headers = list(message.get("headers", []))
+                if unread and not any(k.lower() == b"connection" for k, _ in headers):
+                    message = {**message, "headers": [*headers, (b"connection", b"close")]}
             await send(message)
 
         try:

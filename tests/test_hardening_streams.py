@@ -93,3 +93,51 @@ def test_retry_after_counts_the_time_the_slots_have_been_held():
     # the slot has been held `held` s and nothing was released yet: 1 s (the initial average) is
     # too short; a request held that long is expected to take at least as long again
     assert anyio.run(main) >= held
+
+
+# -- bodies nobody reads ------------------------------------------------------------------------------
+
+UNREAD = [b"GET /healthz", b"GET /v1/info", b"GET /nowhere", b"DELETE /v1/meshes/morph", b"POST /healthz"]
+
+
+def _answered_and_closed(base: str, start: bytes) -> bytes:
+    """Send `start` with a large Content-Length and a first few body bytes, keep trickling, and return
+    what the server sent until it closed the connection (AssertionError if it kept it open)."""
+    s = socket.create_connection(_addr(base), timeout=10)
+    try:
+        s.sendall(start + b" HTTP/1.1\r\nHost: x\r\nContent-Length: 1000000\r\n\r\n" + b"x" * 10)
+        s.settimeout(0.2)
+        out, deadline = b"", time.monotonic() + 5
+        while time.monotonic() < deadline:
+            try:
+                s.sendall(b"x")  # a byte now and then: each used to keep the connection open
+            except OSError:
+                return out
+            try:
+                chunk = s.recv(65536)
+            except TimeoutError:
+                continue
+            except OSError:
+                return out
+            if not chunk:
+                return out
+            out += chunk
+        raise AssertionError(f"{start!r}: the connection is still open after its answer {out[:100]!r}")
+    finally:
+        s.close()
+
+
+@pytest.mark.parametrize("start", UNREAD, ids=lambda s: s.decode())
+def test_an_answer_before_the_body_is_read_closes_the_connection(server, start):
+    answer = _answered_and_closed(server, start)
+    assert answer.startswith(b"HTTP/1.1 ") and b"connection: close" in answer.lower(), answer[:300]
+
+
+def test_a_keyless_request_on_a_keyed_server_closes_the_connection():
+    with Server(workers=1, env={"SHAPESPACE_API_KEYS": "k1"}) as keyed:
+        answer = _answered_and_closed(keyed.base, b"POST /v1/meshes/morph")
+        assert answer.startswith(b"HTTP/1.1 401") and b"connection: close" in answer.lower(), answer[:300]
+        # a request that reads its body keeps its connection
+        with httpx.Client(base_url=keyed.base, headers={"x-api-key": "k1"}) as client:
+            first = client.post("/v1/skeletons/morph", json=SKELETON, timeout=30)
+            assert first.status_code == 200 and first.headers.get("connection") != "close"
