@@ -56,6 +56,7 @@ from scipy.spatial.transform import Rotation
 from app.main import create_app
 from app.settings import Settings
 from shapespace.cli import main as shapespace
+from tests.glb import glb_json
 from tests.shapes import DATA
 
 PROJECT = Path(__file__).resolve().parent / "godot"
@@ -165,6 +166,7 @@ class Played:
     to_scene: np.ndarray
     times: list[float]
     answer: dict
+    glb: bytes = b""
 
 
 def node_matrix(node: dict) -> np.ndarray:
@@ -222,7 +224,7 @@ def played(tmp_path_factory) -> dict[str, Played]:
         assert records[-1] == {"type": "end", "frames": FRAMES}
         frames = np.asarray([r["positions"] for r in records[:-1]], dtype=np.float64)
         times = sample_times(case.kind, interpolation, header["fps"], header["frames"])
-        out[name] = Played(case.kind, header, frames, mesh_to_scene(case), times, {})
+        out[name] = Played(case.kind, header, frames, mesh_to_scene(case), times, {}, (project / f"{name}.glb").read_bytes())
         requests.append({"scene": f"res://{name}.glb", "animation": header["name"], "times": times})
     (scratch / "requests.json").write_text(json.dumps(requests))
     started = time.monotonic()
@@ -325,6 +327,17 @@ def test_godot_keeps_the_interpolation(played, name):
         assert bake == 2 * FPS
         assert {t["type"] for t in tracks} == {1} and {t["interpolation"] for t in tracks} == {1}
         assert {t["keys"] for t in tracks} == {k * bake // FPS + 1}
+
+
+@pytest.mark.parametrize("name", CASES)
+def test_godot_keeps_the_names_of_the_nodes(played, name):
+    """Every node of the GLB but the skins' joints (which become bones of a Skeleton) is a node of
+    the same name in Godot: Godot makes the names of the scene and of the nodes unique among
+    themselves, so a node named like the scene would be renamed ("hand-morph 2")."""
+    doc = glb_json(played[name].glb)
+    joints = {j for skin in doc.get("skins", []) for j in skin["joints"]}
+    expected = {node["name"] for i, node in enumerate(doc["nodes"]) if i not in joints and "name" in node}
+    assert expected and expected <= set(played[name].answer["nodes"]), (expected, played[name].answer["nodes"])
 
 
 def area_weighted_normals(pose: np.ndarray, faces: np.ndarray) -> np.ndarray:

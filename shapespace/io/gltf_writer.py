@@ -312,14 +312,16 @@ class _Document:
 
     def finish(self, *, nodes, scene_nodes, meshes, animations, binary, name, skins=None) -> bytes:
         """The document: the JSON (gltflib's model of it) and the buffer, copied once into the output
-        (GLB chunks, or the base64 of the buffer spliced into the .gltf's data: URI)."""
+        (GLB chunks, or the base64 of the buffer spliced into the .gltf's data: URI). The scene is named
+        `name`_scene, not `name` as the mesh node is: Godot makes the scene's and the nodes' names unique
+        together, so it would rename a node named like the scene."""
         self.blob.extend(b"\x00" * (-len(self.blob) % 4))
         mark = f"shapespace-buffer-{secrets.token_hex(16)}"  # no name can know it
         buffer = Buffer(byteLength=len(self.blob), uri=None if binary else mark)
         model = GLTFModel(
             asset=Asset(version="2.0", generator=GENERATOR),
             scene=0,
-            scenes=[Scene(name=name, nodes=list(scene_nodes))],
+            scenes=[Scene(name=f"{name}_scene", nodes=list(scene_nodes))],
             nodes=nodes,
             meshes=meshes,
             skins=skins,

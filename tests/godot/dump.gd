@@ -2,7 +2,7 @@
 #   godot3-server --path PROJECT --script dump.gd REQUESTS.json ANSWERS.json
 # after `--export-pack` has imported the project's .glb files. REQUESTS is a list of
 # {"scene": "res://x.glb", "animation": name, "times": [seconds]}; ANSWERS has, per request, the
-# animation's length, loop flag and tracks, every mesh with blend shapes as Godot stores it (the
+# animation's length, loop flag and tracks, the name of every node of the scene, every mesh with blend shapes as Godot stores it (the
 # base surface and each blend shape's absolute vertices and normals, its blend shape mode, and the
 # MeshInstance's global transform: basis columns x, y, z, then origin),
 # every Skeleton's bone names, and at each time (AnimationPlayer.seek(t, true)) the blend shape
@@ -82,6 +82,9 @@ func answer(request):
 		if node.mesh.get_blend_shape_count() > 0:
 			meshes.append(node)
 			described.append(describe_mesh(node))
+	var nodes = PoolStringArray()
+	for node in find_all(scene, "Node", []):
+		nodes.append(quoted(node.name))
 	var skeletons = find_all(scene, "Skeleton", [])
 	var bones = PoolStringArray()
 	for skeleton in skeletons:
@@ -103,9 +106,9 @@ func answer(request):
 				points.append((skeleton.global_transform * skeleton.get_bone_global_pose(b)).origin)
 		samples.append("{\"weights\":[%s],\"bones\":%s}" % [weights.join(","), vecs(points)])
 	scene.free()
-	return "{\"length\":%s,\"loop\":%s,\"tracks\":[%s],\"meshes\":[%s],\"bones\":[%s],\"samples\":[%s]}" % [
-		num(anim.length), str(anim.loop).to_lower(), tracks.join(","), described.join(","), bones.join(","),
-		samples.join(",")]
+	return "{\"length\":%s,\"loop\":%s,\"tracks\":[%s],\"nodes\":[%s],\"meshes\":[%s],\"bones\":[%s],\"samples\":[%s]}" % [
+		num(anim.length), str(anim.loop).to_lower(), tracks.join(","), nodes.join(","), described.join(","),
+		bones.join(","), samples.join(",")]
 
 
 func _init():
