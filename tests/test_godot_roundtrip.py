@@ -11,24 +11,25 @@ morph ... -o x.glb` and `-o x.ndjson`) or the same JSON body (`format` glb and n
 
 The oracle is the NDJSON frames (glTF and Godot are both Y-up, right-handed, metres: no axis
 change; a mesh's frames are its vertices, placed in the scene by its node's transform, which the
-test reads from the input glTF and Godot reports for its MeshInstance) on the clip of docs/api.md: key i at i / fps, a closing key at k / fps holding frame k - 1.
-What Godot must show at time t is `expected_at`: under STEP frame floor(t * fps), under LINEAR the
-blend of the two frames around t. Sample times: STEP clips the middle of every frame, (i + 0.5) /
-fps, and the closing key; LINEAR clips every key and, for meshes, the middle of every frame too
-(mesh positions are linear in the weights; a skeleton's are not, so its LINEAR clip is checked on
-the keys only).
+test reads from the input glTF and Godot reports for its MeshInstance) on the clip of docs/api.md:
+key i at i / fps, a closing key at k / fps holding frame k - 1. What Godot must show at time t is
+`expected_at`: under STEP frame floor(t * fps), under LINEAR the blend of the two frames around t.
+Sample times: STEP clips the middle of every frame, (i + 0.5) / fps, and the closing key; LINEAR
+clips every key and, for meshes, the middle of every frame too (mesh positions are linear in the
+weights; a skeleton's are not, so its LINEAR clip is checked on the keys only).
 
 What Godot 3.2.3 does, and how tests/godot/project.godot answers it: the importer bakes bone tracks
-into LINEAR transform keys at `animation/fps` (default 15) and thins them, so the project bakes at
-twice the clip's fps with the optimizer off (and mesh compression off, which packs normals): a STEP bone track is then held at
-every frame's middle, though Godot blends over the last 1 / (2 fps) of each frame (and its key-time
-arithmetic in float32 can put the blend's start a little before the key: sampling exactly at a key
-may show the previous frame). Weights tracks are not baked: STEP becomes Godot's NEAREST (which
-holds the earlier key), LINEAR stays LINEAR. Godot stores blend shapes absolute (the mode
-NORMALIZED), so a vertex is base * (1 - sum w) + sum w_j * shape_j, as its renderer computes it.
-Bone names are Godot's (`LeftUpLeg` -> `left_up_leg`): matched by name without case and
-underscores. Skinned vertices are skinned on the GPU, which the headless server does not have:
-a skin is checked by its bones.
+into transform keys at `animation/fps` (default 15), blends linearly between them whatever the
+glTF's interpolation, and thins them; so the project bakes at twice the clip's fps with the
+optimizer off (and mesh compression off, which packs normals into 8 bits). A STEP bone track then
+has a baked key in the middle of every frame, holding that frame, and blends between those keys
+(its key-time arithmetic in float32 can also fall short of a key, so sampling exactly at a key may
+show the previous frame): STEP skeletons are checked mid-frame only. Weights tracks are not baked:
+STEP becomes Godot's NEAREST (which holds the earlier key), LINEAR stays LINEAR. Godot stores blend
+shapes absolute (the mode NORMALIZED), so a vertex is base * (1 - sum w) + sum w_j * shape_j, as
+its renderer computes it. Bone names are Godot's (`LeftUpLeg` -> `left_up_leg`): matched by name
+without case and underscores. Skinned vertices are skinned on the GPU, which the headless server
+does not have: a skin is checked by its bones.
 
 One Godot run imports every GLB (`--export-pack`, the only headless way to run the importer and
 exit), one more plays them all (tests/godot/dump.gd). Godot is `$SHAPESPACE_GODOT`, else
@@ -115,8 +116,10 @@ def json_body(interpolation: str, fmt: str) -> dict:
 def godot() -> tuple[str | None, str]:
     """The Godot 3 server binary, or None and why there is none."""
     given = os.environ.get("SHAPESPACE_GODOT")
-    binary = given or shutil.which("godot3-server")
+    binary = shutil.which(given or "godot3-server")
     if binary is None:
+        if given:
+            return None, f"SHAPESPACE_GODOT={given} is not an executable"
         return None, "no godot3-server on PATH (apt-get install godot3-server, or set SHAPESPACE_GODOT)"
     probe = subprocess.run([binary, "--version"], capture_output=True, text=True, timeout=60)
     if not probe.stdout.startswith("3."):  # (Godot 3.2 exits with 255 after printing its version)
@@ -174,7 +177,8 @@ def node_matrix(node: dict) -> np.ndarray:
     if "matrix" in node:
         return np.asarray(node["matrix"], dtype=np.float64).reshape(4, 4).T
     out = np.eye(4)
-    out[:3, :3] = Rotation.from_quat(node.get("rotation", [0, 0, 0, 1])).as_matrix() * np.asarray(node.get("scale", [1, 1, 1]))
+    rotation = Rotation.from_quat(node.get("rotation", [0, 0, 0, 1])).as_matrix()
+    out[:3, :3] = rotation * np.asarray(node.get("scale", [1, 1, 1]))  # R @ diag(scale)
     out[:3, 3] = node.get("translation", [0, 0, 0])
     return out
 
@@ -224,7 +228,8 @@ def played(tmp_path_factory) -> dict[str, Played]:
         assert records[-1] == {"type": "end", "frames": FRAMES}
         frames = np.asarray([r["positions"] for r in records[:-1]], dtype=np.float64)
         times = sample_times(case.kind, interpolation, header["fps"], header["frames"])
-        out[name] = Played(case.kind, header, frames, mesh_to_scene(case), times, {}, (project / f"{name}.glb").read_bytes())
+        out[name] = Played(case.kind, header, frames, mesh_to_scene(case), times, {},
+                           (project / f"{name}.glb").read_bytes())
         requests.append({"scene": f"res://{name}.glb", "animation": header["name"], "times": times})
     (scratch / "requests.json").write_text(json.dumps(requests))
     started = time.monotonic()
