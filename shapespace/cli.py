@@ -35,11 +35,13 @@ file, meshes that do not correspond, bad flags, a 4xx from the service), 1 other
 from __future__ import annotations
 
 import argparse
+import contextlib
 import json
 import math
 import os
 import re
 import sys
+import threading
 import time
 from collections.abc import Callable, Iterator, Sequence
 from dataclasses import dataclass, replace
@@ -443,6 +445,32 @@ class Progress:
             self.stream.flush()
             self._drawn = False
 
+    @contextlib.contextmanager
+    def waiting(self, what: str, tick: float = 0.5) -> Iterator[None]:
+        """While the body runs, a line saying `what` is awaited and for how long, redrawn every
+        `tick` seconds (a document from the service: its frames cannot be counted here)."""
+        if not self.enabled:
+            yield
+            return
+        done = threading.Event()
+
+        def draw() -> None:
+            while not done.wait(tick):
+                elapsed = time.monotonic() - self.start
+                if elapsed >= self.delay:
+                    self.stream.write(f"\r\033[K{self.label}: {what} ... {elapsed:.0f} s")
+                    self.stream.flush()
+                    self._drawn = True
+
+        drawer = threading.Thread(target=draw, name="shapespace-progress", daemon=True)
+        drawer.start()
+        try:
+            yield
+        finally:
+            done.set()
+            drawer.join()
+            self.close()
+
 
 # -- running a morph --------------------------------------------------------------------------
 
@@ -541,7 +569,8 @@ def _morph_remote(args, inputs: Inputs, fmt: str, progress: Progress) -> None:
     with _client().Client(args.server, args.api_key, timeout=args.timeout) as client:
         stream = _client_call(client, inputs, args, args.transport)
         if fmt in DOCUMENTS:
-            data = stream.download(fmt)
+            with progress.waiting(f"the service decodes {progress.total} frames into a {fmt} document"):
+                data = stream.download(fmt)
             _write_bytes(args.output, data)
             extras = Container(data, f"morph.{fmt}", None).raw["animations"][-1].get("extras") or {}
             _say_intersections(extras.get("shapespace", {}).get("intersections"), _frame_count(args)
