@@ -43,6 +43,7 @@ from contextvars import ContextVar
 from collections.abc import Iterable
 from dataclasses import dataclass
 from datetime import datetime, timezone
+from pathlib import Path
 from typing import Any
 
 from prometheus_client import CONTENT_TYPE_LATEST, CollectorRegistry, Counter, Gauge, Histogram, generate_latest
@@ -207,6 +208,36 @@ def multiprocess_dir() -> str | None:
     return os.environ.get("PROMETHEUS_MULTIPROC_DIR") or os.environ.get("prometheus_multiproc_dir")
 
 
+_WORKER_FILE = re.compile(r"_(\d+)\.db$")
+
+
+def forget_dead_workers(directory: str) -> list[int]:
+    """Drop the live gauges (``livesum`` and the other ``live*`` modes) of the workers in `directory`
+    that are no longer running, and return their pids.
+
+    uvicorn replaces a worker that died (SIGKILL, the OOM killer) without telling prometheus-client
+    (`multiprocess.mark_process_dead`), so its last in-flight and queue gauges stayed in every sum for
+    the life of the server; each scrape of /metrics checks the pids of the files first. Counters and
+    histograms of a dead worker stay: they are totals."""
+    from prometheus_client import multiprocess
+
+    dead = set()
+    for path in Path(directory).glob("gauge_live*_*.db"):
+        found = _WORKER_FILE.search(path.name)
+        if found is None:
+            continue
+        pid = int(found.group(1))
+        try:
+            os.kill(pid, 0)
+        except ProcessLookupError:
+            dead.add(pid)
+        except PermissionError:  # alive, another user's
+            pass
+    for pid in sorted(dead):
+        multiprocess.mark_process_dead(pid, directory)
+    return sorted(dead)
+
+
 class Metrics:
     """The service's Prometheus metrics (names in docs/operations.md)."""
 
@@ -290,6 +321,7 @@ class Metrics:
         if multiprocess_dir():
             from prometheus_client import multiprocess
 
+            forget_dead_workers(multiprocess_dir())
             registry = CollectorRegistry()
             multiprocess.MultiProcessCollector(registry)
             return generate_latest(registry)

@@ -693,3 +693,31 @@ def test_503_is_retried_honouring_retry_after_up_to_the_cap(server, raw_server):
         with pytest.raises(APIError):
             client.morph_mesh(*sheet(2), frames=3, method="nope").collect()
     assert len(refused.requests) == 1  # a 4xx is never retried
+
+
+def test_a_connection_broken_before_the_answer_is_retried(server, raw_server):
+    """A worker killed with the request (the connection closes with no status line) is retried,
+    with the backoff of a refused connection, and the real server's answer comes back."""
+    proxy = proxy_to(server)
+
+    def dies_once(s, req, conn):
+        if len(s.requests) > 1:
+            proxy(s, req, conn)  # else: the connection closes without an answer
+
+    flaky = raw_server(dies_once)
+    faces, p0, p1 = sheet(3)
+    with Client(flaky.url, retries=2, backoff=0.01) as client:
+        delays = recorded_sleeps(client)
+        got = client.morph_mesh(faces, p0, p1, frames=3).collect()  # before: TransportError RemoteProtocolError
+    assert len(flaky.requests) == 2 and delays == [0.01]
+    np.testing.assert_allclose(got, expected_mesh(faces, p0, p1, [0, 0.5, 1]), rtol=1e-12, atol=1e-12)
+
+    async def go():
+        gone = raw_server(lambda s, req, conn: None)
+        async with AsyncClient(gone.url, retries=1, backoff=0.01) as client:
+            recorded_sleeps(client)
+            with pytest.raises(TransportError) as caught:
+                await client.health()
+        return caught.value.attempts, len(gone.requests)
+
+    assert run(go()) == (2, 2)  # bounded: retries + 1 attempts, then the error

@@ -141,3 +141,31 @@ def test_a_keyless_request_on_a_keyed_server_closes_the_connection():
         with httpx.Client(base_url=keyed.base, headers={"x-api-key": "k1"}) as client:
             first = client.post("/v1/skeletons/morph", json=SKELETON, timeout=30)
             assert first.status_code == 200 and first.headers.get("connection") != "close"
+
+
+# -- a worker killed ------------------------------------------------------------------------------------
+
+
+def test_a_killed_workers_gauges_leave_metrics():
+    import signal
+
+    import psutil
+
+    verts, faces = grid_sheet(99, 99)
+    body = json.dumps({"faces": faces.tolist(), "pose0": verts.tolist(), "pose1": fold(verts, 0.5, 1.3).tolist(),
+                       "frames": 2000, "format": "ndjson"}).encode()
+    with Server(workers=2, env={"SHAPESPACE_SHUTDOWN_TIMEOUT_SECONDS": "1"}) as server:
+        held = _unread(server.base, body, "/v1/meshes/morph")  # one morph in flight in one of the workers
+        try:
+            wait_until(lambda: gauge(server, "shapespace_morphs_in_flight") == 1)
+            port = held.getsockname()[1]
+            serving = [w for w in psutil.Process(server.pid).children()
+                       if any(c.raddr and c.raddr.port == port for c in w.net_connections())]
+            assert len(serving) == 1
+            serving[0].send_signal(signal.SIGKILL)  # as the OOM killer does
+            wait_until(lambda: sum(w.pid != serving[0].pid and w.status() != psutil.STATUS_ZOMBIE
+                                   for w in psutil.Process(server.pid).children()) == 2, timeout=60)
+        finally:
+            held.close()
+        # before: shapespace_morphs_in_flight stayed 1 with nothing running, for the life of the server
+        wait_until(lambda: gauge(server, "shapespace_morphs_in_flight") == 0, timeout=20)

@@ -334,10 +334,12 @@ class BaseClient:
     connect_timeout : float
         Longest wait to establish a connection.
     retries : int
-        Further attempts after a refused connection (or connect timeout) or a 503, with
-        exponential backoff ``backoff * 2**attempt`` capped at ``max_backoff`` seconds; a 503's
-        ``Retry-After`` is honoured up to the same cap. A morph is a pure function of its
-        inputs, so a retry is safe; streams retry only before their first frame.
+        Further attempts after a refused connection (or connect timeout), a connection that broke
+        before the answer's status line (the server's worker died: ``RemoteProtocolError``,
+        ``ReadError``) or a 503, with exponential backoff ``backoff * 2**attempt`` capped at
+        ``max_backoff`` seconds; a 503's ``Retry-After`` is honoured up to the same cap. A morph
+        is a pure function of its inputs (and storing faces is by their content), so a retry is
+        safe; streams retry only before their first frame.
     headers : dict, optional
         Extra headers for every request.
     transport : httpx transport, optional
@@ -393,8 +395,11 @@ class BaseClient:
 
     @staticmethod
     def _retriable_error(exc: BaseException) -> bool:
-        """Connection failures: nothing was sent, so trying again is always safe."""
-        return isinstance(exc, (httpx.ConnectError, httpx.ConnectTimeout))
+        """No answer at all: the connection failed, or broke before the status line (a worker that
+        died with the request). Every request of this client is a pure function of what it sends,
+        so sending it again is safe; a timeout (the server is slow, not gone) is not retried."""
+        return isinstance(exc, (httpx.ConnectError, httpx.ConnectTimeout, httpx.RemoteProtocolError,
+                                httpx.ReadError))
 
     @staticmethod
     def _retriable_status(status: int) -> bool:
