@@ -46,14 +46,18 @@ from uvicorn.protocols.http.h11_impl import H11Protocol
 from app import memory, observability, problems
 from app.admission import Admission, AdmissionMiddleware
 from app.routes import health, meshes, pages, skeletons
-from app.routes.openapi import OPENAPI_MODELS, UPLOAD_SCHEMAS
+from app.routes.openapi import METRICS_RESPONSES, OPENAPI_MODELS, UPLOAD_SCHEMAS
 from app.settings import Settings
 from shapespace import __version__
 
 DESCRIPTION = (
     "Isometric morphing of skeletons and triangle meshes in shape space (Wuhrer et al. 2008). "
     "Send one skeleton or mesh in two poses; the in-between poses stream back as JSON, NDJSON, "
-    "server-sent events, a float32 binary stream, or a glTF animation. See docs/api.md."
+    "server-sent events, a float32 binary stream, or a glTF animation.\n\n"
+    "Every output format's layout, the upload inputs and the errors are in the reference, "
+    "[docs/api.md](/api.md) (served from the source tree the service runs from); this page lists "
+    "every route and field. The viewer is at [/](/); [Swagger UI](/docs) and [ReDoc](/redoc) show "
+    "[openapi.json](/openapi.json)."
 )
 
 
@@ -267,7 +271,8 @@ def create_app(settings: Settings | None = None) -> FastAPI:
     for router, prefix in mounted:
         app.include_router(router, prefix=prefix)
     if metrics is not None:
-        app.add_api_route("/metrics", observability.metrics_endpoint, methods=["GET"], include_in_schema=False)
+        app.add_api_route("/metrics", observability.metrics_endpoint, methods=["GET"], summary="Prometheus metrics",
+                          responses=METRICS_RESPONSES)
     templates = [prefix + route.path for router, prefix in mounted for route in router.routes]
     templates += [route.path for route in app.router.routes if isinstance(getattr(route, "path", None), str)]
     app.add_middleware(BodySizeLimit, max_bytes=settings.max_body_bytes)

@@ -69,8 +69,8 @@ def test_stats_count_frames_and_streams(client):
 
 def test_openapi_documents_both_body_kinds_and_every_format(client):
     doc = client.get("/openapi.json").json()
-    assert set(doc["paths"]) == {"/healthz", "/v1/info", "/v1/stats", "/v1/skeletons/morph", "/v1/skeletons/encode",
-                                 "/v1/meshes/morph", "/v1/meshes/encode", "/v1/meshes/topologies",
+    assert set(doc["paths"]) == {"/healthz", "/readyz", "/metrics", "/v1/info", "/v1/stats", "/v1/skeletons/morph",
+                                 "/v1/skeletons/encode", "/v1/meshes/morph", "/v1/meshes/encode", "/v1/meshes/topologies",
                                  "/v1/meshes/topologies/{topology}"}
     morph = doc["paths"]["/v1/meshes/morph"]["post"]
     assert set(morph["requestBody"]["content"]) == {"application/json", "multipart/form-data"}

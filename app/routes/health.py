@@ -24,7 +24,7 @@ from prometheus_client import Gauge
 from app import schemas
 from app.problems import Problem
 from app.routes.dependencies import StatsDep, require_api_key
-from app.routes.openapi import AUTH_RESPONSES
+from app.routes.openapi import AUTH_RESPONSES, READY_RESPONSES
 from app.settings import SettingsDep
 from shapespace import __version__, blas, lsq, warmup
 from shapespace.io.registry import upload_formats
@@ -123,7 +123,7 @@ class NotReady(Problem):
         super().__init__(503, "Service Unavailable", detail, slug="not-ready", headers={"Retry-After": "1"})
 
 
-@router.get("/readyz", summary="Readiness probe", include_in_schema=False)
+@router.get("/readyz", summary="Readiness probe", responses=READY_RESPONSES)
 async def readyz(request: Request) -> dict:
     state = readiness(request.app)
     if not state.ready:

@@ -88,3 +88,13 @@ MORPH_RESPONSES: dict[int | str, dict[str, Any]] = {
 }
 ENCODE_RESPONSES: dict[int | str, dict[str, Any]] = {**ERROR_RESPONSES, 503: MORPH_RESPONSES[503]}
 AUTH_RESPONSES: dict[int | str, dict[str, Any]] = {401: ERROR_RESPONSES[401]}
+READY_RESPONSES: dict[int | str, dict[str, Any]] = {
+    200: {"description": "This worker's kernels are compiled: send it traffic",
+          "content": {"application/json": {"example": {"status": "ready", "warmup_seconds": 0.41}}}},
+    503: {"description": "Not ready: the kernels are compiling (or their warm-up failed); retry after Retry-After",
+          "headers": MORPH_RESPONSES[503]["headers"], **PROBLEM_CONTENT},
+}
+METRICS_RESPONSES: dict[int | str, dict[str, Any]] = {
+    200: {"description": "Prometheus text exposition format (every worker's counters added up)",
+          "content": {"text/plain": {"schema": {"type": "string"}}}},
+}

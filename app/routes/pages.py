@@ -1,6 +1,7 @@
 """Pages for people: the viewer at GET /, Swagger UI at /docs and ReDoc at /redoc, all from
 files shipped in the package (app/static, built by `npm run build --prefix viewer`), so that
-they work with no network beyond this service and no Node.js on the machine.
+they work with no network beyond this service and no Node.js on the machine; and the reference
+they link to, docs/api.md, at /api.md when the service runs from a source tree.
 
 Only the files the build's manifest lists are served (no path from the URL reaches the disk).
 The viewer page carries a Content-Security-Policy that keeps every request on this origin.
@@ -20,6 +21,7 @@ from fastapi.responses import FileResponse, HTMLResponse, Response
 from app.problems import Problem
 
 STATIC = Path(__file__).resolve().parents[1] / "static"
+REFERENCE = Path(__file__).resolve().parents[2] / "docs" / "api.md"
 VIEWER_CSP = ("default-src 'self'; script-src 'self'; style-src 'self'; img-src 'self' data: blob:; "
               "connect-src 'self'; object-src 'none'; base-uri 'none'; form-action 'none'; frame-ancestors 'self'")
 # Swagger UI and ReDoc start from an inline script and style with inline styles; ReDoc's sidebar
@@ -77,6 +79,16 @@ async def swagger_ui(request: Request) -> HTMLResponse:
 @router.get("/docs/oauth2-redirect")
 async def swagger_ui_redirect() -> HTMLResponse:
     return _docs(get_swagger_ui_oauth2_redirect_html())
+
+
+@router.get("/api.md")
+async def reference() -> Response:
+    """docs/api.md, the reference /docs and /redoc link to, when the service runs from a source tree
+    (an install from it with -e, the README's); elsewhere a 404 saying where it is."""
+    if not REFERENCE.is_file():
+        raise Problem(404, "Not Found", "this install has no docs/api.md: read it in the shapespace source tree, "
+                      "docs/api.md", slug="not-found")
+    return FileResponse(REFERENCE, media_type="text/markdown; charset=utf-8", headers={"Cache-Control": "no-cache"})
 
 
 @router.get("/redoc")
