@@ -278,8 +278,9 @@ def create_app(settings: Settings | None = None) -> FastAPI:
     app.add_middleware(BodySizeLimit, max_bytes=settings.max_body_bytes)
     app.add_middleware(AdmissionMiddleware)
     if settings.cors_origins:
-        app.add_middleware(ProblemCORS, allow_origins=list(settings.cors_origins), allow_methods=["GET", "POST"],
-                           allow_headers=["*"], expose_headers=["Content-Disposition", "X-Request-ID", "Retry-After"])
+        app.add_middleware(ProblemCORS, allow_origins=list(settings.cors_origins),
+                           allow_methods=["GET", "POST", "PUT"], allow_headers=["*"],
+                           expose_headers=["Content-Disposition", "X-Request-ID", "Retry-After", "Location"])
     app.add_middleware(observability.Observability, metrics=metrics, routes=observability.RouteTable(templates),
                        access_log=settings.access_log)
     app.openapi = lambda: build_openapi(app)

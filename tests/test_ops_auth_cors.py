@@ -141,3 +141,16 @@ def test_cors_with_origins(make_client):
     assert r.status_code == 401 and r.headers["access-control-allow-origin"] == "https://a.example"
     r = c.get("/healthz", headers={"Origin": "https://evil.example"})
     assert "access-control-allow-origin" not in r.headers
+
+
+def test_cors_allows_storing_topologies(make_client):
+    """A page may PUT faces (the TypeScript client's putTopology): before, its preflight was a 400."""
+    c = make_client(cors_origins=["https://a.example"], api_keys=["k"])
+    r = c.options("/v1/meshes/topologies", headers={
+        "Origin": "https://a.example", "Access-Control-Request-Method": "PUT",
+        "Access-Control-Request-Headers": "authorization, content-type"})
+    assert r.status_code == 200 and "PUT" in r.headers["access-control-allow-methods"], r.text
+    r = c.put("/v1/meshes/topologies", json={"faces": [[0, 1, 2]]},
+              headers={"Origin": "https://a.example", "Authorization": "Bearer k"})
+    assert r.status_code in (200, 201) and r.headers["access-control-allow-origin"] == "https://a.example"
+    assert "location" in r.headers["access-control-expose-headers"].lower()
