@@ -13,11 +13,11 @@ request's disconnection is polled between steps), then the output's writer makes
 Which format is which, and its encoder or writer, is `shapespace.io.registry`'s.
 
 A client that stops reading holds its morph slot no longer than `stream_write_timeout_seconds`:
-every write of a response (a stream's step, a slice of a document) waits for the connection's
-buffer to drain (uvicorn's flow control: at most its high-water mark and one write are buffered),
-and a write still waiting after that time ends the response; the server closes the connection and
-the slot goes to the next request. A document is sent in slices of `DOCUMENT_SLICE` bytes, so it
-is held to the same rule as a stream.
+every response is written in slices of at most `SLICE` bytes (a stream's step, a document), each
+write waits for the connection's buffer to drain (uvicorn's flow control: at most its high-water
+mark and one slice are buffered), and a write still waiting after that time ends the response; the
+server closes the connection and the slot goes to the next request. A client is never cut while it
+takes a slice within the timeout (1 MiB in 10 s by default), however large a frame or a document.
 """
 
 from __future__ import annotations
@@ -41,7 +41,7 @@ from shapespace.jobs import Collected, MorphJob, stream_bytes, stream_end
 log = logging.getLogger("app")
 
 STREAM_HEADERS = {"Cache-Control": "no-store", "X-Accel-Buffering": "no"}
-DOCUMENT_SLICE = 1 << 20
+SLICE = 1 << 20
 
 
 class Stalled(Exception):
@@ -49,14 +49,26 @@ class Stalled(Exception):
 
 
 def timed_send(send, timeout: float):
-    """`send` that raises `Stalled` when one message is not taken within `timeout` s (the connection's
-    buffer did not drain: the client is not reading)."""
+    """`send` that writes a body in slices of at most `SLICE` bytes and raises `Stalled` when one is
+    not taken within `timeout` s (the connection's buffer did not drain: the client is not reading)."""
 
-    async def timed(message) -> None:
+    async def within(message) -> None:
         with anyio.move_on_after(timeout) as scope:
             await send(message)
         if scope.cancelled_caught:
-            raise Stalled(f"the client read nothing for {timeout:g} s (stream_write_timeout_seconds)")
+            raise Stalled(f"the client took less than {SLICE:,} bytes in {timeout:g} s "
+                          "(stream_write_timeout_seconds)")
+
+    async def timed(message) -> None:
+        body = message.get("body", b"") if message["type"] == "http.response.body" else b""
+        if len(body) <= SLICE:
+            await within(message)
+            return
+        view = memoryview(body)
+        for start in range(0, len(view), SLICE):
+            last = start + SLICE >= len(view)
+            await within({**message, "body": bytes(view[start:start + SLICE]),
+                          "more_body": message.get("more_body", False) if last else True})
 
     return timed
 
@@ -166,23 +178,14 @@ class FrameStreamResponse(StreamingResponse):
 
 
 class DocumentResponse(Response):
-    """A whole document sent in slices of `DOCUMENT_SLICE` bytes, each write within `write_timeout` s."""
+    """A whole document, written in slices, each within `write_timeout` s (`timed_send`)."""
 
     def __init__(self, *args, write_timeout: float, **kwargs):
         super().__init__(*args, **kwargs)
         self.write_timeout = write_timeout
 
     async def __call__(self, scope, receive, send) -> None:
-        async def sliced() -> None:
-            timed = timed_send(send, self.write_timeout)
-            await timed({"type": "http.response.start", "status": self.status_code, "headers": self.raw_headers})
-            body = memoryview(self.body)
-            for start in range(0, len(body), DOCUMENT_SLICE):
-                await timed({"type": "http.response.body", "body": bytes(body[start:start + DOCUMENT_SLICE]),
-                             "more_body": True})
-            await timed({"type": "http.response.body", "body": b"", "more_body": False})
-
-        await _ending_stalled(sliced())
+        await _ending_stalled(super().__call__(scope, receive, timed_send(send, self.write_timeout)))
 
 
 def cache_header(job: MorphJob) -> dict[str, str]:

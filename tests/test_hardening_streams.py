@@ -75,6 +75,31 @@ def test_a_stream_nobody_reads_ends_and_frees_its_slot(stalling):
     assert any("stream_write_timeout_seconds" in str(r.get("message", "")) for r in stalling.log_records())
 
 
+@pytest.mark.slow
+def test_a_slow_steady_reader_of_large_frames_is_not_cut():
+    """Frames of 7 MB read at 0.6 MB/s: each write is a 1 MiB slice, taken within the timeout. Before,
+    a frame was one write, and the wait for its 3 MB beyond the kernel's buffers (5 s) passed the 3 s
+    timeout: the stream was cut while the client was reading."""
+    verts, faces = grid_sheet(399, 399)  # 160,000 vertices: about 7.1 MB of ndjson a frame
+    body = json.dumps({"faces": faces.tolist(), "pose0": verts.tolist(), "pose1": fold(verts, 0.5, 1.3).tolist(),
+                       "frames": 50, "format": "ndjson", "method": "linear"}).encode()
+    with Server(workers=1, env={"SHAPESPACE_STREAM_WRITE_TIMEOUT_SECONDS": "3"}) as server:
+        s = _unread(server.base, body, "/v1/meshes/morph")
+        try:
+            s.settimeout(30)
+            first = s.recv(1 << 16)
+            assert first.startswith(b"HTTP/1.1 200"), first[:200]
+            got, start = len(first), time.monotonic()
+            while time.monotonic() - start < 16:
+                chunk = s.recv(1 << 16)
+                assert chunk, f"cut after {got:,} bytes and {time.monotonic() - start:.1f} s"
+                got += len(chunk)
+                time.sleep(max(0.0, got / 0.6e6 - (time.monotonic() - start)))  # 0.6 MB/s
+        finally:
+            s.close()
+        assert got > 5e6
+
+
 def test_retry_after_counts_the_time_the_slots_have_been_held():
     held = 1.5
 
