@@ -626,7 +626,7 @@ FUZZ_EXAMPLES = 25
 def test_schemathesis_fuzzing_phase_against_the_real_server(server):
     schema = schemathesis.openapi.from_url(server.base + "/openapi.json")
     operations = [result.ok() for result in schema.get_all_operations()]
-    assert len(operations) == 9
+    assert len(operations) == 11  # /healthz, /readyz, /metrics and the eight /v1 operations
     statuses = {}
     for operation in operations:
         strategy = st.one_of(operation.as_strategy(schemathesis.GenerationMode.POSITIVE, phase=TestPhase.FUZZING),
