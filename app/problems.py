@@ -191,6 +191,9 @@ def validation_errors(errors: Iterable[dict], *, strip: tuple[str, ...] = ()) ->
             message = raw[:1].lower() + raw[1:]
         if kind in _SHOW_INPUT and "input" in err:
             message += f", got {_describe(err['input'])}"
+        if kind == "too_long" and len(loc) == 2 and loc[0] == "faces" and isinstance(err.get("input"), list):
+            message = (f"has {len(err['input'])} vertex indices, but faces are triangles (3 each); split a polygon "
+                       "[a, b, c, d, ...] into the fan [a, b, c], [a, c, d], ... as the mesh file readers do")
         field = str(loc[0]) if loc and isinstance(loc[0], str) else None
         index = next((p for p in loc[1:] if isinstance(p, int)), None)
         out.append(field_error(field, f"{_path(loc)}: {message}", index, loc))

@@ -30,7 +30,7 @@ from .entries import Input, Parameter, seconds, whole_number
 from .errors import FileFormatError, UnsupportedFormatError
 from .arrays import ARRAY_SUFFIXES, read_array
 from .gltf import FIRST_MORPHED, read_morph_targets, read_skin_poses, read_source, resource_name
-from .meshes import MESH_FORMATS, mesh_format, read_mesh, read_textured_mesh
+from .meshes import MESH_FORMATS, MeshFile, mesh_format, read_mesh, read_mesh_file
 
 GLTF_SUFFIXES = ("glb", "gltf")
 
@@ -171,32 +171,55 @@ def _suffix(upload: Upload, file_type: str | None, allowed: tuple[str, ...]) -> 
     return fmt
 
 
-def _mesh_file(upload: Upload, file_type: str | None,
-               limits: Limits) -> tuple[np.ndarray, np.ndarray, np.ndarray | None]:
-    """Vertices, triangles and corner UVs (or None) of a mesh file (`read_textured_mesh`)."""
+def _mesh_file(upload: Upload, file_type: str | None, limits: Limits) -> MeshFile:
+    """Vertices, triangles, corner UVs (or None) and the triangles' file faces of a mesh file (`read_mesh_file`)."""
     try:
         mesh_format(upload.filename, file_type)
     except FileFormatError as exc:
         raise UnsupportedFormatError(exc.problem, filename=upload.filename, field=upload.field) from None
-    return _read(upload, lambda: read_textured_mesh(upload.data, filename=upload.filename, file_type=file_type,
-                                                    base_dir=upload.origin, max_vertices=limits.max_vertices))
+    return _read(upload, lambda: read_mesh_file(upload.data, filename=upload.filename, file_type=file_type,
+                                                base_dir=upload.origin, max_vertices=limits.max_vertices))
 
 
-def _same_mesh(a: Upload, v0: np.ndarray, f0: np.ndarray, b: Upload, v1: np.ndarray, f1: np.ndarray) -> None:
-    """The two uploads must be one mesh in two poses: same vertex count, same faces."""
+def _faces_as_read(mesh: MeshFile) -> str:
+    """The faces of a mesh file as the file has them: "2 faces (2 polygons of them, split into 4 triangles)"."""
+    def count(n: int, what: str) -> str:
+        return f"{n:,} {what}{'' if n == 1 else 's'}"
+
+    split = mesh.triangulation()
+    if split is None:
+        return count(len(mesh.faces), "face")
+    return (f"{count(split['file_faces'], 'face')} ({count(split['polygons'], 'polygon')} of them, split into "
+            f"{count(split['triangles'], 'triangle')})")
+
+
+def _same_mesh(a: Upload, m0: MeshFile, b: Upload, m1: MeshFile) -> None:
+    """The two uploads must be one mesh in two poses: same vertex count, same faces (named as the
+    files have them: a polygon is one face, whatever triangles it was split into)."""
     name0, name1 = a.filename or a.field, b.filename or b.field
-    if len(v0) != len(v1):
-        raise MismatchedPosesError(f"pose0 ({name0}) has {len(v0):,} vertices but pose1 ({name1}) has {len(v1):,}; "
-                                   "the two files must be the same mesh in two poses", field=b.field)
-    if f0.shape != f1.shape:
-        raise MismatchedPosesError(f"pose0 ({name0}) has {len(f0):,} triangles but pose1 ({name1}) has "
-                                   f"{len(f1):,}; the two files must have the same faces", field=b.field)
+    if len(m0.vertices) != len(m1.vertices):
+        raise MismatchedPosesError(f"pose0 ({name0}) has {len(m0.vertices):,} vertices but pose1 ({name1}) has "
+                                   f"{len(m1.vertices):,}; the two files must be the same mesh in two poses",
+                                   field=b.field)
+    f0, f1 = m0.faces, m1.faces
+    same_split = (m0.face_origin is None) == (m1.face_origin is None) and (
+        m0.face_origin is None or np.array_equal(m0.face_origin, m1.face_origin))
+    if f0.shape != f1.shape or not same_split:
+        raise MismatchedPosesError(f"pose0 ({name0}) has {_faces_as_read(m0)} but pose1 ({name1}) has "
+                                   f"{_faces_as_read(m1)}; the two files must have the same faces", field=b.field)
     differ = np.flatnonzero((f0 != f1).any(axis=1))
     if differ.size:
         i = int(differ[0])
-        raise MismatchedPosesError(f"pose0 ({name0}) and pose1 ({name1}) have different faces: {differ.size:,} of "
-                                   f"{len(f0):,} differ, the first is face {i}: {f0[i].tolist()} vs "
-                                   f"{f1[i].tolist()}", field=b.field, index=i)
+        if m0.face_origin is None:
+            which, count = f"face {i}: {f0[i].tolist()} vs {f1[i].tolist()}", f"{differ.size:,} of {len(f0):,}"
+        else:
+            face = int(m0.face_origin[i])
+            which = (f"face {face} (split into triangles; the first that differs: {f0[i].tolist()} vs "
+                     f"{f1[i].tolist()})")
+            count = f"{np.unique(m0.face_origin[differ]).size:,} of {m0.triangulation()['file_faces']:,}"
+            i = face
+        raise MismatchedPosesError(f"pose0 ({name0}) and pose1 ({name1}) have different faces: {count} differ, "
+                                   f"the first is {which}", field=b.field, index=i)
 
 
 def max_faces(limits: Limits) -> int:
@@ -234,16 +257,18 @@ def read_array_files(files: Mapping[str, Upload], params: Mapping[str, Any], lim
 def read_mesh_files(files: Mapping[str, Upload], params: Mapping[str, Any], limits: Limits) -> MeshSpec:
     """Two mesh files of one connectivity (pose1 absent: one pose, for encoding)."""
     first = files["pose0"]
-    v0, f0, uvs = _mesh_file(first, params.get("file_type"), limits)
-    check_count(first.field, "vertices", len(v0), limits.max_vertices, "max_vertices")
+    mesh0 = _mesh_file(first, params.get("file_type"), limits)
+    check_count(first.field, "vertices", len(mesh0.vertices), limits.max_vertices, "max_vertices")
     pose1 = None
     if "pose1" in files:
         second = files["pose1"]
-        v1, f1, _ = _mesh_file(second, params.get("file_type"), limits)
-        _same_mesh(first, v0, f0, second, v1, f1)
-        pose1 = v1
-    return MeshSpec(f0, v0, pose1, name=output_name(first.filename, "mesh-morph"), source=first.field,
-                    corner_uvs=uvs)
+        mesh1 = _mesh_file(second, params.get("file_type"), limits)
+        _same_mesh(first, mesh0, second, mesh1)
+        pose1 = mesh1.vertices
+    split = mesh0.triangulation()
+    return MeshSpec(mesh0.faces, mesh0.vertices, pose1, name=output_name(first.filename, "mesh-morph"),
+                    source=first.field, corner_uvs=mesh0.corner_uvs,
+                    diagnostics={} if split is None else {"triangulated": split})
 
 
 def read_targets_file(files: Mapping[str, Upload], params: Mapping[str, Any], limits: Limits) -> MeshSpec:

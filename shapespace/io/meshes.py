@@ -34,6 +34,7 @@ import os
 import re
 from array import array
 from pathlib import Path
+from typing import NamedTuple
 
 import numpy as np
 
@@ -42,13 +43,14 @@ from .errors import FileFormatError, guard
 from .gltf import read_scene_mesh
 from .texcoords import corner_uvs
 
-Read = tuple[np.ndarray, np.ndarray, "np.ndarray | None"]
-"""What a reader returns: vertices (n, 3), triangles (m, 3) and corner UVs (m, 3, 2) or None."""
+Read = tuple[np.ndarray, np.ndarray, "np.ndarray | None", "np.ndarray | None"]
+"""What a reader returns: vertices (n, 3), triangles (m, 3), corner UVs (m, 3, 2) or None, and the
+file face each triangle comes from (m,) when the file has polygons it split, else None."""
 
 FACES_PER_VERTEX = 8
 """Triangles a mesh file may have per allowed vertex (closed meshes have about 2)."""
 
-__all__ = ["MESH_FORMATS", "read_mesh", "read_textured_mesh", "mesh_format"]
+__all__ = ["MESH_FORMATS", "MeshFile", "read_mesh", "read_mesh_file", "read_textured_mesh", "mesh_format"]
 
 _EXTENSION_ALIASES = {"stla": "stl", "stlb": "stl"}
 
@@ -102,6 +104,30 @@ def read_mesh(
     return vertices, faces
 
 
+class MeshFile(NamedTuple):
+    """A mesh file as read: `read_textured_mesh`'s three arrays and where its triangles come from."""
+
+    vertices: np.ndarray
+    faces: np.ndarray
+    corner_uvs: np.ndarray | None
+    face_origin: np.ndarray | None
+    """(m,) int64: the file's face (0-based, in file order) that each triangle was cut from, when the
+    file has polygons (OBJ and OFF faces of four or more corners, fanned); None when every face is a
+    triangle or the format does not say"""
+
+    def triangulation(self) -> dict[str, int] | None:
+        """``{"file_faces", "polygons", "triangles"}`` when polygons were split, else None.
+
+        >>> MeshFile(None, np.zeros((3, 3)), None, np.array([0, 0, 1])).triangulation()
+        {'file_faces': 2, 'polygons': 1, 'triangles': 3}
+        """
+        if self.face_origin is None:
+            return None
+        per_face = np.bincount(self.face_origin)
+        return {"file_faces": int(per_face.size), "polygons": int((per_face > 1).sum()),
+                "triangles": int(self.faces.shape[0])}
+
+
 @guard
 def read_textured_mesh(
     data: bytes,
@@ -124,19 +150,38 @@ def read_textured_mesh(
     >>> uvs.tolist()
     [[[0.0, 0.0], [1.0, 0.0], [0.0, 1.0]]]
     """
+    return read_mesh_file(data, filename=filename, file_type=file_type, base_dir=base_dir,
+                          max_vertices=max_vertices)[:3]
+
+
+@guard
+def read_mesh_file(
+    data: bytes,
+    *,
+    filename: str | None = None,
+    file_type: str | None = None,
+    base_dir: str | Path | None = None,
+    max_vertices: int | None = None,
+) -> MeshFile:
+    """`read_textured_mesh`'s vertices, triangles and corner UVs, and which file face each triangle
+    was cut from (`MeshFile.face_origin`), so that a report can name faces as the file has them.
+
+    >>> read_mesh_file(b"v 0 0 0\\nv 1 0 0\\nv 1 1 0\\nv 0 1 0\\nf 1 2 3 4\\n", filename="q.obj").triangulation()
+    {'file_faces': 1, 'polygons': 1, 'triangles': 2}
+    """
     fmt = mesh_format(filename, file_type)
     data = bytes(data)
     if not data.strip():
         raise FileFormatError("the file is empty", filename=filename)
-    vertices, faces, corners = MESH_READERS[fmt](data, filename, base_dir, max_vertices)
-    vertices, faces = _validated(vertices, faces, filename)
+    vertices, faces, corners, origin = MESH_READERS[fmt](data, filename, base_dir, max_vertices)
+    vertices, faces = _validated(vertices, faces, filename, origin)
     if corners is not None:
         corners = np.ascontiguousarray(corners, dtype=np.float64).reshape(-1, 3, 2)
         if not np.isfinite(corners).all():
             bad = int(np.flatnonzero(~np.isfinite(corners).all(axis=(1, 2)))[0])
             raise FileFormatError(f"triangle {bad} has non-finite texture coordinates {corners[bad].tolist()}",
                                   filename=filename)
-    return vertices, faces, corners
+    return MeshFile(vertices, faces, corners, origin)
 
 
 def _check_counts(filename: str | None, vertices: int, faces: int | None, max_vertices: int | None) -> None:
@@ -154,7 +199,7 @@ def _check_counts(filename: str | None, vertices: int, faces: int | None, max_ve
 
 def _read_gltf(data: bytes, filename: str | None, base_dir: str | Path | None,
                max_vertices: int | None = None) -> Read:
-    return (*read_scene_mesh(data, filename=filename, base_dir=base_dir, max_vertices=max_vertices), None)
+    return (*read_scene_mesh(data, filename=filename, base_dir=base_dir, max_vertices=max_vertices), None, None)
 
 
 def _read_ply(data: bytes, filename: str | None, base_dir: str | Path | None,
@@ -177,7 +222,7 @@ def _read_ply(data: bytes, filename: str | None, base_dir: str | Path | None,
     if declared is not None and len(vertices) != declared:
         raise FileFormatError(f"the header declares {declared} vertices but {len(vertices)} were read",
                               filename=filename)
-    return vertices, faces, _ply_uvs(raw, vertices, faces)
+    return vertices, faces, _ply_uvs(raw, vertices, faces), None
 
 
 PLY_UV_NAMES = (("s", "t"), ("u", "v"), ("texture_u", "texture_v"))
@@ -219,7 +264,7 @@ def _read_stl(data: bytes, filename: str | None, base_dir: str | Path | None,
     binary = _check_stl_size(data, filename)
     triangles = int.from_bytes(data[80:84], "little") if binary else data.count(b"vertex") // 3
     _check_counts(filename, 3 * triangles, triangles, max_vertices)
-    return (*_read_with_trimesh(data, "stl", filename), None)
+    return (*_read_with_trimesh(data, "stl", filename), None, None)
 
 
 def _read_off(data: bytes, filename: str | None, base_dir: str | Path | None,
@@ -271,6 +316,7 @@ def _read_off(data: bytes, filename: str | None, base_dir: str | Path | None,
             raise error(f"vertex coordinates are not numbers: {line[:80].decode('latin-1')!r}", lineno) from None
     triangles = array("q")
     polygons = array("q")
+    polygon_faces = array("q")  # the file face of each triangle in `polygons`
     limit = None if max_vertices is None else FACES_PER_VERTEX * max_vertices
     for f in range(n_faces):
         lineno, line = next(rows, (lineno, None))
@@ -292,13 +338,20 @@ def _read_off(data: bytes, filename: str | None, base_dir: str | Path | None,
             triangles.extend(index)
         elif corners == 4:  # as trimesh splits quads
             polygons.extend((index[0], index[1], index[2], index[2], index[3], index[0]))
+            polygon_faces.extend((f, f))
         else:
             for a, b in zip(index[1:-1], index[2:]):
                 polygons.extend((index[0], a, b))
+            polygon_faces.extend([f] * (corners - 2))
         if limit is not None and (len(triangles) + len(polygons)) // 3 > limit:
             _check_counts(filename, n_vertices, (len(triangles) + len(polygons)) // 3, max_vertices)
     faces = np.concatenate([np.frombuffer(triangles, dtype=np.int64), np.frombuffer(polygons, dtype=np.int64)])
-    return vertices, faces.reshape(-1, 3), None
+    origin = None
+    if polygon_faces:  # the triangles came first: the file faces that are triangles, in order
+        is_polygon = np.zeros(n_faces, dtype=bool)
+        is_polygon[np.frombuffer(polygon_faces, dtype=np.int64)] = True
+        origin = np.concatenate([np.flatnonzero(~is_polygon), np.frombuffer(polygon_faces, dtype=np.int64)])
+    return vertices, faces.reshape(-1, 3), None, origin
 
 
 def _numbered_lines(data: bytes):
@@ -325,7 +378,8 @@ def _read_with_trimesh(data: bytes, fmt: str, filename: str | None) -> tuple[np.
     return np.asarray(vertices), np.asarray(faces)
 
 
-def _validated(vertices: np.ndarray, faces: np.ndarray, filename: str | None) -> tuple[np.ndarray, np.ndarray]:
+def _validated(vertices: np.ndarray, faces: np.ndarray, filename: str | None,
+               origin: np.ndarray | None = None) -> tuple[np.ndarray, np.ndarray]:
     vertices = np.asarray(vertices, dtype=np.float64)
     faces = np.asarray(faces)
     if vertices.ndim != 2 or vertices.shape[1] != 3 or len(vertices) == 0:
@@ -344,8 +398,9 @@ def _validated(vertices: np.ndarray, faces: np.ndarray, filename: str | None) ->
     out_of_range = np.flatnonzero(((faces < 0) | (faces >= len(vertices))).any(axis=1))
     if len(out_of_range):
         f = out_of_range[0]
+        which = f"face {f}" if origin is None else f"face {origin[f]} (triangle {f} once its polygons are split)"
         raise FileFormatError(
-            f"face {f} refers to vertex indices {faces[f].tolist()} but there are {len(vertices)} vertices",
+            f"{which} refers to vertex indices {faces[f].tolist()} but there are {len(vertices)} vertices",
             filename=filename,
         )
     return np.ascontiguousarray(vertices), np.ascontiguousarray(faces)
@@ -366,6 +421,8 @@ def _read_obj(data: bytes, filename: str | None, max_vertices: int | None = None
     vertices = np.empty((capacity, 3))
     count = 0
     faces = array("q")
+    origin = array("q")  # the file face of each triangle
+    file_faces = 0
     textured = b"\nvt" in data or b"\rvt" in data or data.startswith(b"vt")
     texcoords = array("d")
     corner_texcoords = array("q")  # per triangle corner, -1 where the face names no vt
@@ -424,6 +481,8 @@ def _read_obj(data: bytes, filename: str | None, max_vertices: int | None = None
             first = corners[0]
             for a, b in zip(corners[1:-1], corners[2:]):
                 faces.extend((first, a, b))
+            origin.extend([file_faces] * (len(corners) - 2))
+            file_faces += 1
             for a, b in zip(uvs[1:-1], uvs[2:]):
                 corner_texcoords.extend((uvs[0], a, b))
             if face_limit is not None and len(faces) > 3 * face_limit:
@@ -436,7 +495,9 @@ def _read_obj(data: bytes, filename: str | None, max_vertices: int | None = None
     indices = np.frombuffer(corner_texcoords, dtype=np.int64)
     if len(texcoords) and indices.size and (indices >= 0).all():
         corners = np.frombuffer(texcoords, dtype=np.float64).reshape(-1, 2)[indices].reshape(-1, 3, 2)
-    return vertices[:count].copy(), np.frombuffer(faces, dtype=np.int64).reshape(-1, 3).copy(), corners
+    triangles = np.frombuffer(faces, dtype=np.int64).reshape(-1, 3).copy()
+    split = len(origin) > file_faces
+    return vertices[:count].copy(), triangles, corners, np.frombuffer(origin, dtype=np.int64).copy() if split else None
 
 
 def _texcoord_index(fields: list[bytes], defined: int, token: bytes, error) -> int:
@@ -517,6 +578,5 @@ def _read_obj_file(data: bytes, filename: str | None, base_dir: str | Path | Non
 
 MESH_READERS = {"obj": _read_obj_file, "ply": _read_ply, "off": _read_off, "stl": _read_stl, "glb": _read_gltf,
                 "gltf": _read_gltf}
-"""Mesh file suffix -> reader of (bytes, file name, base folder, max vertices) -> (vertices, faces, corner
-UVs or None): one entry a format."""
+"""Mesh file suffix -> reader of (bytes, file name, base folder, max vertices) -> `Read`: one entry a format."""
 MESH_FORMATS = tuple(MESH_READERS)
