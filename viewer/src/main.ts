@@ -95,6 +95,7 @@ async function loadInfo(): Promise<void> {
   } catch (error) {
     service = undefined;
     morphButton.disabled = downloadButton.disabled = true;
+    for (const select of [methodSelect, formatSelect]) select.replaceChildren(new Option("unavailable", "", true, true));
     if (error instanceof APIError && error.status === 401) setError("api_key", error.detail);
     else setError("", describe(error));
     $("server").textContent = "";
