@@ -143,7 +143,23 @@ def documented_outputs() -> list[tuple[str, str, list[str]]]:
     return found
 
 
+def output_blocks() -> list[tuple[str, str, list[str]]]:
+    """(where, command, lines) for every ```sh block followed at once by a plain ``` block: the
+    lines its last command prints, some left out (shown in order, each ``...`` any text)."""
+    found = []
+    for path in DOCUMENTS:
+        text = path.read_text()
+        fences = list(re.finditer(r"^```(\w*)\n(.*?)^```\n", text, re.S | re.M))
+        for first, second in zip(fences, fences[1:]):
+            if first.group(1) == "sh" and second.group(1) == "" and not text[first.end():second.start()].strip():
+                line = text[:second.start()].count("\n") + 1
+                found.append((f"{path.relative_to(ROOT)}:{line}", commands(first.group(2))[-1],
+                              second.group(2).splitlines()))
+    return found
+
+
 OUTPUTS = documented_outputs()
+SHOWN_BLOCKS = output_blocks()
 
 
 def shown_as(shown: str) -> re.Pattern:
@@ -165,6 +181,31 @@ def test_documented_output_is_what_the_command_prints(place, where, command, sho
     assert len(printed) == len(shown), f"{where}: {len(printed)} lines printed, {len(shown)} shown\n{run.stdout}"
     for line, expected in zip(printed, shown):
         assert shown_as(expected).fullmatch(line), f"{where}: shown\n  {expected}\nprinted\n  {line}"
+
+
+def test_the_output_blocks_are_found():
+    assert len(SHOWN_BLOCKS) >= 3 and all(c.startswith("curl ") for _, c, _ in SHOWN_BLOCKS)
+
+
+def with_its_inputs(command: str) -> str:
+    """`command` after the examples that write the files it sends (``-d @request.json``), so that
+    it runs alone (``pytest -k``) as well as after them."""
+    writers = [c for name in re.findall(r"@([\w.-]+\.json)\b", command) for _, c in SHELL
+               if re.search(rf">\s*{re.escape(name)}\s*$", c)]
+    return "\n".join([*writers, command])
+
+
+@pytest.mark.parametrize("where, command, shown", SHOWN_BLOCKS, ids=[w for w, _, _ in SHOWN_BLOCKS])
+def test_an_output_block_shows_lines_the_command_prints_in_order(place, where, command, shown):
+    script = localised(with_its_inputs(command), place["url"])
+    run = subprocess.run(["bash", "-c", f"set -euo pipefail\n{script}\n"],
+                         cwd=place["cwd"], env=place["env"], capture_output=True, text=True, timeout=300)
+    assert run.returncode == 0, f"{where}: {command}\n{run.stderr[-2000:]}"
+    printed = iter(run.stdout.splitlines())
+    for expected in shown:
+        pattern = shown_as(expected)
+        assert any(pattern.fullmatch(line) for line in printed), \
+            f"{where}: shown, but not printed (in this order):\n  {expected}\nprinted:\n{run.stdout[:3000]}"
 
 
 def test_what_the_examples_write_is_ignored_by_git(place):
