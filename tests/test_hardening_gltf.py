@@ -126,3 +126,40 @@ def test_weights_samplers_shared_by_animations_are_padded_once_and_counted():
     assert len(out) < 2 * (size + padded), (len(out), size, padded)  # before: 50 x padded = 16 MB
     assert peak < 10 * (size + padded), (peak, size, padded)
     _refused_just_under(model, out, frames)
+
+
+def _skin_with_samplers(samplers: int, keys: int = 100_000, zero_filled: bool = False) -> bytes:
+    """A chain of `samplers` + 1 joints whose animation moves each but the root by a sampler with an input
+    accessor of its own over one shared view of `keys` key times (or, `zero_filled`, without a view)."""
+    times = np.arange(keys, dtype=np.float32) / 30
+    binary = times.tobytes() + np.zeros((keys, 3), dtype=np.float32).tobytes()
+    view = {} if zero_filled else {"bufferView": 0}
+    accessors = [{**view, "componentType": 5126, "count": keys, "type": "SCALAR", "min": [0],
+                  "max": [0.0 if zero_filled else float(times[-1])]} for _ in range(samplers)]
+    accessors.append({"bufferView": 1, "componentType": 5126, "count": keys, "type": "VEC3"})
+    nodes = [{"name": f"j{j}", **({"children": [j + 1]} if j < samplers else {})} for j in range(samplers + 1)]
+    doc = {"asset": {"version": "2.0"}, "nodes": nodes,
+           "scenes": [{"nodes": [0]}], "skins": [{"joints": list(range(samplers + 1))}],
+           "bufferViews": [{"buffer": 0, "byteLength": 4 * keys},
+                           {"buffer": 0, "byteOffset": 4 * keys, "byteLength": 12 * keys}],
+           "accessors": accessors,
+           "animations": [{"samplers": [{"input": s, "output": samplers} for s in range(samplers)],
+                           "channels": [{"sampler": s, "target": {"node": s + 1, "path": "translation"}}
+                                        for s in range(samplers)]}]}
+    return _glb(doc, binary)
+
+
+@pytest.mark.parametrize("zero_filled", [False, True])
+def test_many_accessors_over_the_same_bytes_decode_within_a_bound(zero_filled):
+    model = Upload("model", "samplers.glb", _skin_with_samplers(100, zero_filled=zero_filled))
+    tracemalloc.start()
+    try:
+        with pytest.raises(Exception) as refused:
+            read_input("skeleton", {"model": model}, {"time0": "0", "time1": "1"}, Limits())
+        peak = tracemalloc.get_traced_memory()[1]
+    finally:
+        tracemalloc.stop()
+    # before: each of the 100 accessors decoded the shared 400 KB of keys to 800 KB: 89 MB from 1.6 MB; and
+    # the zero-filled ones 100 x 100,000 values (each under its own cap)
+    zero_filled_cap = 8 * (1 << 22) + 4 * 100_000  # 4M values as float64, one accessor's float32 zeros
+    assert peak < 24 * len(model.data) + (zero_filled_cap if zero_filled else 0), (peak, refused.value)

@@ -5,7 +5,9 @@ column padding, sparse substitutions are applied, and normalized integers become
 [-1, 1] or [0, 1]; integer positions (``KHR_mesh_quantization``) are read too.  An accessor
 without a bufferView is zero-filled, and held to a cap (a few values per allowed vertex when the
 vertex limit is given), so a forged count cannot exhaust memory; a buffer-backed one is bounded
-by the bytes of the file.
+by the bytes of the file. Both bounds hold for all the accessors a document decodes together, not
+only for each: many accessors over the same bytes decode to at most `DECODED_PER_BYTE` times the
+file's bytes, and all the zero-filled ones to the one cap.
 """
 
 from __future__ import annotations
@@ -38,9 +40,14 @@ _ACCESSOR_TYPES = {  # type -> (rows, columns)
 }
 UNSIGNED_INDEX_TYPES = (5121, 5123, 5125)
 """The component types of indices: unsigned byte, short and int."""
-# Accessors without a bufferView are zero-filled; cap them so a forged count cannot exhaust memory.
-_MAX_ZERO_FILLED = 1 << 26
+# Accessors without a bufferView are zero-filled; cap them so a forged count cannot exhaust memory: all of
+# a document's together, at 4M values (32 MB as float64) without a vertex limit, as 16 a vertex is at 250,000.
+_MAX_ZERO_FILLED = 1 << 22
 _ZERO_FILLED_PER_VERTEX = 16  # values per allowed vertex, when a vertex limit is given
+DECODED_PER_BYTE = 16
+"""Most decoded bytes (float64 or int64) per byte of the file, over all its buffer-backed accessors: a
+byte becomes at most 8 (a normalized unsigned byte as a float64), twice that is left for accessors
+that share bytes as files do (interleaved attributes)."""
 
 
 class Accessors:
@@ -54,6 +61,8 @@ class Accessors:
         self.max_zero_filled = _MAX_ZERO_FILLED if max_vertices is None else \
             min(_MAX_ZERO_FILLED, _ZERO_FILLED_PER_VERTEX * max_vertices)
         self._decoded: dict[int, np.ndarray] = {}
+        self._zero_filled = 0  # values of the zero-filled accessors decoded so far
+        self._spent = 0  # bytes decoded from buffer-backed accessors so far
 
     def read(self, index: Any, where: str) -> np.ndarray:
         """``(count, components)`` values: float64 for float and normalized data, else int64.
@@ -83,6 +92,10 @@ class Accessors:
         if acc.bufferView is None:
             if count * width > self.max_zero_filled:
                 raise file.error(f"count {count} is too large for an accessor without a bufferView", here)
+            if self._zero_filled + count * width > self.max_zero_filled:
+                raise file.error(f"the accessors without a bufferView read so far hold more than "
+                                 f"{self.max_zero_filled:,} values together", here)
+            self._zero_filled += count * width
             values = np.zeros((count, width), dtype=dtype)
         else:
             view, stride = file.buffer_view(acc.bufferView, here)
@@ -102,6 +115,12 @@ class Accessors:
                 raise file.error(f"element {bad[0]} is not finite ({result[bad[0]].tolist()})", here)
         else:
             result = values.astype(np.int64)
+        if acc.bufferView is not None:
+            self._spent += result.nbytes
+            if self._spent > DECODED_PER_BYTE * file.size + (1 << 20):
+                raise file.error(f"the accessors read so far decode to {self._spent:,} bytes, more than "
+                                 f"{DECODED_PER_BYTE} times the file's {file.size:,}: many accessors over the same "
+                                 "bytes", here)
         result.setflags(write=False)
         self._decoded[i] = result
         return result

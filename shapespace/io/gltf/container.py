@@ -72,6 +72,9 @@ class Container:
         if compressed:
             raise self.error(f"the geometry is compressed with {', '.join(compressed)}, which is not supported")
         self._buffers: dict[int, memoryview] = {}
+        self.size = len(data)
+        """the bytes of the file and of each distinct external file its buffers read"""
+        self._external: set[int] = set()
 
     def error(self, problem: str, where: str | None = None) -> FileFormatError:
         """The `FileFormatError` for ``problem`` in this file, at ``where`` (``accessor 7``, ...)."""
@@ -191,6 +194,9 @@ class Container:
             content = self._data_uri(uri, here)
         else:
             content = self.external.read(uri, here)
+            if id(content) not in self._external:
+                self._external.add(id(content))
+                self.size += len(content)
         length = getattr(buf, "byteLength", None)
         if not is_int(length) or length < 1:
             raise self.error(f"byteLength must be a positive integer, got {length!r}", here)
