@@ -165,6 +165,9 @@ class _Mesh(_Strict):
 _INTERSECTIONS_HELP = ("report in every frame record the face pairs that pass through each other and those that "
                        "neither pose has (new_pairs), and a summary in the end record (json, ndjson, sse) or the "
                        "animation's extras (glb, gltf)")
+_AVOID_HELP = ("blend each frame toward linear interpolation, around the faces where it passes through itself and "
+               "linear interpolation does not, by the least amount that clears them: no frame has a face pair "
+               "through each other that neither the poses nor linear interpolation has")
 
 
 class MeshMorphRequest(_Timing, _Mesh, _JSONMeshOptions):
@@ -179,6 +182,7 @@ class MeshMorphRequest(_Timing, _Mesh, _JSONMeshOptions):
 
     pose1: Annotated[list[Point], Field(min_length=1)]
     intersections: bool = Field(False, description=_INTERSECTIONS_HELP)
+    avoid_intersections: bool = Field(False, description=_AVOID_HELP)
     method: MethodName = DEFAULT_METHOD
 
 
@@ -259,6 +263,7 @@ class MeshUploadForm(_FormMeshOptions):
     target: str | None = _parameter("mesh", "target")
     mesh: str | None = _parameter("mesh", "mesh")
     intersections: bool = Field(False, description=_INTERSECTIONS_HELP)
+    avoid_intersections: bool = Field(False, description=_AVOID_HELP)
 
     @field_validator("weld", mode="before")
     @classmethod

@@ -243,9 +243,10 @@ def put_topology_upload(fields: dict[str, str], files: dict[str, Upload], settin
 
 
 def _mesh_spec(req: Any, faces: np.ndarray, pose1: list | None, method: str, options: dict[str, Any],
-               intersections: bool = False) -> MeshSpec:
+               intersections: bool = False, avoid_intersections: bool = False) -> MeshSpec:
     return MeshSpec(faces, _points(req.pose0), None if pose1 is None else _points(pose1), method=method,
-                    align=req.align, weld=req.weld, options=options, intersections=intersections)
+                    align=req.align, weld=req.weld, options=options, intersections=intersections,
+                    avoid_intersections=avoid_intersections)
 
 
 def _built_mesh_job(spec: MeshSpec, timing: Timing, fmt: str, settings: Settings, on_decode: OnDecode,
@@ -273,7 +274,8 @@ def mesh_job_from_json(body: bytes, accept: str | None, settings: Settings, on_d
     req = parse_json(schemas.MeshMorphRequest, body)
     fmt = choose_format(req.format, accept)
     faces, key = _request_faces(req, settings)
-    spec = _mesh_spec(req, faces, req.pose1, req.method, _options(req), req.intersections)
+    spec = _mesh_spec(req, faces, req.pose1, req.method, _options(req), req.intersections,
+                      req.avoid_intersections)
     job, _ = _built_mesh_job(spec, _timing(req), fmt, settings, on_decode, key or req.topology)
     _keep(faces, key, settings)
     return job
@@ -287,7 +289,7 @@ def mesh_job_from_upload(fields: dict[str, str], files: dict[str, Upload], accep
     known = stored_faces(form.topology, settings) if form.topology is not None and not sent else None
     spec = replace(read_input("mesh", files, form.model_dump(), settings.job_limits, faces=known),
                    method=form.method, align=form.align, weld=form.weld, options=_options(form),
-                   intersections=form.intersections)
+                   intersections=form.intersections, avoid_intersections=form.avoid_intersections)
     # faces sent with a topology: a mismatch is refused before the build; faces sent alone: hashed beside it
     key = faces_key(spec.faces, form.topology) if sent and form.topology is not None else form.topology
     job, key = _built_mesh_job(spec, _timing(form), fmt, settings, on_decode, key)

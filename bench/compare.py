@@ -1,5 +1,6 @@
-"""Method comparison on the same frames: Q, RMS relative edge error, normal angle error and
-time per frame at t = 0.5, and continuity (the largest step between consecutive frames of 41
+"""Method comparison on the same frames: Q, RMS relative edge error, normal angle error, the
+volume change and conformal distortion of Eisenberger and Cremers (2020), the face pairs through
+each other that neither pose has, and time per frame at t = 0.5, and continuity (the largest step between consecutive frames of 41
 over the median step: 1 is an even pace, a pop shows as a large ratio; meshes up to
 PEER_LIMIT vertices), for linear interpolation, the paper's averaging, lsq at 0-3
 refinement iterations and, when installed, morphomatics' FundamentalCoords and
@@ -19,6 +20,7 @@ import numpy as np
 
 from shapespace import MeshMorph
 from shapespace.alignment import RigidAlignment
+from shapespace.contact import ContactReport
 from shapespace.metrics import frame_report
 
 from . import machine, peers
@@ -52,17 +54,18 @@ def rows_for(name, faces, p0, p1, with_peers):
     """(mesh, method, encode s, frame s, frame_report at t = 0.5, continuity) per method."""
     out = []
     reference = MeshMorph(faces, p0, p1, method="lsq")
+    contacts = ContactReport(faces, p0, p1)
     n = p0.shape[0]
     for label, kw in METHODS.items():
         t_enc, m = timed(lambda: MeshMorph(faces, p0, p1, **kw), 1)
         m(0.5)
         t_frame, frame = timed(lambda: m(0.5))
-        out.append((name, label, t_enc, t_frame, frame_report(reference, 0.5, frame), continuity(m, n)))
+        out.append((name, label, t_enc, t_frame, frame_report(reference, 0.5, frame, contacts), continuity(m, n)))
     if with_peers and peers.available() and n <= PEER_LIMIT:
         for space in ("fundamental", "differential"):
             t_enc, mm = timed(lambda: peers.MorphomaticsMorph(faces, p0, p1, space), 1)
             t_frame, frame = timed(lambda: mm(0.5), 2)
-            out.append((name, f"morphomatics {space}", t_enc, t_frame, frame_report(reference, 0.5, frame),
+            out.append((name, f"morphomatics {space}", t_enc, t_frame, frame_report(reference, 0.5, frame, contacts),
                         continuity(mm, n)))
     return out
 
@@ -112,14 +115,16 @@ def main() -> None:
     if with_peers and not peers.available():
         print("(morphomatics is not installed: `pip install morphomatics` to add its rows)\n")
     print("| mesh | method | encode (s) | frame (ms) | Q | RMS rel. edge error | RMS normal error (deg) "
-          "| largest / median step |")
-    print("|---|---|---:|---:|---:|---:|---:|---:|")
+          "| volume change | conformal mean / max | new pairs | largest / median step |")
+    print("|---|---|---:|---:|---:|---:|---:|---:|---:|---:|---:|")
     summary = []
     for name, (faces, p0, p1) in mesh_cases(large=not args.quick).items():
         rows = rows_for(f"{name} ({p0.shape[0]:,} v)", faces, p0, p1, with_peers)
         for mesh, label, te, tf, r, c in rows:
+            volume = "-" if r["volume_change"] is None else f"{r['volume_change']:.2g}"
             print(f"| {mesh} | {label} | {te:.3f} | {tf * 1e3:.1f} | {r['Q']:.4g} | {r['edge_rms']:.3g} | "
-                  f"{r['normal_rms_deg']:.3g} | {'-' if np.isnan(c) else f'{c:.2f}'} |")
+                  f"{r['normal_rms_deg']:.3g} | {volume} | {r['conformal_mean']:.2g} / {r['conformal_max']:.2g} | "
+                  f"{r['new_intersections']} | {'-' if np.isnan(c) else f'{c:.2f}'} |")
         summary.append(against_best_peer(rows))
     summary = [s for s in summary if s is not None]
     if summary:

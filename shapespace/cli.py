@@ -227,6 +227,10 @@ def build_parser() -> argparse.ArgumentParser:
                        help="mesh: report every frame's face pairs that pass through each other and those neither "
                        "pose has, and a summary at the end (json, ndjson, sse) or in the animation's extras (glb, "
                        "gltf); a summary line on stderr (default: off)")
+    morph.add_argument("--avoid-intersections", action="store_true",
+                       help="mesh: blend each frame toward linear interpolation around the faces where it passes "
+                       "through itself and linear interpolation does not, by the least amount that clears them "
+                       "(default: off)")
     morph.add_argument("--fps", type=_fps, default=30.0, help="glTF playback rate: frame i at i / fps s (default 30)")
     morph.add_argument("--timeline", choices=TIMELINES, default="uniform",
                        help="where frame i sits on the clip: uniform (i / fps, the default) or times "
@@ -398,7 +402,8 @@ def read_spec(inputs: Inputs, args: argparse.Namespace, *, encode: bool = False)
         return replace(spec, align=args.align)
     weld = WELD_DEFAULT if args.weld is None else args.weld
     return replace(spec, method=getattr(args, "method", DEFAULT_METHOD), align=args.align, weld=weld,
-                   options=_options(args), intersections=bool(getattr(args, "intersections", False)))
+                   options=_options(args), intersections=bool(getattr(args, "intersections", False)),
+                   avoid_intersections=bool(getattr(args, "avoid_intersections", False)))
 
 
 # -- progress -----------------------------------------------------------------------------------
@@ -493,7 +498,8 @@ def _client_call(client: Any, inputs: Inputs, args: argparse.Namespace, transpor
     if inputs.kind == "mesh":
         weld = WELD_DEFAULT if args.weld is None else args.weld
         mesh = {"method": args.method, "weld": weld, "file_type": inputs.params["file_type"], **_options(args),
-                "intersections": bool(args.intersections), **common}
+                "intersections": bool(args.intersections), "avoid_intersections": bool(args.avoid_intersections),
+                **common}
         if "pose1" in inputs.paths:
             return client.morph_mesh_files(inputs.paths["pose0"], inputs.paths["pose1"], **mesh)
         return client.morph_mesh_files(inputs.paths["model"], target=inputs.value("target"),
@@ -531,9 +537,9 @@ def cmd_morph(args: argparse.Namespace) -> int:
     if fmt in DOCUMENTS and not args.output and sys.stdout.isatty():
         raise CLIError(f"{fmt} is a binary/large document: give -o FILE (or redirect stdout)")
     if inputs.kind == "skeleton" and (args.method != DEFAULT_METHOD or _options(args) or args.weld is not None
-                                      or args.file_type or args.intersections):
-        raise CLIError("--method, the method options, --weld, --file-type and --intersections are mesh options; the "
-                       "input is a skeleton")
+                                      or args.file_type or args.intersections or args.avoid_intersections):
+        raise CLIError("--method, the method options, --weld, --file-type, --intersections and --avoid-intersections "
+                       "are mesh options; the input is a skeleton")
     total = _frame_count(args) if args.times is None else len(args.times)
     progress = Progress(total, "morph", enabled=False if args.quiet else None)
     try:

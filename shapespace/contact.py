@@ -157,3 +157,82 @@ class ContactReport:
         order = sorted(self.counts)
         return {**self.summary(), "intersections": [self.counts[i][0] for i in order],
                 "new_intersections": [self.counts[i][1] for i in order]}
+
+
+class Avoidance:
+    """The least local blend toward linear interpolation that leaves a mesh frame no face pair
+    through each other that neither pose nor linear interpolation at its t has.
+
+    Built once per morph from faces (m, 3) and the poses (n, 3), in the caller's order; called
+    per frame with its index, its t and the decoded vertices (n, 3).
+    Where the frame has such pairs, the vertices within `RINGS[0]` edges of their faces are
+    blended toward linear interpolation by a weight that is 1 up to half that distance and falls
+    smoothly to 0 at it, times the least factor in (0, 1] that clears them (bisection, `STEPS`
+    halvings; each try is a check); when the blend at 1 does not clear them, the next, larger
+    ring in `RINGS`, the last one the whole mesh, where the frame becomes the linear one, whose
+    pairs are allowed: so every frame ends without a pair that linear interpolation lacks. The
+    blend is small where the pairs are shallow and the region is smooth, so the frames stay
+    continuous in t (bench.contact measures the largest step over the median).
+    """
+
+    RINGS = (4, 16, None)
+    STEPS = 6
+    CHECKS = 2 + len(RINGS) + STEPS
+    """the most checks of one frame: the frame's, linear interpolation's, a try per ring and the halvings"""
+
+    def __init__(self, faces: np.ndarray, pose0: np.ndarray, pose1: np.ndarray):
+        from scipy.sparse import coo_matrix
+
+        self.check = SelfIntersections(faces)
+        self.pose0, self.pose1 = pose0, pose1
+        self._known = {tuple(p) for pose in (pose0, pose1) for p in self.check(pose).tolist()}
+        n = len(pose0)
+        edges = self.check.edges
+        self._adjacency = coo_matrix((np.ones(2 * len(edges)), (np.r_[edges[:, 0], edges[:, 1]],
+                                                                np.r_[edges[:, 1], edges[:, 0]])), shape=(n, n)).tocsr()
+        self.cleared: dict[int, float] = {}
+        """per frame index the blend factor that cleared it (frames that needed none are absent)"""
+
+    def __call__(self, index: int, t: float, vertices: np.ndarray) -> np.ndarray:
+        """Frame `index` at scalar t, decoded at `vertices` (n, 3), blended toward linear
+        interpolation at t where it must be."""
+        bad = self._added(self.check(vertices), None)
+        if not bad:
+            return vertices
+        linear = (1.0 - t) * self.pose0 + t * self.pose1
+        allowed = self._known | {tuple(p) for p in self.check(linear).tolist()}
+        if not self._added(self.check(vertices), allowed):
+            return vertices
+        seeds = np.unique(self.check.faces[np.array(sorted(bad)).ravel()])
+        for rings in self.RINGS:
+            weight = self._weights(seeds, rings, len(vertices))
+            if self._added(self.check(vertices + weight[:, None] * (linear - vertices)), allowed):
+                continue
+            low, high = 0.0, 1.0
+            for _ in range(self.STEPS):
+                middle = 0.5 * (low + high)
+                if self._added(self.check(vertices + (middle * weight)[:, None] * (linear - vertices)), allowed):
+                    low = middle
+                else:
+                    high = middle
+            self.cleared[index] = high
+            return vertices + (high * weight)[:, None] * (linear - vertices)
+        raise AssertionError("linear interpolation's own pairs are allowed, so the last ring clears the frame")
+
+    def _added(self, pairs: np.ndarray, allowed: set | None) -> set:
+        known = self._known if allowed is None else allowed
+        return {p for p in map(tuple, pairs.tolist()) if p not in known}
+
+    def _weights(self, seeds: np.ndarray, rings: int | None, n: int) -> np.ndarray:
+        """(n,): 1 within rings / 2 edges of the seed vertices, a cosine down to 0 at `rings`, 0
+        beyond; 1 everywhere for None."""
+        if rings is None:
+            return np.ones(n)
+        from scipy.sparse.csgraph import dijkstra
+
+        hops = dijkstra(self._adjacency, indices=seeds, unweighted=True, limit=rings + 0.5, min_only=True)
+        inner = 0.5 * rings
+        weight = np.zeros(n)
+        near = np.isfinite(hops) & (hops <= rings)
+        weight[near] = 0.5 * (1.0 + np.cos(np.pi * np.clip(hops[near] - inner, 0.0, None) / (rings - inner)))
+        return weight

@@ -26,7 +26,7 @@ from typing import Any
 import numpy as np
 
 from .cache import PrecomputeCache
-from .contact import ContactReport
+from .contact import Avoidance, ContactReport
 from .errors import (LimitExceededError, MissingInputError, NonFiniteError, OutputTooLargeError, ShapeSpaceError,
                      WorkLimitError)
 from .io.registry import OUTPUTS, check_kind, output
@@ -93,6 +93,9 @@ class MorphJob:
     contacts: ContactReport | None = None
     """the intersections report of a mesh morph that asked for one (`MeshSpec.intersections`), filled frame by
     frame as `batches` decodes them"""
+    avoidance: Avoidance | None = None
+    """the blend of a mesh morph that asked to avoid self-intersections (`MeshSpec.avoid_intersections`), applied
+    to every frame between the ends before it is reported or answered"""
 
     @property
     def interpolation(self) -> str:
@@ -193,6 +196,8 @@ class MorphJob:
             for k, t in enumerate(self.times.tolist()):
                 early = self.checked.get(t)
                 frame = self._checked((next(decoded) if early is None else early.result())[None])
+                if self.avoidance is not None and not self.morph.is_end(t):
+                    frame = self.avoidance(k, t, frame[0])[None]
                 report = None if self.contacts is None else (
                     self.contacts.frame(k, frame[0], end=int(t) if self.morph.is_end(t) else None),)
                 yield Batch(k, self.times[k:k + 1], frame, None, report)
@@ -292,15 +297,18 @@ CONTACT_WEIGHT = 25.0
 mesh (`check_work`'s unit, an lsq frame): measured at 11 to 27 lsq frames on ../shared's hand and horse (bench.contact)."""
 
 
-def check_contact_work(frames: int, points: int, limits: Limits) -> None:
-    """WorkLimitError when the intersections report's checks of `frames` frames (and the two poses)
-    of `points` vertices, at `CONTACT_WEIGHT` walks each, are over the compute budget `max_work`."""
-    work = int(np.ceil((frames + 2) * points * CONTACT_WEIGHT))
+def check_contact_work(frames: int, points: int, limits: Limits, *, report: bool, avoid: bool) -> None:
+    """WorkLimitError when the self-intersection checks of `frames` frames of `points` vertices are over
+    the compute budget `max_work`: the report's (one a frame and one a pose), avoidance's (at most
+    `Avoidance.CHECKS` a frame and one a pose), each at `CONTACT_WEIGHT` walks."""
+    checks = (frames + 2 if report else 0) + (frames * Avoidance.CHECKS + 2 if avoid else 0)
+    work = int(np.ceil(checks * points * CONTACT_WEIGHT))
     if work > limits.max_work:
-        raise WorkLimitError(f"the intersections report checks {frames + 2:,} frames of {points:,} vertices at about "
-                             f"{CONTACT_WEIGHT:g} walks each: {work:,} vertex-frames of work, more than the budget "
-                             f"of {limits.max_work:,} (max_work); ask for fewer frames or leave intersections off",
-                             field="intersections")
+        field = "avoid_intersections" if avoid else "intersections"
+        raise WorkLimitError(f"{field} checks {frames:,} frames of {points:,} vertices for self-intersections (up to "
+                             f"{checks:,} checks at about {CONTACT_WEIGHT:g} walks each): {work:,} vertex-frames of "
+                             f"work, more than the budget of {limits.max_work:,} (max_work); ask for fewer frames or "
+                             f"leave {field} off", field=field)
 
 
 def check_reports(fmt: str) -> None:
@@ -418,11 +426,14 @@ def mesh_job(spec: MeshSpec, timing: Timing, fmt: str, limits: Limits = Limits()
     check_walk_memory(n, options["first_edges"], limits)
     if spec.intersections:
         check_reports(fmt)
-        check_contact_work(times.size, n, limits)
+    if spec.intersections or spec.avoid_intersections:
+        check_contact_work(times.size, n, limits, report=spec.intersections, avoid=spec.avoid_intersections)
     job = MorphJob("mesh", build_mesh(spec, cache=cache), times, timing.fps, fmt, spec.name, None, on_decode,
                    spec.diagnostics or None, timing, spec.document, corner_uvs=spec.corner_uvs)
     if spec.intersections:
         job.contacts = ContactReport(spec.faces, spec.pose0, spec.pose1)
+    if spec.avoid_intersections:
+        job.avoidance = Avoidance(spec.faces, spec.pose0, spec.pose1)
     built = job.morph.decoder  # what only the built decoder knows (the exponential walk's candidates)
     check_work(times.size, n, limits, what="vertices", weight=built.frame_work() / max(n, 1), options=named)
     _check_not_collapsed(job, spec.pose0, spec.pose1)

@@ -212,17 +212,20 @@ class LeastSquaresSolver:
         """Positions (nu, 3) from `prepare`'s (right-hand side, anchors)."""
         return self._solve_one(*prepared)
 
-    def refine(self, positions: np.ndarray, rest: np.ndarray, normals: np.ndarray, iterations: int) -> np.ndarray:
+    def refine(self, positions: np.ndarray, rest: np.ndarray, normals: np.ndarray, iterations: int,
+               solve=None) -> np.ndarray:
         """Local/global iterations from positions (T, nu, 3).
 
         rest (T, m_valid, 3, 2): each face's target triangle in its own plane (exact target
         lengths, corners counter-clockwise); normals (T, m_valid, 3): target normals, used
-        where a current face is degenerate.
+        where a current face is degenerate; `solve` (edge vectors, anchors) -> positions, the
+        global step (default `solve`; a `HeldSolver`'s with its held positions).
         """
+        solve = self.solve if solve is None else solve
         for _ in range(iterations):
             full = positions[:, self._local]
             edges = np.stack([kernels.fit_rest_edges(full[k], rest[k], normals[k]) for k in range(full.shape[0])])
-            positions = self.solve(edges, positions)
+            positions = solve(edges, positions)
         return positions
 
 
@@ -240,3 +243,58 @@ def rest_triangles(face_edges: np.ndarray, lengths: np.ndarray) -> np.ndarray:
     out[..., 2, 0] = s
     out[..., 2, 1] = h
     return out
+
+
+class HeldSolver:
+    """The least-squares fit of a `LeastSquaresSolver` with some of its vertices held where they
+    are told each frame (hard constraints: eliminated from the system, which is factorised once
+    more for them); a connected piece with no held vertex is pinned and translated as before.
+
+    Parameters
+    ----------
+    solver : the morph's `LeastSquaresSolver` (its connectivity and pieces)
+    held : (h,) indices into the solver's used vertices, the vertices to hold
+    """
+
+    def __init__(self, solver: LeastSquaresSolver, held: np.ndarray):
+        self.held = np.asarray(held, dtype=np.int64)
+        nu = solver.used.size
+        laplacian = (solver.incidence.T @ solver.incidence).tocsc()
+        holds = np.zeros(nu, dtype=bool)
+        holds[self.held] = True
+        self._loose = ~np.bincount(solver._piece, weights=holds, minlength=solver._piece_size.size).astype(bool)
+        pinned = np.ones(nu, dtype=bool)
+        pinned[solver._free] = False  # the lowest vertex of each piece
+        fixed = holds | (pinned & self._loose[solver._piece])
+        self.free = np.flatnonzero(~fixed)
+        self._fixed_rows = np.flatnonzero(fixed)
+        self._coupling = laplacian[self.free][:, self.held].tocsr()
+        backend = solver._factor.backend if solver._factor is not None else None
+        self._factor = Factor(sp.tril(laplacian[self.free][:, self.free]), backend, lower=True) \
+            if self.free.size else None
+        self._solver = solver
+        self._loose_vertex = self._loose[solver._piece]
+
+    def solve(self, edge_vectors: np.ndarray, anchor: np.ndarray, held: np.ndarray) -> np.ndarray:
+        """`LeastSquaresSolver.solve` with the held vertices at `held` (T, h, 3)."""
+        n_t = edge_vectors.shape[0]
+        g = edge_vectors.reshape(n_t, -1, 3).transpose(1, 0, 2).reshape(-1, 3 * n_t)
+        rhs = np.asarray(self._solver.incidence.T @ g).reshape(-1, n_t, 3).transpose(1, 0, 2)
+        return np.stack([self.solve_prepared((rhs[k], anchor[k]), held[k]) for k in range(n_t)])
+
+    def solve_prepared(self, prepared: tuple[np.ndarray, np.ndarray], held: np.ndarray) -> np.ndarray:
+        """Positions (nu, 3) from `LeastSquaresSolver.prepare`'s (right-hand side, anchors), the held
+        vertices at `held` (h, 3), each piece without one translated so its mean is its anchors'."""
+        rhs, anchor = prepared
+        x = np.zeros((self._solver.used.size, 3))
+        x[self.held] = held
+        if self._factor is not None:
+            x[self.free] = self._factor.solve(rhs[self.free] - self._coupling @ held)
+        loose = self._loose_vertex
+        if loose.any():
+            piece = self._solver._piece[loose]
+            size = self._solver._piece_size
+            for d in range(3):
+                shift = np.bincount(piece, weights=anchor[loose, d] - x[loose, d], minlength=size.size) / size
+                x[loose, d] += shift[piece]
+        return x

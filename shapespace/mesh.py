@@ -159,6 +159,8 @@ class MeshMorph:
                     self.alignment = RigidAlignment.identity("screw")
                 self.start_pose, self.end_pose = p0, self.alignment.apply(p1)
                 """the welded poses (k, 3) the space is decoded between: pose0 and the aligned pose1"""
+                self.given_pose1 = p1
+                """the welded pose1 (k, 3) as given, before the alignment"""
                 # the aligned pose1's normals: pose1's turned by the alignment (not recomputed)
                 normals1 = np.ascontiguousarray(self.alignment.rotation.apply(shading[1][0]))
                 hinges = [topology.edge_hinge_angles(graph, edges, normals, pose)
@@ -221,6 +223,7 @@ class MeshMorph:
             "nonmanifold_edges": int(s.graph.nonmanifold_edges),
             "components": s.n_components,
             "unplaced_vertices": int((~s.placed).sum()),
+            **self.decoder.diagnostics,
         }
 
     def target_lengths(self, t: float) -> np.ndarray:

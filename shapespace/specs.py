@@ -156,6 +156,9 @@ class MeshSpec:
     options: dict[str, Any] = field(default_factory=dict)
     intersections: bool = False
     """report every frame's self-intersecting face pairs and those neither pose has (`shapespace.contact`)"""
+    avoid_intersections: bool = False
+    """blend each frame toward linear interpolation where it passes through itself and linear interpolation does
+    not (`shapespace.contact.Avoidance`)"""
     name: str = "mesh-morph"
     source: str = "pose0"
     diagnostics: dict[str, Any] = field(default_factory=dict)

@@ -510,7 +510,7 @@ def face_edge_lengths(faces, vertices) -> np.ndarray:
     return np.linalg.norm(vertices[faces[:, [1, 2, 0]]] - vertices[faces], axis=2)
 
 
-def local_global_step(faces, positions, lengths) -> np.ndarray:
+def local_global_step(faces, positions, lengths, held=None) -> np.ndarray:
     """One as-rigid-as-possible step of a connected triangle mesh (m, 3), every vertex on a face,
     from positions (n, 3) toward target edge lengths (m, 3) (`face_edge_lengths`' columns): the new
     positions (n, 3).
@@ -520,7 +520,8 @@ def local_global_step(faces, positions, lengths) -> np.ndarray:
     corners (2-D Procrustes: atan2 of the summed cross and dot products of the centred corners).
     Global: the positions minimising sum over faces and corners k of
     |(x_{k+1} - x_k) - (target edge k)|^2, solved with one vertex held and then translated so
-    their mean is the current positions' mean. No current face may be degenerate."""
+    their mean is the current positions' mean; with `held` (indices), those vertices stay where
+    they are and the rest are solved around them, untranslated. No current face may be degenerate."""
     faces = np.asarray(faces, dtype=np.int64)
     x = np.asarray(positions, dtype=np.float64)
     nxt = [1, 2, 0]
@@ -552,6 +553,12 @@ def local_global_step(faces, positions, lengths) -> np.ndarray:
                                (np.r_[rows, rows], np.r_[faces.ravel(), faces[:, nxt].ravel()])),
                               shape=(rows.size, x.shape[0]))
     normal_matrix = (incidence.T @ incidence).tocsc()
+    if held is not None and len(held):
+        free = np.setdiff1d(np.arange(x.shape[0]), held)
+        out = x.copy()
+        rhs = (incidence.T @ goal)[free] - normal_matrix[free][:, held] @ x[held]
+        out[free] = spsolve(normal_matrix[free][:, free], rhs)
+        return out
     out = np.zeros_like(x)
     out[1:] = spsolve(normal_matrix[1:, 1:], (incidence.T @ goal)[1:])
     return out + (x.mean(axis=0) - out.mean(axis=0))

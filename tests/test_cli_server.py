@@ -50,6 +50,7 @@ CASES = {
     "--iterations": (HAND, ("--iterations", 2)),
     "--first-edges": (HAND, ("--first-edges", 2)),
     "--intersections": ((HAND0, HAND10, "--times", "0,0.75,1"), ("--intersections",)),
+    "--avoid-intersections": ((HAND0, HAND10, "--times", "0,0.75,1"), ("--avoid-intersections",)),
     "--fps": (HAND, ("--fps", 12)),
     "--timeline": ((HAND0, HAND10, "--times", "0,0.3,1"), ("--timeline", "times")),
     "--interpolation": (HAND, ("--interpolation", "LINEAR")),

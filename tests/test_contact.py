@@ -43,6 +43,43 @@ def brute_force(faces: np.ndarray, vertices: np.ndarray) -> set[tuple[int, int]]
     return found
 
 
+def brute_force_vectorised(faces: np.ndarray, vertices: np.ndarray) -> set[tuple[int, int]]:
+    """`brute_force` over every face pair at once: the same segment-triangle test in numpy."""
+    faces = np.asarray(faces)
+    f, g = np.triu_indices(len(faces), 1)
+    apart = ~(faces[f][:, :, None] == faces[g][:, None, :]).any(axis=(1, 2))
+    f, g = f[apart], g[apart]
+    hit = np.zeros(len(f), dtype=bool)
+    for one, other in ((f, g), (g, f)):
+        a, b, c = (vertices[faces[other][:, k]] for k in range(3))
+        for i in range(3):
+            p, q = vertices[faces[one][:, i]], vertices[faces[one][:, (i + 1) % 3]]
+            d, e1, e2 = q - p, b - a, c - a
+            h = np.cross(d, e2)
+            det = np.einsum("ij,ij->i", e1, h)
+            ok = np.abs(det) >= 1e-14
+            safe = np.where(ok, det, 1.0)
+            s_ = p - a
+            u = np.einsum("ij,ij->i", s_, h) / safe
+            k = np.cross(s_, e1)
+            v = np.einsum("ij,ij->i", d, k) / safe
+            t = np.einsum("ij,ij->i", e2, k) / safe
+            hit |= ok & (u >= 0) & (u <= 1) & (v >= 0) & (u + v <= 1) & (t >= 0) & (t <= 1)
+    return {(int(x), int(y)) for x, y in zip(f[hit], g[hit])}
+
+
+@settings(max_examples=30, deadline=None)
+@given(seed=st.integers(0, 2**31 - 1), m=st.integers(2, 14))
+def test_the_vectorised_brute_force_is_the_brute_force(seed, m):
+    rng = np.random.default_rng(seed)
+    vertices = rng.normal(size=(3 * m, 3))
+    faces = rng.permutation(3 * m).reshape(m, 3)
+    verts, sheet = grid_sheet(4, 3)
+    folded = fold(verts, 0.5, 3.3) + rng.normal(scale=0.05, size=verts.shape)
+    assert brute_force_vectorised(faces, vertices) == brute_force(faces, vertices)
+    assert brute_force_vectorised(sheet, folded) == brute_force(sheet, folded)
+
+
 def test_two_triangles_through_each_other_and_apart():
     faces = np.array([[0, 1, 2], [3, 4, 5]])
     crossing = np.array([[0, 0, 0], [2, 0, 0], [0, 2, 0], [0.5, 0.5, -1], [0.5, 0.5, 1], [3, 3, 0.2]], dtype=float)

@@ -174,15 +174,18 @@ def hand_frames_by_definition(times: np.ndarray, first_edges: int, iterations: i
     from several root faces is the mean of the plain fits from each one (the fit is linear in the
     placed faces), the roots picked by farthest-point sampling (`oracles.farthest_faces`); then
     `iterations` local/global steps (`oracles.local_global_step`) toward each edge's lengths in the
-    two poses, lerped. The ends are the poses themselves."""
+    two poses, lerped, the still vertices (moving less than 1/1000 of pose0's diagonal between the
+    poses) held where the plain fit put them, on their line. The ends are the poses themselves."""
     roots = oracles.farthest_faces(HAND_FACES, HAND_POSE0, first_edges)
     frames = np.mean([shapespace.MeshMorph(HAND_FACES, HAND_POSE0, HAND_POSE1, roots=[root])(times)
                       for root in roots], axis=0)
     lengths0, lengths1 = (oracles.face_edge_lengths(HAND_FACES, pose) for pose in (HAND_POSE0, HAND_POSE1))
+    diagonal = np.linalg.norm(HAND_POSE0.max(axis=0) - HAND_POSE0.min(axis=0))
+    still = np.flatnonzero(np.linalg.norm(HAND_POSE1 - HAND_POSE0, axis=1) <= 1e-3 * diagonal)
     for frame, t in zip(frames, times):
         if 0.0 < t < 1.0:
             for _ in range(iterations):
-                frame[:] = oracles.local_global_step(HAND_FACES, frame, (1.0 - t) * lengths0 + t * lengths1)
+                frame[:] = oracles.local_global_step(HAND_FACES, frame, (1.0 - t) * lengths0 + t * lengths1, still)
     return frames
 
 

@@ -18,7 +18,7 @@ from shapespace.jobs import mesh_job, stream_bytes, stream_end
 from shapespace.specs import MeshSpec, Timing
 from tests.shapes import fold, grid_sheet
 from tests.test_cli import HAND0, HAND10, shapespace
-from tests.test_contact import brute_force
+from tests.test_contact import brute_force_vectorised as brute_force
 
 VERTS, FACES = grid_sheet(6, 4)
 _BUMPED = VERTS.copy()

@@ -302,7 +302,7 @@ def test_horse_morph_is_finite_and_reports_quality():
     m = MeshMorph(f, v0, v1)
     frame = m(0.25)
     report = frame_report(m, 0.25, frame)
-    assert np.isfinite(frame).all() and np.isfinite(list(report.values())).all()
+    assert np.isfinite(frame).all() and np.isfinite([v for v in report.values() if v is not None]).all()
     pose0, faces = oracles.read_obj((DATA / "meshes/horse-gallop/0001.obj").read_text())
     pose1, _ = oracles.read_obj((DATA / "meshes/horse-gallop/0004.obj").read_text())
     edges = oracles.mesh_edges(faces)

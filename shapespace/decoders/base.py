@@ -68,6 +68,11 @@ class Decoder(ABC):
         built (a factorisation) alive past the morph until the garbage collector ran"""
         self.values = options
 
+    @property
+    def diagnostics(self) -> dict[str, int]:
+        """What the decoder adds to the morph's diagnostics (none by default)."""
+        return {}
+
     @classmethod
     def chosen(cls, space: MeshSpace) -> "type[Decoder]":
         """The decoder that decodes `space` under this method: this one (a method that needs a

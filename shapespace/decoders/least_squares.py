@@ -29,7 +29,7 @@ from typing import Any
 import numpy as np
 
 from .. import lsq, validation
-from ..lsq import LeastSquaresSolver, rest_triangles
+from ..lsq import HeldSolver, LeastSquaresSolver, rest_triangles
 from ..options import FIRST_EDGES, ITERATIONS
 from .base import Decoder, FirstFrame
 
@@ -64,6 +64,13 @@ class LeastSquares(Decoder):
             self.solver = cache.build(self._new_solver)
         else:
             self.solver = self._new_solver()
+        self.still = still_vertices(morph, self.solver)
+        self.held = HeldSolver(self.solver, self.solver._index[self.still]) if self.still.size else None
+
+    @property
+    def diagnostics(self) -> dict[str, int]:
+        """How many vertices are still between the poses and held on their line (`still_vertices`)."""
+        return {"still_vertices": int(self.still.size)}
 
     @classmethod
     def weight(cls, options):
@@ -84,11 +91,25 @@ class LeastSquares(Decoder):
         is fastest with the three coordinate columns alone)."""
         solver, valid = self.solver, self.morph.space.valid
         (lengths, normals), prepared = self.walk_one(t) if walked is None else walked
-        x = solver.solve_prepared(prepared)[None]
+        if self.held is None:
+            x = solver.solve_prepared(prepared)[None]
+            solve = None
+        else:
+            held = self.held_at(t)
+            x = self.held.solve_prepared(prepared, held)[None]
+            solve = lambda edges, anchor: self.held.solve(edges, anchor, held[None])  # noqa: E731
         if self.iterations:
             rest = rest_triangles(self.morph.space.face_edges[valid], lengths[None])
-            x = solver.refine(x, rest, normals[valid][None], self.iterations)
+            x = solver.refine(x, rest, normals[valid][None], self.iterations, solve)
         return self._with_linear(t, x[0])
+
+    def held_at(self, t: float) -> np.ndarray:
+        """The still vertices (h, 3) at scalar t where the decoder must put them: on their line from
+        pose0 to pose1 as given, in the frame decoding works in (the alignment's motion at t undone)."""
+        m = self.morph
+        line = (1.0 - t) * m.start_pose[self.still] + t * m.given_pose1[self.still]
+        mats, shift = m.alignment.motions(np.array([t], dtype=np.float64))
+        return (line - shift[0]) @ mats[0] + m.alignment.center0
 
     def frames(self, times: np.ndarray, walks: dict[float, Future]) -> Iterator[np.ndarray]:
         """Each frame (n, 3) in turn (`Decoder.frames`), the next frame walked on a helper thread
@@ -212,3 +233,19 @@ def _quietly(fn: Callable[..., Any], *args) -> Any:
     checked may meet the non-finite numbers the check then refuses."""
     with np.errstate(all="ignore"):
         return fn(*args)
+
+
+STILL = 1e-3
+"""A vertex is still when it moves less than this fraction of pose0's size (its bounding box's
+diagonal) from pose0 to pose1 as given: a planted foot."""
+
+
+def still_vertices(morph, solver: LeastSquaresSolver) -> np.ndarray:
+    """The welded vertices (h,) of the solver's faces that are still (`STILL`), which the decoder
+    holds on their line between the poses (linear interpolation moves them less than that)."""
+    p0, p1 = morph.start_pose, morph.given_pose1
+    size = float(np.linalg.norm(np.ptp(p0, axis=0))) if len(p0) else 0.0
+    moved = np.linalg.norm(p1 - p0, axis=1)
+    still = np.zeros(len(p0), dtype=bool)
+    still[solver.used] = moved[solver.used] <= STILL * size
+    return np.flatnonzero(still)

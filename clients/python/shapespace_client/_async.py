@@ -195,7 +195,8 @@ class AsyncClient(BaseClient):
                    weld: bool | float = True, candidates: int | None = None,
                    iterations: int | None = None, first_edges: int | None = None, budget: int | None = None,
                    fps: float = 30.0, format: str | None = None, timeline: str | None = None,
-                   interpolation: str | None = None, name: str | None = None, intersections: bool = False) -> AsyncFrameStream:
+                   interpolation: str | None = None, name: str | None = None, intersections: bool = False,
+                   avoid_intersections: bool = False) -> AsyncFrameStream:
         """Morph a triangle mesh between two poses: a stream of `Frame` (vertex positions).
 
         Parameters
@@ -249,6 +250,10 @@ class AsyncClient(BaseClient):
             other, and those neither pose has), the stream's ``intersections`` the summary at its
             end, a glTF document the counts in its animation's extras; the auto format is then
             NDJSON (f32 cannot carry them). Sent only when True.
+        avoid_intersections : bool
+            Blend each frame toward linear interpolation around the faces where it passes through
+            itself and linear interpolation does not, by the least amount that clears them. Sent
+            only when True.
 
         Returns
         -------
@@ -258,7 +263,8 @@ class AsyncClient(BaseClient):
             faces, pose0, pose1, frames=frames, times=times, method=method, align=align, weld=weld,
             fps=fps, format=format, options=dict(candidates=candidates, iterations=iterations,
                                                  first_edges=first_edges, budget=budget),
-            clip=dict(timeline=timeline, interpolation=interpolation, name=name), intersections=intersections))
+            clip=dict(timeline=timeline, interpolation=interpolation, name=name), intersections=intersections,
+            avoid_intersections=avoid_intersections))
 
     def morph_mesh_files(self, path0: FileSource, path1: FileSource | None = None, *, frames: int | None = None,
                          times: Sequence[float] | None = None, method: str = "auto", align: bool = True,
@@ -267,7 +273,8 @@ class AsyncClient(BaseClient):
                          fps: float = 30.0, target: str | int | None = None, mesh: str | int | None = None,
                          file_type: str | None = None,
                          format: str | None = None, timeline: str | None = None,
-                   interpolation: str | None = None, name: str | None = None, intersections: bool = False) -> AsyncFrameStream:
+                   interpolation: str | None = None, name: str | None = None, intersections: bool = False,
+                   avoid_intersections: bool = False) -> AsyncFrameStream:
         """Morph a mesh given as files: two poses (OBJ, PLY, OFF, STL, GLB, glTF), or one
         glTF/GLB with morph targets.
 
@@ -333,6 +340,10 @@ class AsyncClient(BaseClient):
             other, and those neither pose has), the stream's ``intersections`` the summary at its
             end, a glTF document the counts in its animation's extras; the auto format is then
             NDJSON (f32 cannot carry them). Sent only when True.
+        avoid_intersections : bool
+            Blend each frame toward linear interpolation around the faces where it passes through
+            itself and linear interpolation does not, by the least amount that clears them. Sent
+            only when True.
 
         Returns
         -------
@@ -342,7 +353,8 @@ class AsyncClient(BaseClient):
             path0, path1, target=target, mesh=mesh, file_type=file_type, frames=frames, times=times, method=method,
             align=align, weld=weld, fps=fps, format=format,
             options=dict(candidates=candidates, iterations=iterations, first_edges=first_edges, budget=budget),
-            clip=dict(timeline=timeline, interpolation=interpolation, name=name), intersections=intersections))
+            clip=dict(timeline=timeline, interpolation=interpolation, name=name), intersections=intersections,
+            avoid_intersections=avoid_intersections))
 
     def morph_skeleton_file(self, path: FileSource, *, frame0: int | None = None, frame1: int | None = None,
                             time0: float | None = None, time1: float | None = None,

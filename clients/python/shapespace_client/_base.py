@@ -472,7 +472,7 @@ class BaseClient:
 
     def _mesh_request(self, faces, pose0, pose1, *, frames, times, method, align, weld, fps, format,
                       options: Mapping[str, Any] | None = None, clip: Mapping[str, Any] | None = None,
-                      intersections: bool = False) -> MorphRequest:
+                      intersections: bool = False, avoid_intersections: bool = False) -> MorphRequest:
         pose0 = _points("pose0", pose0)
         faces = _indices("faces", faces, 3)
         body: dict[str, Any] = {"faces": faces, "pose0": pose0, "pose1": _points("pose1", pose1),
@@ -481,13 +481,16 @@ class BaseClient:
                                 **_mesh_options(options), **_clip(**(clip or {}))}
         if intersections:
             body["intersections"] = True
+        if avoid_intersections:
+            body["avoid_intersections"] = True
         return MorphRequest("mesh", "/v1/meshes/morph",
                             _stream_format(format, None if intersections else len(pose0), self.F32_THRESHOLD),
                             json=body, topology=topology_id(faces))
 
     def _mesh_files_request(self, path0, path1, *, target, mesh, file_type, frames, times, method, align, weld, fps,
                             format, options: Mapping[str, Any] | None = None,
-                            clip: Mapping[str, Any] | None = None, intersections: bool = False) -> MorphRequest:
+                            clip: Mapping[str, Any] | None = None, intersections: bool = False,
+                            avoid_intersections: bool = False) -> MorphRequest:
         fields = {k: _form_value(v) for k, v in _timing(frames, times).items()}
         fields.update(_clip(**(clip or {})))
         fields.update(method=method, align=_form_value(bool(align)), weld=_form_value(weld), fps=_form_value(fps))
@@ -496,6 +499,8 @@ class BaseClient:
             fields["file_type"] = str(file_type)
         if intersections:
             fields["intersections"] = "true"
+        if avoid_intersections:
+            fields["avoid_intersections"] = "true"
         first = read_upload(path0)
         if path1 is None:
             if (file_type or _suffix(first[0])) not in GLTF_SUFFIXES:

@@ -281,6 +281,7 @@ export class Client {
       weld: request.weld,
       ...meshOptions(request),
       intersections: request.intersections === true ? true : undefined,
+      avoid_intersections: request.avoid_intersections === true ? true : undefined,
       fps: request.fps,
       ...clip(request),
       format,
@@ -368,7 +369,7 @@ const SKELETON_ENCODE_FIELDS: readonly string[] = ["parents", "names", "joints",
 const MESH_ENCODE_FIELDS: readonly string[] = ["faces", "topology", "pose0", "pose1", "align", "weld"];
 const SKELETON_MORPH_FIELDS: readonly string[] = ["parents", "names", "joints", "pose0", "pose1", ...CLIP_FIELDS];
 const MESH_MORPH_FIELDS: readonly string[] = ["faces", "topology", "pose0", "pose1", "method", "weld", ...MESH_OPTIONS,
-  "intersections", ...CLIP_FIELDS];
+  "intersections", "avoid_intersections", ...CLIP_FIELDS];
 
 /**
  * TypeError naming the first field of `request` (with a value) that the call does not send, as

@@ -104,6 +104,11 @@ export type MeshMorphRequest = Timing & CommonMorph & MeshOptions & MeshFaces & 
    * then ndjson (f32 cannot carry them).
    */
   intersections?: boolean;
+  /**
+   * Blend each frame toward linear interpolation around the faces where it passes through itself and linear
+   * interpolation does not, by the least amount that clears them (default false).
+   */
+  avoid_intersections?: boolean;
   /** "auto" (default): f32 above 5,000 vertices (ndjson with `intersections`), else ndjson. */
   format?: StreamFormat | "auto";
 };
