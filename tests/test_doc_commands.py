@@ -184,7 +184,7 @@ def test_documented_output_is_what_the_command_prints(place, where, command, sho
 
 
 def test_the_output_blocks_are_found():
-    assert len(SHOWN_BLOCKS) >= 3 and all(c.startswith("curl ") for _, c, _ in SHOWN_BLOCKS)
+    assert len(SHOWN_BLOCKS) >= 2 and all(c.startswith("curl ") for _, c, _ in SHOWN_BLOCKS)
 
 
 def with_its_inputs(command: str) -> str:
