@@ -12,6 +12,8 @@ over the compute budget (`max_work`) before the morph is built.
 from __future__ import annotations
 
 import hmac
+import logging
+import time
 from collections.abc import Awaitable, Callable
 from typing import Annotated, Any
 
@@ -95,6 +97,18 @@ async def admitted_body(request: Request, settings: Settings, resource: str, *, 
         raise
 
 
+def say_if_warming_up(request: Request, resource: str) -> None:
+    """A warning in the log when a morph arrives while this worker still compiles its kernels
+    (`app.routes.health.warm_up_worker`): it waits for them, which is why it is slow."""
+    state = getattr(request.app.state, "readiness", None)
+    if state is None or state.ready or state.started is None or state.error is not None:
+        return
+    logging.getLogger("app").warning(
+        "a %s morph arrived while this worker compiles its kernels (for %.1f s so far): it waits for them, about "
+        "20 s the first time after an install (`shapespace warmup` fills numba's cache ahead; /readyz says when "
+        "they are ready)", resource, time.monotonic() - state.started)
+
+
 def morph_job_dependency(from_json: Callable[..., MorphJob], from_upload: Callable[..., MorphJob],
                          file_fields: tuple[str, ...], resource: str) -> Callable[..., Awaitable[MorphJob]]:
     """A dependency that turns a JSON or multipart morph request into a `MorphJob`.
@@ -110,6 +124,7 @@ def morph_job_dependency(from_json: Callable[..., MorphJob], from_upload: Callab
     async def morph_job(request: Request, settings: SettingsDep, stats: StatsDep) -> MorphJob:
         accept = request.headers.get("accept")
         ticket, body = await admitted_body(request, settings, resource, multipart=True, file_fields=file_fields)
+        say_if_warming_up(request, resource)
         gate = request.app.state.admission
         try:
             if isinstance(body, bytes):
