@@ -102,10 +102,12 @@ def test_openapi_declares_the_key_schemes_on_protected_operations(keyed):
     assert doc["components"]["securitySchemes"] == {
         "Bearer": {"type": "http", "scheme": "bearer"},
         "ApiKey": {"type": "apiKey", "in": "header", "name": "X-API-Key"}}
+    open_paths = {"/healthz", "/readyz", "/metrics"}  # probes and scrapes: no key (tested below by asking)
     for path, operations in doc["paths"].items():
-        for operation in operations.values():
-            if path == "/healthz":
+        for method, operation in operations.items():
+            if path in open_paths:
                 assert "security" not in operation, path
+                assert keyed.request(method.upper(), path).status_code != 401, path
             else:
                 assert operation["security"] == [{"Bearer": []}, {"ApiKey": []}], path
 
