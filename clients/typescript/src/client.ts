@@ -40,6 +40,16 @@ export interface ClientOptions {
   fetch?: FetchLike;
   /** Extra headers sent with every request. */
   headers?: Record<string, string>;
+  /**
+   * Further attempts (default 3) after a connection that failed or broke before the answer's status
+   * line (a worker that died with the request) or a 503, waiting `backoff * 2 ** attempt` seconds
+   * (default 0.25) capped at `maxBackoff` (default 10), or a 503's Retry-After up to the same cap. A
+   * morph is a pure function of its request (and storing faces is by their content), so sending it
+   * again is safe; a stream is retried only before its first byte. As the Python client does.
+   */
+  retries?: number;
+  backoff?: number;
+  maxBackoff?: number;
 }
 
 /** Meshes with more vertices than this go over f32 by default; smaller ones (and skeletons) over NDJSON. */
@@ -128,9 +138,18 @@ export class Client {
   private readonly apiKey: string | undefined;
   private readonly fetchImpl: FetchLike;
   private readonly headers: Record<string, string>;
+  private readonly retries: number;
+  private readonly backoff: number;
+  private readonly maxBackoff: number;
 
   constructor(options: ClientOptions) {
     if (typeof options?.baseUrl !== "string") throw new TypeError("Client: baseUrl is required");
+    this.retries = options.retries ?? 3;
+    this.backoff = options.backoff ?? 0.25;
+    this.maxBackoff = options.maxBackoff ?? 10;
+    for (const [name, value] of [["retries", this.retries], ["backoff", this.backoff], ["maxBackoff", this.maxBackoff]] as const) {
+      if (!Number.isFinite(value) || value < 0) throw new TypeError(`Client: ${name} must be a number >= 0`);
+    }
     this.baseUrl = options.baseUrl.replace(/\/+$/, "");
     this.apiKey = options.apiKey;
     this.headers = { ...options.headers };
@@ -316,15 +335,60 @@ export class Client {
     const init: RequestInit = { method, headers };
     if (body !== undefined) init.body = body;
     if (signal !== undefined) init.signal = signal;
-    let response: Response;
-    try {
-      response = await this.fetchImpl(url, init);
-    } catch (cause) {
-      throw transportFailure(`${method} ${url} failed`, signal, cause);
+    for (let attempt = 0; ; attempt++) {
+      let response: Response;
+      try {
+        response = await this.fetchImpl(url, init);
+      } catch (cause) {
+        const failure = transportFailure(`${method} ${url} failed`, signal, cause);
+        if (failure.aborted || isTimeout(cause) || attempt >= this.retries) throw failure;
+        await this.pause(this.delay(attempt, undefined), signal);
+        continue;
+      }
+      if (response.status === 503 && attempt < this.retries) {
+        const wait = this.delay(attempt, response.headers.get("retry-after"));
+        await response.body?.cancel().catch(() => undefined);
+        await this.pause(wait, signal);
+        continue;
+      }
+      if (!response.ok) throw await apiError(response, signal);
+      return response;
     }
-    if (!response.ok) throw await apiError(response, signal);
-    return response;
   }
+
+  /** Seconds before retry number `attempt` (0-based): a Retry-After in seconds, else the backoff; capped. */
+  private delay(attempt: number, retryAfter: string | null | undefined): number {
+    const after = retryAfter === null || retryAfter === undefined ? NaN : Number(retryAfter.trim());
+    const wait = Number.isFinite(after) && after >= 0 ? after : this.backoff * 2 ** attempt;
+    return Math.min(this.maxBackoff, wait);
+  }
+
+  /** Wait `seconds`; a TransportError (aborted) as soon as the caller's signal aborts. */
+  private pause(seconds: number, signal: AbortSignal | undefined): Promise<void> {
+    return new Promise((resolve, reject) => {
+      const aborted = (): TransportError => transportFailure("the request was aborted while waiting to retry",
+        signal, signal?.reason);
+      if (signal?.aborted) {
+        reject(aborted());
+        return;
+      }
+      const stop = (): void => {
+        clearTimeout(timer);
+        reject(aborted());
+      };
+      const timer = setTimeout(() => {
+        signal?.removeEventListener("abort", stop);
+        resolve();
+      }, seconds * 1000);
+      signal?.addEventListener("abort", stop, { once: true });
+    });
+  }
+}
+
+/** A fetch failure that is a timeout (the server is slow, not gone): not retried, as in the Python client. */
+function isTimeout(cause: unknown): boolean {
+  const code = (cause as { cause?: { code?: unknown } } | undefined)?.cause?.code;
+  return typeof code === "string" && code.endsWith("_TIMEOUT");
 }
 
 /** The APIError of a non-2xx response, from its problem+json body when there is one. */

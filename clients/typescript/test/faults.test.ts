@@ -254,3 +254,67 @@ describe("requests that fail", () => {
     await assert.rejects(broken.health(), (e: unknown) => e instanceof TransportError && /boom/.test(e.message));
   });
 });
+
+describe("retries", () => {
+  /** A server answering the scenarios in `plan` in turn (the last one from then on), counting requests. */
+  async function serveInTurn(plan: Scenario[]): Promise<{ url: string; count: () => number; close: () => Promise<void> }> {
+    let requests = 0;
+    const turn = createServer((req, res) => {
+      req.resume();
+      req.on("end", () => plan[Math.min(requests++, plan.length - 1)]!(req, res));
+    });
+    await new Promise<void>((ok) => turn.listen(0, "127.0.0.1", ok));
+    return {
+      url: `http://127.0.0.1:${(turn.address() as AddressInfo).port}`,
+      count: () => requests,
+      close: () => new Promise<void>((ok) => { turn.closeAllConnections(); turn.close(() => ok()); }),
+    };
+  }
+  const dropped: Scenario = (_req, res) => res.socket?.destroy();  // the worker died before the status line
+  const busy: Scenario = (_req, res) => res.writeHead(503, { "Retry-After": "0", "Content-Type": "application/problem+json" })
+    .end(JSON.stringify({ title: "Busy", status: 503, detail: "every morph slot is taken" }));
+  const healthy: Scenario = (_req, res) => res.writeHead(200, { "Content-Type": "application/json" }).end('{"status":"ok"}');
+
+  test("a connection broken before the status line and a 503 are sent again, then answered", async () => {
+    const service = await serveInTurn([dropped, busy, healthy]);
+    try {
+      assert.deepEqual(await new Client({ baseUrl: service.url, backoff: 0.01 }).health(), { status: "ok" });
+      assert.equal(service.count(), 3);
+    } finally {
+      await service.close();
+    }
+  });
+
+  test("with retries 0 the first failure is the answer; the retries are bounded", async () => {
+    const service = await serveInTurn([busy]);
+    try {
+      await assert.rejects(new Client({ baseUrl: service.url, retries: 0 }).health(),
+        (e: unknown) => e instanceof APIError && e.status === 503);
+      assert.equal(service.count(), 1);
+      await assert.rejects(new Client({ baseUrl: service.url, retries: 2, backoff: 0.01 }).health(),
+        (e: unknown) => e instanceof APIError && e.status === 503);
+      assert.equal(service.count(), 4);
+    } finally {
+      await service.close();
+    }
+  });
+
+  test("an abort while waiting to retry is a TransportError with aborted, at once", async () => {
+    const service = await serveInTurn([dropped]);
+    try {
+      const controller = new AbortController();
+      const started = Date.now();
+      const call = new Client({ baseUrl: service.url, backoff: 5 }).health({ signal: controller.signal });
+      setTimeout(() => controller.abort(), 100);
+      await assert.rejects(call, (e: unknown) => e instanceof TransportError && e.aborted);
+      assert.ok(Date.now() - started < 2000, "the abort did not cut the wait");
+    } finally {
+      await service.close();
+    }
+  });
+
+  test("bad retry settings are refused", () => {
+    assert.throws(() => new Client({ baseUrl: "http://x", retries: -1 }), TypeError);
+    assert.throws(() => new Client({ baseUrl: "http://x", backoff: Number.NaN }), TypeError);
+  });
+});
