@@ -7,7 +7,7 @@ from hypothesis import strategies as st
 from scipy.spatial.transform import Rotation
 
 from shapespace import MeshMorph, ShapeSpaceError, kernels
-from shapespace.lsq import LeastSquaresSolver, rest_triangles
+from shapespace.lsq import HeldSolver, LeastSquaresSolver, rest_triangles
 from shapespace.metrics import frame_report
 
 from .shapes import DATA, fold, grid_sheet, icosphere, load_mesh
@@ -81,29 +81,42 @@ def test_refinement_lowers_q():
 
 
 @pytest.mark.parametrize("iterations", [0, 1, 3])
-def test_iterations_are_that_many_local_global_steps(iterations, monkeypatch):
+@pytest.mark.parametrize("still", [True, False])
+def test_iterations_are_that_many_local_global_steps(iterations, still, monkeypatch):
     """`iterations=k` is the plain fit followed by exactly k local/global steps, rebuilt here from the
     solver's own primitives (the local fit of each face's rest triangle, then one global solve) and
-    equal bit for bit; the global solves are counted too."""
+    equal bit for bit; the global solves are counted too. The hand 0 -> 5 has still vertices, which
+    every solve holds on their line (`HeldSolver`); moved away as a whole it has none."""
     v0, faces = load_mesh(DATA / "meshes/hand/0.off")
     v1, _ = load_mesh(DATA / "meshes/hand/5.off")
+    if not still:
+        v1 = v1 + 0.05 * np.linalg.norm(np.ptp(v0, axis=0))
     m = MeshMorph(faces, v0, v1, method="lsq", iterations=iterations)
+    assert (m.diagnostics["still_vertices"] > 0) == still
     solver, space, t = m.solver, m.space, 0.5
     (lengths, normals), prepared = m.decoder.walk_one(t)
-    x = solver.solve_prepared(prepared)
+    held = m.decoder.held
+    if held is None:
+        x = solver.solve_prepared(prepared)
+        step = solver.solve
+    else:
+        line = m.decoder.held_at(t)
+        x = held.solve_prepared(prepared, line)
+        step = lambda edges, anchor: held.solve(edges, anchor, line[None])  # noqa: E731
     valid = np.flatnonzero(space.valid)
     rest = rest_triangles(space.face_edges[valid], lengths[None])[0]
     corners = solver.local_vertices(space.faces, valid)
     for _ in range(iterations):
-        x = solver.solve(kernels.fit_rest_edges(x[corners], rest, normals[valid])[None], x[None])[0]
+        x = step(kernels.fit_rest_edges(x[corners], rest, normals[valid])[None], x[None])[0]
     solves = []
-    solve = LeastSquaresSolver.solve
+    solver_class = LeastSquaresSolver if held is None else HeldSolver
+    solve = solver_class.solve
 
     def counted(self, *args):
         solves.append(args)
         return solve(self, *args)
 
-    monkeypatch.setattr(LeastSquaresSolver, "solve", counted)
+    monkeypatch.setattr(solver_class, "solve", counted)
     decoded = m.decoder.decode(t)
     assert len(solves) == iterations
     np.testing.assert_array_equal(decoded[solver.used], x)

@@ -1,8 +1,11 @@
 """Still stays still: vertices that move less than `STILL` of pose0's size between the poses stay
-on their straight line from pose0 to pose1 at every t under the default method (as linear
-interpolation keeps them), with the alignment on or off, with refinement iterations, on
-generated figures whose base stays planted and on ../shared's hand; and the rest of the morph
-keeps its properties (the ends, continuity, edge lengths near their targets)."""
+on their straight line from pose0 to pose1 at every t under the default method, as linear
+interpolation keeps them (to the curvature of their own small rigid motion: 1.4e-9 and 3.2e-9 of
+the size measured here), never farther from either pose than the other pose is, with the
+alignment on or off, with refinement iterations, on generated figures whose base stays planted
+and on ../shared's hand; and the rest of the morph keeps its properties (the ends, continuity,
+edge lengths near their targets). A mesh that turns as a whole is morphed along its motion
+exactly, still vertices near its axis included (tests/test_drift.py)."""
 
 from __future__ import annotations
 
@@ -22,6 +25,16 @@ TIMES = np.linspace(0.0, 1.0, 11)
 
 def line(pose0, pose1, t):
     return (1.0 - t)[:, None, None] * pose0[None] + t[:, None, None] * pose1[None]
+
+
+def assert_still(frames, pose0, pose1, still, line_tolerance):
+    """The still vertices of `frames` (T, n, 3) within `line_tolerance` of their line, and never
+    farther from either pose than the other pose is (to rounding)."""
+    size = np.linalg.norm(np.ptp(pose0, axis=0))
+    assert np.abs(frames[:, still] - line(pose0, pose1, TIMES)[:, still]).max() <= line_tolerance * size
+    apart = np.linalg.norm(pose1[still] - pose0[still], axis=1)
+    for pose in (pose0, pose1):
+        assert (np.linalg.norm(frames[:, still] - pose[still], axis=2) <= apart + 1e-12 * size).all()
 
 
 def planted_sheet(hinge: float, angle: float, jitter: float, seed: int):
@@ -44,7 +57,7 @@ def test_a_planted_part_stays_on_its_line_while_the_rest_folds(hinge, angle, jit
     assert morph.method == "lsq" and morph.diagnostics["still_vertices"] == rest.sum()
     frames = morph(TIMES)
     size = np.linalg.norm(np.ptp(pose0, axis=0))
-    assert np.abs(frames[:, rest] - line(pose0, pose1, TIMES)[:, rest]).max() <= 1e-12 * size
+    assert_still(frames, pose0, pose1, rest, 1e-12 if jitter == 0 else 1e-7)
     np.testing.assert_array_equal(frames[0], pose0)
     np.testing.assert_array_equal(frames[-1], pose1)
     steps = np.linalg.norm(np.diff(morph(np.linspace(0, 1, 41)), axis=0), axis=2).max(axis=1)
@@ -70,7 +83,7 @@ def test_the_hands_still_vertices_stay_on_their_line_where_the_plain_fit_let_the
     morph = MeshMorph(faces, pose0, pose1)
     assert still.sum() == morph.diagnostics["still_vertices"] == 128
     frames = morph(TIMES)
-    assert np.abs(frames[:, still] - line(pose0, pose1, TIMES)[:, still]).max() <= 1e-12 * size
+    assert_still(frames, pose0, pose1, still, 1e-7)
     morph.decoder.held = None  # the plain fit, for the record: it let them slide 8.6e-4 of the size
     plain = morph(TIMES)
     assert np.abs(plain[:, still] - line(pose0, pose1, TIMES)[:, still]).max() > 1e-4 * size

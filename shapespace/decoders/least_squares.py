@@ -27,8 +27,10 @@ from functools import cached_property
 from typing import Any
 
 import numpy as np
+from scipy.spatial.transform import Rotation
 
 from .. import lsq, validation
+from ..alignment import RigidAlignment
 from ..lsq import HeldSolver, LeastSquaresSolver, rest_triangles
 from ..options import FIRST_EDGES, ITERATIONS
 from .base import Decoder, FirstFrame
@@ -66,6 +68,8 @@ class LeastSquares(Decoder):
             self.solver = self._new_solver()
         self.still = still_vertices(morph, self.solver)
         self.held = HeldSolver(self.solver, self.solver._index[self.still]) if self.still.size else None
+        if self.held is not None:
+            self._still_motion, self._still_rest = still_motion(morph, self.still)
 
     @property
     def diagnostics(self) -> dict[str, int]:
@@ -104,12 +108,16 @@ class LeastSquares(Decoder):
         return self._with_linear(t, x[0])
 
     def held_at(self, t: float) -> np.ndarray:
-        """The still vertices (h, 3) at scalar t where the decoder must put them: on their line from
-        pose0 to pose1 as given, in the frame decoding works in (the alignment's motion at t undone)."""
+        """The still vertices (h, 3) at scalar t where the decoder must put them, in the frame decoding
+        works in (the alignment's motion at t undone), along `still_motion`'s path."""
         m = self.morph
-        line = (1.0 - t) * m.start_pose[self.still] + t * m.given_pose1[self.still]
-        mats, shift = m.alignment.motions(np.array([t], dtype=np.float64))
-        return (line - shift[0]) @ mats[0] + m.alignment.center0
+        times = np.array([t], dtype=np.float64)
+        start = m.start_pose[self.still]
+        if self._still_motion is None:  # they move with the whole: on their line where the rest is decoded
+            return (1.0 - t) * start + t * m.end_pose[self.still]
+        carried = self._still_motion.unalign(start[None], times)[0] + t * self._still_rest
+        mats, shift = m.alignment.motions(times)
+        return (carried - shift[0]) @ mats[0] + m.alignment.center0
 
     def frames(self, times: np.ndarray, walks: dict[float, Future]) -> Iterator[np.ndarray]:
         """Each frame (n, 3) in turn (`Decoder.frames`), the next frame walked on a helper thread
@@ -249,3 +257,23 @@ def still_vertices(morph, solver: LeastSquaresSolver) -> np.ndarray:
     still = np.zeros(len(p0), dtype=bool)
     still[solver.used] = moved[solver.used] <= STILL * size
     return np.flatnonzero(still)
+
+
+def still_motion(morph, still: np.ndarray) -> tuple[RigidAlignment | None, np.ndarray | None]:
+    """How the still vertices (`still`, welded indices) travel from pose0 to pose1 as given: (None,
+    None) when the morph's alignment carries them at least as well as staying put does (the mesh
+    turns as a whole, these near its axis: they move with it, exactly as a rigid motion does);
+    else the screw of the rigid motion that best takes them there and what is left of their own
+    motion, added linearly (their line when they stay put: never farther from either pose than the
+    other pose is). Fewer than three of them, or all on one line, fix no rotation: their line."""
+    start, end = morph.start_pose[still], morph.given_pose1[still]
+    carried = np.abs(morph.end_pose[still] - start).max()
+    if carried <= np.abs(end - start).max():
+        return None, None
+    centred = start - start.mean(axis=0)
+    spread = np.linalg.svd(centred, compute_uv=False) if len(start) >= 3 else np.zeros(3)
+    if len(start) < 3 or spread[1] <= 1e-9 * max(spread[0], 1e-300):
+        motion = RigidAlignment(Rotation.identity(), start.mean(axis=0), end.mean(axis=0), "screw")
+    else:
+        motion = RigidAlignment.fit(start, end, motion="screw")
+    return motion, end - motion.unalign(start[None], np.ones(1))[0]
