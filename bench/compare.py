@@ -21,6 +21,7 @@ import numpy as np
 from shapespace import MeshMorph
 from shapespace.alignment import RigidAlignment
 from shapespace.contact import ContactReport
+from shapespace.errors import LimitExceededError
 from shapespace.metrics import frame_report
 
 from . import machine, peers
@@ -50,6 +51,15 @@ def continuity(morph, n_vertices: int) -> float:
     return float(steps.max() / np.median(steps))
 
 
+def report(reference, frame, contacts) -> dict:
+    """`frame_report` at t = 0.5 with the new intersections; "tangled" where the frame is too
+    tangled to check (`shapespace.contact.CANDIDATE_LIMIT`: a drifting method's frame)."""
+    try:
+        return frame_report(reference, 0.5, frame, contacts)
+    except LimitExceededError:
+        return {**frame_report(reference, 0.5, frame), "new_intersections": "tangled"}
+
+
 def rows_for(name, faces, p0, p1, with_peers):
     """(mesh, method, encode s, frame s, frame_report at t = 0.5, continuity) per method."""
     out = []
@@ -60,12 +70,12 @@ def rows_for(name, faces, p0, p1, with_peers):
         t_enc, m = timed(lambda: MeshMorph(faces, p0, p1, **kw), 1)
         m(0.5)
         t_frame, frame = timed(lambda: m(0.5))
-        out.append((name, label, t_enc, t_frame, frame_report(reference, 0.5, frame, contacts), continuity(m, n)))
+        out.append((name, label, t_enc, t_frame, report(reference, frame, contacts), continuity(m, n)))
     if with_peers and peers.available() and n <= PEER_LIMIT:
         for space in ("fundamental", "differential"):
             t_enc, mm = timed(lambda: peers.MorphomaticsMorph(faces, p0, p1, space), 1)
             t_frame, frame = timed(lambda: mm(0.5), 2)
-            out.append((name, f"morphomatics {space}", t_enc, t_frame, frame_report(reference, 0.5, frame, contacts),
+            out.append((name, f"morphomatics {space}", t_enc, t_frame, report(reference, frame, contacts),
                         continuity(mm, n)))
     return out
 

@@ -22,7 +22,18 @@ from typing import Any
 import ipctk
 import numpy as np
 
+from .errors import LimitExceededError
+
 _EDGE_ID, _FACE_ID = operator.attrgetter("edge_id"), operator.attrgetter("face_id")
+
+CANDIDATE_LIMIT = 4_000_000
+"""The most edge-face pairs sharing no vertex whose boxes overlap that one frame's check may take
+on (ipctk hands each over as a Python object of about 300 bytes, beside the pairs of neighbouring
+faces, a few per edge); real frames have 0.2 to 1.8 per edge (340,000 at 166,000 vertices), a frame
+whose surface collapses or tangles has up to every pair. Estimated before the broad phase from
+`GUARD_SAMPLE` edges; beyond it the check refuses the frame (`LimitExceededError`)."""
+GUARD_SAMPLE = 32
+_FILTER_BLOCK = 1 << 20  # candidates the sign filter takes at once: its temporaries stay near 0.5 GB
 
 # Shewchuk's bound for a float64 orient3d is about 7.8e-16 of its permanent; a side is trusted
 # only beyond 1e-13 of it, so rounding never drops a candidate that the exact test would keep.
@@ -81,25 +92,47 @@ class SelfIntersections:
         self._edges32 = np.asfortranarray(self.edges, dtype=np.int32)
         self._faces32 = np.asfortranarray(self.faces, dtype=np.int32)
 
+    def _guard(self, vertices: np.ndarray) -> None:
+        """LimitExceededError when the frame's overlapping boxes would give the broad phase more than
+        `CANDIDATE_LIMIT` edge-face pairs that share no vertex."""
+        estimate = _estimated_overlaps(self.edges, self.faces, vertices)
+        if estimate > CANDIDATE_LIMIT:
+            raise LimitExceededError(
+                f"the frame is too tangled to check for self-intersections: about {estimate:,.0f} pairs of an edge "
+                f"and a face apart from it overlap among its {len(self.faces):,} faces, more than the "
+                f"{CANDIDATE_LIMIT:,} one check may hold "
+                "(a surface that collapses, as linear interpolation does half way through a turn, or a method "
+                "whose frames drift); leave intersections and avoid_intersections off, or choose another method",
+                field="intersections")
+
     def __call__(self, vertices: np.ndarray) -> np.ndarray:
         """The pairs (k, 2) of faces that pass through each other at `vertices` (n, 3), each pair
-        once (lower face first), sorted."""
+        once (lower face first), sorted; LimitExceededError for a frame too tangled to check."""
         none = np.zeros((0, 2), dtype=np.int64)
         if len(self.faces) < 2:
             return none
         vertices = np.asfortranarray(vertices, dtype=np.float64)
+        self._guard(vertices)
         broad = ipctk.LBVH()
         broad.build(vertices, self._edges32, self._faces32)
         candidates = broad.detect_edge_face_candidates()
         edge = np.fromiter(map(_EDGE_ID, candidates), np.int64, len(candidates))
         face = np.fromiter(map(_FACE_ID, candidates), np.int64, len(candidates))
-        ends, corners = self.edges[edge], self.faces[face]
-        apart = ~(ends[:, :, None] == corners[:, None, :]).any(axis=(1, 2))  # the edge shares no vertex
-        edge, face, ends, corners = edge[apart], face[apart], ends[apart], corners[apart]
+        del candidates
         x = vertices
-        crossing = ~_cannot_cross(x[ends[:, 0]], x[ends[:, 1]], x[corners[:, 0]], x[corners[:, 1]], x[corners[:, 2]])
+        kept_edges, kept_faces = [], []
+        for start in range(0, len(edge), _FILTER_BLOCK):
+            e, g = edge[start:start + _FILTER_BLOCK], face[start:start + _FILTER_BLOCK]
+            ends, corners = self.edges[e], self.faces[g]
+            apart = ~(ends[:, :, None] == corners[:, None, :]).any(axis=(1, 2))  # the edge shares no vertex
+            e, g, ends, corners = e[apart], g[apart], ends[apart], corners[apart]
+            crossing = ~_cannot_cross(x[ends[:, 0]], x[ends[:, 1]], x[corners[:, 0]], x[corners[:, 1]],
+                                      x[corners[:, 2]])
+            kept_edges.append(e[crossing])
+            kept_faces.append(g[crossing])
         pairs = set()
-        for e, g in zip(edge[crossing].tolist(), face[crossing].tolist()):
+        for e, g in zip(np.concatenate(kept_edges).tolist() if kept_edges else [],
+                        np.concatenate(kept_faces).tolist() if kept_faces else []):
             a, b = self.edges[e]
             if not ipctk.is_edge_intersecting_triangle(x[a], x[b], *x[self.faces[g]]):
                 continue
@@ -107,6 +140,24 @@ class SelfIntersections:
                 if not np.isin(self.faces[f], self.faces[g]).any():
                     pairs.add((min(f, g), max(f, g)))
         return np.array(sorted(pairs), dtype=np.int64).reshape(-1, 2) if pairs else none
+
+
+def _estimated_overlaps(edges: np.ndarray, faces: np.ndarray, vertices: np.ndarray) -> float:
+    """The edge-face pairs of a frame whose bounding boxes overlap and that share no vertex (what the
+    broad phase proposes), estimated from `GUARD_SAMPLE` edges spread evenly over the mesh, each
+    against every face, and scaled to all the edges."""
+    corners = vertices[faces]
+    low, high = corners.min(axis=1).T.copy(), corners.max(axis=1).T.copy()  # (3, m) each
+    sample = edges[np.linspace(0, len(edges) - 1, min(GUARD_SAMPLE, len(edges))).astype(np.int64)]
+    count = 0
+    for a, b in sample.tolist():
+        e_low, e_high = np.minimum(vertices[a], vertices[b]), np.maximum(vertices[a], vertices[b])
+        near = (low[0] <= e_high[0]) & (high[0] >= e_low[0])
+        for k in (1, 2):
+            near &= (low[k] <= e_high[k]) & (high[k] >= e_low[k])
+        hit = faces[near]
+        count += int(len(hit) - ((hit == a) | (hit == b)).any(axis=1).sum())
+    return count / len(sample) * len(edges)
 
 
 def intersecting_pairs(faces: np.ndarray, vertices: np.ndarray) -> np.ndarray:

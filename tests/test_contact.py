@@ -7,6 +7,7 @@ from __future__ import annotations
 import itertools
 
 import numpy as np
+import pytest
 from hypothesis import assume, given, settings
 from hypothesis import strategies as st
 
@@ -154,3 +155,41 @@ def test_degenerate_soups_lose_no_pair_to_the_broad_phase_or_the_sign_filter(see
     vertices = grid.astype(float) * 2.0**power
     faces = rng.permutation(3 * m).reshape(m, 3)
     assert {tuple(p) for p in intersecting_pairs(faces, vertices).tolist()} == predicate_brute_force(faces, vertices)
+
+
+def test_a_frame_too_tangled_to_check_is_refused_before_the_broad_phase_holds_it():
+    """A surface collapsed to a blob (linear interpolation half way through a half turn does this)
+    has every edge's box over every face: the guard estimates that from a few edges and refuses,
+    naming the option, instead of letting ipctk hand over millions of candidates."""
+    from shapespace.contact import CANDIDATE_LIMIT, SelfIntersections, _estimated_overlaps
+    from shapespace.errors import LimitExceededError
+    from tests.shapes import icosphere
+
+    verts, faces = icosphere(5)  # 10,242 vertices, 20,480 faces
+    blob = np.random.default_rng(1).normal(scale=1e-6, size=verts.shape)
+    check = SelfIntersections(faces)
+    assert _estimated_overlaps(check.edges, faces, blob) > CANDIDATE_LIMIT
+    with pytest.raises(LimitExceededError) as refused:
+        check(blob)
+    assert refused.value.field == "intersections" and "too tangled" in str(refused.value)
+    # the sphere itself: a few neighbours' boxes each, far below the limit, and no pair
+    assert _estimated_overlaps(check.edges, faces, verts) < 0.01 * CANDIDATE_LIMIT
+    assert check(verts).shape == (0, 2)
+
+
+def test_the_estimate_follows_the_broad_phase_on_a_folded_sheet():
+    """Against ipctk's own count of the candidates that share no vertex, on a sheet folded onto
+    itself (many overlaps, all of them real): within a factor of two."""
+    import ipctk
+
+    from shapespace.contact import SelfIntersections, _estimated_overlaps
+
+    verts, faces = grid_sheet(40, 40)
+    folded = fold(verts, 0.5, 3.14)
+    check = SelfIntersections(faces)
+    broad = ipctk.LBVH()
+    broad.build(np.asfortranarray(folded), check._edges32, check._faces32)
+    found = [(c.edge_id, c.face_id) for c in broad.detect_edge_face_candidates()]
+    apart = sum(1 for e, g in found if not set(check.edges[e]) & set(faces[g]))
+    estimate = _estimated_overlaps(check.edges, faces, folded)
+    assert apart / 2 <= estimate <= 2 * apart, (estimate, apart)
