@@ -60,6 +60,9 @@ def test_warmup_then_serve_answers_the_first_morph_without_compiling(tmp_path):
     messages = [m for m in re.findall(r'"message":"([^"]*)"', log) if "kernels" in m]
     assert messages[0].startswith("compiling the kernels: about 20 s into an empty numba cache"), messages
     assert "`shapespace warmup` fills it ahead" in messages[0]
-    loaded = float(re.match(r"kernels ready in (\d+\.\d+) s", messages[1]).group(1))
+    # a morph that came while the kernels loaded logs why it waits, before or after "ready": find that line
+    ready = [m for m in messages if re.match(r"kernels ready in \d+\.\d+ s", m)]
+    assert len(ready) == 1, messages
+    loaded = float(re.match(r"kernels ready in (\d+\.\d+) s", ready[0]).group(1))
     assert loaded < compile_seconds / 5, f"loading the filled cache took {loaded} s, compiling {compile_seconds} s"
     assert answered < compile_seconds / 3, f"the first morph came {answered:.1f} s after the start"
