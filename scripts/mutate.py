@@ -43,7 +43,8 @@ MUTATIONS = (
              'flip = np.einsum("ij,ij->i", out[k], before) < 0.0', 'flip = np.einsum("ij,ij->i", out[k], before) < -2.0',
              ("tests/test_kinematics.py",)),
     Mutation("mesh-options-dropped", "shapespace/jobs.py",
-             "options = resolve_options({k: v for k, v in spec.options.items() if v is not None})",
+             "options = resolve_options({k: v for k, v in spec.options.items() if v is not None},\n"
+             "                              None if method else spec.method)",
              "options = resolve_options({})", ("tests/test_house.py", "-k", "option")),
     Mutation("work-limit-off", "shapespace/jobs.py", "if work > limits.max_work:", "if work > 10 * limits.max_work:",
              ("tests/test_ops_admission.py", "-k", "work_over_the_budget")),

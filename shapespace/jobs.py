@@ -303,7 +303,7 @@ def check_contact_work(frames: int, points: int, limits: Limits, *, report: bool
     `Avoidance.CHECKS` a frame and one a pose), each at `CONTACT_WEIGHT` walks."""
     checks = (frames + 2 if report else 0) + (frames * Avoidance.CHECKS + 2 if avoid else 0)
     work = int(np.ceil(checks * points * CONTACT_WEIGHT))
-    if work > limits.max_work:
+    if limits.max_work < work:
         field = "avoid_intersections" if avoid else "intersections"
         raise WorkLimitError(f"{field} checks {frames:,} frames of {points:,} vertices for self-intersections (up to "
                              f"{checks:,} checks at about {CONTACT_WEIGHT:g} walks each): {work:,} vertex-frames of "
