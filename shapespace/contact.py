@@ -21,6 +21,8 @@ from typing import Any
 
 import ipctk
 import numpy as np
+from scipy.sparse import coo_matrix
+from scipy.sparse.csgraph import dijkstra
 
 from .errors import LimitExceededError
 
@@ -232,8 +234,6 @@ class Avoidance:
     """the most checks of one frame: the frame's, linear interpolation's, a try per ring and the halvings"""
 
     def __init__(self, faces: np.ndarray, pose0: np.ndarray, pose1: np.ndarray):
-        from scipy.sparse import coo_matrix
-
         self.check = SelfIntersections(faces)
         self.pose0, self.pose1 = pose0, pose1
         self._known = {tuple(p) for pose in (pose0, pose1) for p in self.check(pose).tolist()}
@@ -247,12 +247,13 @@ class Avoidance:
     def __call__(self, index: int, t: float, vertices: np.ndarray) -> np.ndarray:
         """Frame `index` at scalar t, decoded at `vertices` (n, 3), blended toward linear
         interpolation at t where it must be."""
-        bad = self._added(self.check(vertices), None)
+        pairs = self.check(vertices)
+        bad = self._added(pairs, None)
         if not bad:
             return vertices
         linear = (1.0 - t) * self.pose0 + t * self.pose1
         allowed = self._known | {tuple(p) for p in self.check(linear).tolist()}
-        if not self._added(self.check(vertices), allowed):
+        if not self._added(pairs, allowed):
             return vertices
         seeds = np.unique(self.check.faces[np.array(sorted(bad)).ravel()])
         for rings in self.RINGS:
@@ -279,8 +280,6 @@ class Avoidance:
         beyond; 1 everywhere for None."""
         if rings is None:
             return np.ones(n)
-        from scipy.sparse.csgraph import dijkstra
-
         hops = dijkstra(self._adjacency, indices=seeds, unweighted=True, limit=rings + 0.5, min_only=True)
         inner = 0.5 * rings
         weight = np.zeros(n)
