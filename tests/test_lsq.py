@@ -86,7 +86,8 @@ def test_iterations_are_that_many_local_global_steps(iterations, still, monkeypa
     """`iterations=k` is the plain fit followed by exactly k local/global steps, rebuilt here from the
     solver's own primitives (the local fit of each face's rest triangle, then one global solve) and
     equal bit for bit; the global solves are counted too. The hand 0 -> 5 has still vertices, which
-    every solve holds on their line (`HeldSolver`); moved away as a whole it has none."""
+    every solve holds on their line (`HeldSolver`), the walk first turned so that its plain fit's still
+vertices lie best on that line; moved away as a whole it has none."""
     v0, faces = load_mesh(DATA / "meshes/hand/0.off")
     v1, _ = load_mesh(DATA / "meshes/hand/5.off")
     if not still:
@@ -99,8 +100,14 @@ def test_iterations_are_that_many_local_global_steps(iterations, still, monkeypa
     if held is None:
         x = solver.solve_prepared(prepared)
         step = solver.solve
-    else:
+    else:  # the walk turned so that its plain fit's still vertices lie best on their line (Kabsch)
         line = m.decoder.held_at(t)
+        plain = solver.solve_prepared(prepared)[held.held]
+        u, _, vt = np.linalg.svd((plain - plain.mean(axis=0)).T @ (line - line.mean(axis=0)))
+        turn = vt.T @ np.diag([1.0, 1.0, np.sign(np.linalg.det(vt.T @ u.T))]) @ u.T
+        rhs, anchor = prepared
+        prepared = (rhs @ turn.T, anchor @ turn.T + line.mean(axis=0) - turn @ plain.mean(axis=0))
+        normals = None if normals is None else normals @ turn.T
         x = held.solve_prepared(prepared, line)
         step = lambda edges, anchor: held.solve(edges, anchor, line[None])  # noqa: E731
     valid = np.flatnonzero(space.valid)
@@ -119,7 +126,10 @@ def test_iterations_are_that_many_local_global_steps(iterations, still, monkeypa
     monkeypatch.setattr(solver_class, "solve", counted)
     decoded = m.decoder.decode(t)
     assert len(solves) == iterations
-    np.testing.assert_array_equal(decoded[solver.used], x)
+    if held is None:
+        np.testing.assert_array_equal(decoded[solver.used], x)
+    else:  # the turn computed here by its own SVD: equal to rounding (a missed step moves vertices by 1e-4)
+        np.testing.assert_allclose(decoded[solver.used], x, rtol=0, atol=1e-12 * np.linalg.norm(np.ptp(v0, axis=0)))
 
 
 def test_batches_equal_single_frames():
@@ -164,8 +174,12 @@ def test_iterations_validated():
 def test_farthest_point_first_edges_reduce_order_dependence():
     from bench.order import relabelled, rms
 
+    """On a pair with no still vertices (pose1 moved away as a whole): a morph with still vertices
+    is turned onto them, which fixes the orientation the first edge would otherwise choose."""
     v0, faces = load_mesh(DATA / "meshes/hand/0.off")
     v1, _ = load_mesh(DATA / "meshes/hand/20.off")
+    v1 = v1 + 0.05 * np.linalg.norm(np.ptp(v0, axis=0))
+    assert MeshMorph(faces, v0, v1).diagnostics["still_vertices"] == 0
     diffs = {1: [], 4: []}
     for seed in range(4):
         f2, q0, q1, perm = relabelled(faces, v0, v1, np.random.default_rng(seed))

@@ -87,3 +87,28 @@ def test_the_hands_still_vertices_stay_on_their_line_where_the_plain_fit_let_the
     morph.decoder.held = None  # the plain fit, for the record: it let them slide 8.6e-4 of the size
     plain = morph(TIMES)
     assert np.abs(plain[:, still] - line(pose0, pose1, TIMES)[:, still]).max() > 1e-4 * size
+
+
+@pytest.mark.parametrize("pair, bound", [(("cactus/cactus0.ply", "cactus/cactus10.ply"), 1.2),
+                                         (("hand/0.off", "hand/10.off"), 1.01)])
+def test_holding_the_still_part_costs_the_fit_little(pair, bound, monkeypatch):
+    """Q at t = 1/2 (the paper's sum over edges of the squared length error, computed here) with the
+    still vertices held, against the plain fit that holds none: the walk is turned onto them first,
+    so the hold only reconciles their own small non-rigid motion (measured 1.12 on the cactus, whose
+    1,919 still vertices are a third of it, and 1.0003 on the hand; held in the walk's own
+    orientation the cactus was 1.67)."""
+    from shapespace.decoders import least_squares
+
+    (pose0, faces), (pose1, _) = (load_mesh(DATA / "meshes" / name) for name in pair)
+    edges = oracles.mesh_edges(faces)
+    target = oracles.lerped_lengths(pose0, pose1, edges, 0.5)
+
+    def q(morph):
+        return float(((oracles.lengths_of(morph(0.5), edges) - target) ** 2).sum())
+
+    held = MeshMorph(faces, pose0, pose1)
+    assert held.diagnostics["still_vertices"] > 100
+    monkeypatch.setattr(least_squares, "STILL", -1.0)
+    plain = MeshMorph(faces, pose0, pose1)
+    assert plain.diagnostics["still_vertices"] == 0
+    assert q(held) <= bound * q(plain)

@@ -70,6 +70,7 @@ class LeastSquares(Decoder):
         self.held = HeldSolver(self.solver, self.solver._index[self.still]) if self.still.size else None
         if self.held is not None:
             self._still_motion, self._still_rest = still_motion(morph, self.still)
+            self._turns = fixes_rotation(morph.start_pose[self.still])
 
     @property
     def diagnostics(self) -> dict[str, int]:
@@ -100,12 +101,33 @@ class LeastSquares(Decoder):
             solve = None
         else:
             held = self.held_at(t)
+            turn, prepared = self._turned(prepared, held)
+            if normals is not None:
+                normals = normals @ turn.T
             x = self.held.solve_prepared(prepared, held)[None]
             solve = lambda edges, anchor: self.held.solve(edges, anchor, held[None])  # noqa: E731
         if self.iterations:
             rest = rest_triangles(self.morph.space.face_edges[valid], lengths[None])
             x = solver.refine(x, rest, normals[valid][None], self.iterations, solve)
         return self._with_linear(t, x[0])
+
+    def _turned(self, prepared: tuple[np.ndarray, np.ndarray], held: np.ndarray) -> tuple[np.ndarray, tuple]:
+        """The rotation (3, 3) that best turns the plain fit of `prepared` (`LeastSquaresSolver.prepare`'s
+        right-hand side and anchors) so that its still vertices lie on `held` (h, 3) (Kabsch; with the
+        translation that goes with it), and `prepared` turned and moved by it. The fit of the turned
+        walk is the turned fit, with the same edge lengths: the held solve then only reconciles the
+        still part's own small non-rigid motion with the walk's, not the slight turn the shape-space
+        path gives the still part as a whole (held in the walk's own orientation, the cactus pair's Q
+        at t = 1/2 was 1.67 times its plain fit's; turned, 1.12). The identity when the still vertices
+        fix no rotation (`_turns`)."""
+        rhs, anchor = prepared
+        if not self._turns:
+            return np.eye(3), prepared
+        plain = self.solver.solve_prepared(prepared)[self.held.held]
+        turn, _ = Rotation.align_vectors(held - held.mean(axis=0), plain - plain.mean(axis=0))
+        matrix = turn.as_matrix()
+        shift = held.mean(axis=0) - plain.mean(axis=0) @ matrix.T
+        return matrix, (rhs @ matrix.T, anchor @ matrix.T + shift)
 
     def held_at(self, t: float) -> np.ndarray:
         """The still vertices (h, 3) at scalar t where the decoder must put them, in the frame decoding
@@ -270,10 +292,16 @@ def still_motion(morph, still: np.ndarray) -> tuple[RigidAlignment | None, np.nd
     carried = np.abs(morph.end_pose[still] - start).max()
     if carried <= np.abs(end - start).max():
         return None, None
-    centred = start - start.mean(axis=0)
-    spread = np.linalg.svd(centred, compute_uv=False) if len(start) >= 3 else np.zeros(3)
-    if len(start) < 3 or spread[1] <= 1e-9 * max(spread[0], 1e-300):
+    if not fixes_rotation(start):
         motion = RigidAlignment(Rotation.identity(), start.mean(axis=0), end.mean(axis=0), "screw")
     else:
         motion = RigidAlignment.fit(start, end, motion="screw")
     return motion, end - motion.unalign(start[None], np.ones(1))[0]
+
+
+def fixes_rotation(points: np.ndarray) -> bool:
+    """Whether points (h, 3) fix a rotation: at least three, not all on one line."""
+    if len(points) < 3:
+        return False
+    spread = np.linalg.svd(points - points.mean(axis=0), compute_uv=False)
+    return bool(spread[1] > 1e-9 * max(spread[0], 1e-300))
