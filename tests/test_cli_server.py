@@ -3,18 +3,24 @@
 records locally and with ``--server`` (the session's real uvicorn, through the Python client),
 and differs from the same morph without the flag, so a flag dropped on the way to the service
 shows. The flags that only say where the morph runs or where its bytes go are named in
-`WHERE`, with why."""
+`WHERE`, with why. The command runs in this process (`shapespace.cli.main`, its stdout and
+stderr captured, no SHAPESPACE_* settings): 72 runs in a fresh interpreter each spent about 100 s
+importing; tests/test_cli.py runs the command as a program."""
 
 from __future__ import annotations
 
+import contextlib
+import io
 import json
+import os
 
 import pytest
 
+from shapespace import cli
 from shapespace.cli import build_parser
 from tests.glb import multi_mesh_glb
 from tests.shapes import DATA
-from tests.test_cli import BVH, HAND0, HAND10, shapespace
+from tests.test_cli import BVH, HAND0, HAND10
 
 pytestmark = pytest.mark.slow
 
@@ -77,13 +83,25 @@ def inputs(tmp_path_factory):
     return {"MULTI": (folder / "multi.glb",), "HAND_DAT": (folder / "a.dat", folder / "b.dat")}
 
 
+@pytest.fixture
+def unset(monkeypatch):
+    """No SHAPESPACE_* settings, as a user's shell has none (the local command has no limits then)."""
+    for name in [k for k in os.environ if k.startswith("SHAPESPACE_")]:
+        monkeypatch.delenv(name)
+
+
 def run(args, inputs, server=None) -> bytes:
+    """`shapespace morph ARGS` (with `--server`), its stdout, or "exit N: stderr" when it fails."""
     expanded = [part for arg in args for part in (inputs[arg] if arg in inputs else (arg,))]
     where = ("--server", server) if server else ()
     if "--format" not in expanded:
         expanded += ["--format", "ndjson"]
-    proc = shapespace("morph", *expanded, *where)
-    return proc.stdout if proc.returncode == 0 else f"exit {proc.returncode}: {proc.stderr}".encode()
+    out, err = io.BytesIO(), io.StringIO()
+    stdout = io.TextIOWrapper(out, encoding="utf-8", write_through=True)
+    with contextlib.redirect_stdout(stdout), contextlib.redirect_stderr(err):
+        code = cli.main([str(arg) for arg in ("morph", *expanded, *where)])
+        stdout.flush()
+    return out.getvalue() if code == 0 else f"exit {code}: {err.getvalue()}".encode()
 
 
 def same(a: bytes, b: bytes) -> bool:
@@ -105,7 +123,7 @@ def same(a: bytes, b: bytes) -> bool:
 
 
 @pytest.mark.parametrize("flag", sorted(CASES))
-def test_the_flag_gives_the_same_morph_locally_and_on_the_server(flag, inputs, server):
+def test_the_flag_gives_the_same_morph_locally_and_on_the_server(flag, inputs, server, unset):
     base, extra = CASES[flag]
     with_flag = (*base, *extra)
     local = run(with_flag, inputs)

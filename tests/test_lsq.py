@@ -86,8 +86,8 @@ def test_iterations_are_that_many_local_global_steps(iterations, still, monkeypa
     """`iterations=k` is the plain fit followed by exactly k local/global steps, rebuilt here from the
     solver's own primitives (the local fit of each face's rest triangle, then one global solve) and
     equal bit for bit; the global solves are counted too. The hand 0 -> 5 has still vertices, which
-    every solve holds on their line (`HeldSolver`), the walk first turned so that its plain fit's still
-vertices lie best on that line; moved away as a whole it has none."""
+    every solve holds on their line (`HeldSolver`), the walk first turned so that its still vertices
+lie best on that line; moved away as a whole it has none."""
     v0, faces = load_mesh(DATA / "meshes/hand/0.off")
     v1, _ = load_mesh(DATA / "meshes/hand/5.off")
     if not still:
@@ -100,9 +100,9 @@ vertices lie best on that line; moved away as a whole it has none."""
     if held is None:
         x = solver.solve_prepared(prepared)
         step = solver.solve
-    else:  # the walk turned so that its plain fit's still vertices lie best on their line (Kabsch)
+    else:  # the walk turned so that its still vertices lie best on their line (Kabsch)
         line = m.decoder.held_at(t)
-        plain = solver.solve_prepared(prepared)[held.held]
+        plain = prepared[1][held.held]
         u, _, vt = np.linalg.svd((plain - plain.mean(axis=0)).T @ (line - line.mean(axis=0)))
         turn = vt.T @ np.diag([1.0, 1.0, np.sign(np.linalg.det(vt.T @ u.T))]) @ u.T
         rhs, anchor = prepared

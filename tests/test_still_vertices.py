@@ -94,8 +94,8 @@ def test_the_hands_still_vertices_stay_on_their_line_where_the_plain_fit_let_the
 def test_holding_the_still_part_costs_the_fit_little(pair, bound, monkeypatch):
     """Q at t = 1/2 (the paper's sum over edges of the squared length error, computed here) with the
     still vertices held, against the plain fit that holds none: the walk is turned onto them first,
-    so the hold only reconciles their own small non-rigid motion (measured 1.12 on the cactus, whose
-    1,919 still vertices are a third of it, and 1.0003 on the hand; held in the walk's own
+    so the hold only reconciles their own small non-rigid motion (measured 1.123 on the cactus, whose
+    1,919 still vertices are a third of it, and 1.001 on the hand; held in the walk's own
     orientation the cactus was 1.67)."""
     from shapespace.decoders import least_squares
 

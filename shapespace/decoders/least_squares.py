@@ -112,18 +112,21 @@ class LeastSquares(Decoder):
         return self._with_linear(t, x[0])
 
     def _turned(self, prepared: tuple[np.ndarray, np.ndarray], held: np.ndarray) -> tuple[np.ndarray, tuple]:
-        """The rotation (3, 3) that best turns the plain fit of `prepared` (`LeastSquaresSolver.prepare`'s
-        right-hand side and anchors) so that its still vertices lie on `held` (h, 3) (Kabsch; with the
-        translation that goes with it), and `prepared` turned and moved by it. The fit of the turned
-        walk is the turned fit, with the same edge lengths: the held solve then only reconciles the
-        still part's own small non-rigid motion with the walk's, not the slight turn the shape-space
-        path gives the still part as a whole (held in the walk's own orientation, the cactus pair's Q
-        at t = 1/2 was 1.67 times its plain fit's; turned, 1.12). The identity when the still vertices
-        fix no rotation (`_turns`)."""
+        """The rotation (3, 3) that best turns the walk of `prepared` (`LeastSquaresSolver.prepare`'s
+        right-hand side and anchors: each vertex at the mean of its copies the walk placed) so that
+        its still vertices lie on `held` (h, 3) (Kabsch; with the translation that goes with it), and
+        `prepared` turned and moved by it. The fit of the turned walk is the turned fit, with the same
+        edge lengths: the held solve then only reconciles the still part's own small non-rigid motion
+        with the walk's, not the slight turn the shape-space path gives the still part as a whole
+        (held in the walk's own orientation, the cactus pair's Q at t = 1/2 was 1.67 times its plain
+        fit's; turned, 1.12). Fitted to the walk's vertices, not to a plain solve of it, which would
+        cost a second back-substitution a frame (fitted to that, the tube-10k's Q at t = 1/2 is 2.88e-7
+        instead of 4.72e-7; the cactus's the same). The identity when the still vertices fix no
+        rotation (`_turns`)."""
         rhs, anchor = prepared
         if not self._turns:
             return np.eye(3), prepared
-        plain = self.solver.solve_prepared(prepared)[self.held.held]
+        plain = anchor[self.held.held]
         turn, _ = Rotation.align_vectors(held - held.mean(axis=0), plain - plain.mean(axis=0))
         matrix = turn.as_matrix()
         shift = held.mean(axis=0) - plain.mean(axis=0) @ matrix.T
