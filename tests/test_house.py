@@ -134,14 +134,19 @@ def hand_body(**extra) -> dict:
     ("averaging", "first_edges", 3),
 ])
 def test_every_option_reaches_the_core_over_json(client, method, option, value):
+    """Each option, sent, gives the core's frames with it, and they differ from the default's. The
+    hand's pose1 is moved away as a whole for lsq's first_edges: where `lsq` holds still vertices,
+    each walk is turned onto them, which removes what the root face changes (docs/api.md)."""
+    pose1 = HAND_POSE1 + (0.05 if (method, option) == ("lsq", "first_edges") else 0.0)
+
     def frames(**options):
-        r = client.post("/v1/meshes/morph", json=hand_body(method=method, **options))
+        r = client.post("/v1/meshes/morph", json={**hand_body(method=method, **options), "pose1": pose1.tolist()})
         assert r.status_code == 200, r.text
         return np.array([f["positions"] for f in r.json()["frames"]])
 
-    expected = shapespace.MeshMorph(HAND_FACES, HAND_POSE0, HAND_POSE1, method=method, **{option: value})(
+    expected = shapespace.MeshMorph(HAND_FACES, HAND_POSE0, pose1, method=method, **{option: value})(
         np.linspace(0, 1, 3))
-    default = shapespace.MeshMorph(HAND_FACES, HAND_POSE0, HAND_POSE1, method=method)(np.linspace(0, 1, 3))
+    default = shapespace.MeshMorph(HAND_FACES, HAND_POSE0, pose1, method=method)(np.linspace(0, 1, 3))
     assert np.abs(expected - default).max() > 1e-6  # the option matters on this mesh
     np.testing.assert_allclose(frames(**{option: value}), expected, rtol=0, atol=1e-12)
     np.testing.assert_allclose(frames(), default, rtol=0, atol=1e-12)
@@ -236,8 +241,10 @@ def test_the_base_install_alone_morphs_and_encodes(tmp_path):
     assert json.loads((tmp_path / "hand.json").read_text())["point1"] is None
 
 
-def test_align_reaches_the_core_from_uploads(client):
-    """The form's align flag reaches the core for BVH and mesh-file uploads (poses by the oracles)."""
+def test_align_reaches_the_core_from_uploads(client, tmp_path):
+    """The form's align flag reaches the core for BVH and mesh-file uploads (poses by the oracles).
+    The hand's pose1 is moved away as a whole: with its still vertices held, the frames are placed
+    by them whatever the alignment (docs/api.md)."""
     clip = oracles.read_bvh(BVH)
     (p0, _), (p1, _) = clip.pose(0), clip.pose(600)
     skeleton = {}
@@ -251,12 +258,14 @@ def test_align_reaches_the_core_from_uploads(client):
         np.testing.assert_allclose(skeleton[align], expected, rtol=0, atol=1e-9)
     assert np.abs(skeleton[True][1] - skeleton[False][1]).max() > 1e-2
     mesh = {}
+    moved = HAND_POSE1 + 0.05
+    obj1 = write_obj(tmp_path / "hand1.obj", moved, HAND_FACES)
     for align in (True, False):
         r = client.post("/v1/meshes/morph", files={"pose0": (HAND0.name, HAND0.read_bytes()),
-                                                   "pose1": (HAND10.name, HAND10.read_bytes())},
+                                                   "pose1": (obj1.name, obj1.read_bytes())},
                         data={"frames": "3", "align": str(align).lower(), "format": "json"})
         assert r.status_code == 200, r.text
         mesh[align] = np.array([f["positions"] for f in r.json()["frames"]])
-        expected = shapespace.MeshMorph(HAND_FACES, HAND_POSE0, HAND_POSE1, align=align)(np.linspace(0, 1, 3))
+        expected = shapespace.MeshMorph(HAND_FACES, HAND_POSE0, moved, align=align)(np.linspace(0, 1, 3))
         np.testing.assert_allclose(mesh[align], expected, rtol=0, atol=1e-9)
     assert np.abs(mesh[True][1] - mesh[False][1]).max() > 1e-5  # 2.5e-4 here: far above the 1e-9 match

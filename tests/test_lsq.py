@@ -10,6 +10,7 @@ from shapespace import MeshMorph, ShapeSpaceError, kernels
 from shapespace.lsq import HeldSolver, LeastSquaresSolver, rest_triangles
 from shapespace.metrics import frame_report
 
+from . import oracles
 from .shapes import DATA, fold, grid_sheet, icosphere, load_mesh
 
 
@@ -86,8 +87,7 @@ def test_iterations_are_that_many_local_global_steps(iterations, still, monkeypa
     """`iterations=k` is the plain fit followed by exactly k local/global steps, rebuilt here from the
     solver's own primitives (the local fit of each face's rest triangle, then one global solve) and
     equal bit for bit; the global solves are counted too. The hand 0 -> 5 has still vertices, which
-    every solve holds on their line (`HeldSolver`), the walk first turned so that its still vertices
-lie best on that line; moved away as a whole it has none."""
+    every solve holds on their line (`HeldSolver`); moved away as a whole it has none."""
     v0, faces = load_mesh(DATA / "meshes/hand/0.off")
     v1, _ = load_mesh(DATA / "meshes/hand/5.off")
     if not still:
@@ -100,14 +100,8 @@ lie best on that line; moved away as a whole it has none."""
     if held is None:
         x = solver.solve_prepared(prepared)
         step = solver.solve
-    else:  # the walk turned so that its still vertices lie best on their line (Kabsch)
+    else:
         line = m.decoder.held_at(t)
-        plain = prepared[1][held.held]
-        u, _, vt = np.linalg.svd((plain - plain.mean(axis=0)).T @ (line - line.mean(axis=0)))
-        turn = vt.T @ np.diag([1.0, 1.0, np.sign(np.linalg.det(vt.T @ u.T))]) @ u.T
-        rhs, anchor = prepared
-        prepared = (rhs @ turn.T, anchor @ turn.T + line.mean(axis=0) - turn @ plain.mean(axis=0))
-        normals = None if normals is None else normals @ turn.T
         x = held.solve_prepared(prepared, line)
         step = lambda edges, anchor: held.solve(edges, anchor, line[None])  # noqa: E731
     valid = np.flatnonzero(space.valid)
@@ -126,10 +120,7 @@ lie best on that line; moved away as a whole it has none."""
     monkeypatch.setattr(solver_class, "solve", counted)
     decoded = m.decoder.decode(t)
     assert len(solves) == iterations
-    if held is None:
-        np.testing.assert_array_equal(decoded[solver.used], x)
-    else:  # the turn computed here by its own SVD: equal to rounding (a missed step moves vertices by 1e-4)
-        np.testing.assert_allclose(decoded[solver.used], x, rtol=0, atol=1e-12 * np.linalg.norm(np.ptp(v0, axis=0)))
+    np.testing.assert_array_equal(decoded[solver.used], x)
 
 
 def test_batches_equal_single_frames():
@@ -204,3 +195,36 @@ def test_several_first_edges_keep_exact_cases_exact(method):
     bound = {"averaging": 1e-13, "lsq": 2e-13, "exponential": 2e-14}[method]  # measured 1.3e-15, 4.5e-15, 3.7e-16
     for t, frame in zip((0.0, 0.5, 1.0), m(np.array([0.0, 0.5, 1.0]))):
         assert length_error(frame, t, faces, verts, folded) < bound
+
+
+@pytest.mark.parametrize("first_edges", [1, 3])
+def test_with_still_vertices_each_walk_is_turned_onto_where_they_are_held(first_edges):
+    """The hand 0 -> 10's walk at t = 1/2 with its 128 still vertices held: each root face's walk
+    is the same walk without them (`held` off) turned and moved rigidly, by the rotation that best
+    takes its still vertices onto where they are held (Kabsch, by an SVD written here), and the
+    walks are averaged after that."""
+    v0, faces = load_mesh(DATA / "meshes/hand/0.off")
+    v1, _ = load_mesh(DATA / "meshes/hand/10.off")
+    m = MeshMorph(faces, v0, v1, first_edges=first_edges)
+    decoder, t = m.decoder, 0.5
+    assert m.diagnostics["still_vertices"] == 128
+    _, (rhs, anchors) = decoder.walk_one(t)
+    line, rows = decoder.held_at(t), decoder.held.held
+    held, decoder.held = decoder.held, None
+    expected_rhs, expected_anchors = np.zeros_like(rhs), np.zeros_like(anchors)
+    try:
+        roots = [None] if first_edges == 1 else oracles.farthest_faces(faces, v0, first_edges)
+        for root in roots:
+            one = MeshMorph(faces, v0, v1, roots=None if root is None else [root])
+            one.decoder.held = None
+            _, (raw_rhs, raw_anchors) = one.decoder.walk_one(t)
+            plain = raw_anchors[rows]
+            u, _, vt = np.linalg.svd((plain - plain.mean(axis=0)).T @ (line - line.mean(axis=0)))
+            turn = vt.T @ np.diag([1.0, 1.0, np.sign(np.linalg.det(vt.T @ u.T))]) @ u.T
+            expected_rhs += raw_rhs @ turn.T / len(roots)
+            expected_anchors += (raw_anchors @ turn.T + line.mean(axis=0) - turn @ plain.mean(axis=0)) / len(roots)
+    finally:
+        decoder.held = held
+    size = np.linalg.norm(np.ptp(v0, axis=0))
+    np.testing.assert_allclose(anchors, expected_anchors, rtol=0, atol=1e-12 * size)
+    np.testing.assert_allclose(rhs, expected_rhs, rtol=0, atol=1e-12 * np.abs(rhs).max())

@@ -99,11 +99,8 @@ class LeastSquares(Decoder):
         if self.held is None:
             x = solver.solve_prepared(prepared)[None]
             solve = None
-        else:
+        else:  # the walk is turned onto them already (`walk_one`)
             held = self.held_at(t)
-            turn, prepared = self._turned(prepared, held)
-            if normals is not None:
-                normals = normals @ turn.T
             x = self.held.solve_prepared(prepared, held)[None]
             solve = lambda edges, anchor: self.held.solve(edges, anchor, held[None])  # noqa: E731
         if self.iterations:
@@ -112,7 +109,7 @@ class LeastSquares(Decoder):
         return self._with_linear(t, x[0])
 
     def _turned(self, prepared: tuple[np.ndarray, np.ndarray], held: np.ndarray) -> tuple[np.ndarray, tuple]:
-        """The rotation (3, 3) that best turns the walk of `prepared` (`LeastSquaresSolver.prepare`'s
+        """The rotation (3, 3) that best turns the walk of one space, `prepared` (`LeastSquaresSolver.prepare`'s
         right-hand side and anchors: each vertex at the mean of its copies the walk placed) so that
         its still vertices lie on `held` (h, 3) (Kabsch; with the translation that goes with it), and
         `prepared` turned and moved by it. The fit of the turned walk is the turned fit, with the same
@@ -176,17 +173,30 @@ class LeastSquares(Decoder):
     def walk_one(self, t: float) -> tuple:
         """The walk of every space at scalar t, straight into the fit's right-hand side and anchors
         (what `LeastSquaresSolver.prepare` returns): ((edge lengths (E,), the first space's face
-        normals (m, 3) when the refinement needs them, else None), (right-hand side, anchors))."""
+        normals (m, 3) when the refinement needs them, else None), (right-hand side, anchors)).
+        With still vertices, each space's walk is turned onto where they are held (`_turned`)
+        before the walks are averaged, so the fit from several root faces stays the mean of the
+        fits from each."""
         m, solver = self.morph, self.solver
+        held = None if self.held is None else self.held_at(t)
         rhs, sums = solver.accumulators()
         normals = None
         for i, (space, arc_local) in enumerate(zip(m.spaces, self.arc_local)):
             first, frame, lengths, angles = m.targets(t, i)
-            _, walked = space.place_fit(first, frame[:, :, 0], frame[:, :, 2], lengths, angles, arc_local, rhs, sums)
+            own = (rhs, sums) if held is None else solver.accumulators()
+            _, walked = space.place_fit(first, frame[:, :, 0], frame[:, :, 2], lengths, angles, arc_local, *own)
+            if held is not None:
+                turn, (turned_rhs, anchors) = self._turned(solver.prepared(*own, 1), held)
+                walked = walked @ turn.T
+                rhs += turned_rhs
+                sums += anchors  # the anchors themselves: averaged below
             if i == 0 and self.iterations:
                 normals = np.zeros((space.faces.shape[0], 3))
                 normals[space.arc_face] = walked
-        return (lengths, normals), solver.prepared(rhs, sums, len(m.spaces))
+        if held is None:
+            return (lengths, normals), solver.prepared(rhs, sums, len(m.spaces))
+        count = len(m.spaces)
+        return (lengths, normals), ((rhs, sums) if count == 1 else (rhs / count, sums / count))
 
     @cached_property
     def arc_local(self) -> list[np.ndarray]:
