@@ -1,4 +1,5 @@
-"""Compiled inner loops: the sequential tree walks that decode a shape-space point.
+"""Compiled inner loops: the sequential tree walks that decode a shape-space point, and the
+in-place rigid move of the frames they decode.
 
 Everything that does not depend on t is prepared by the morph objects in numpy; these
 kernels only run the walks, which are inherently sequential (each placement needs its
@@ -1407,3 +1408,14 @@ def _frame(d, a, c):
     t[0, 1], t[1, 1], t[2, 1] = wy * uz - wz * uy, wz * ux - wx * uz, wx * uy - wy * ux
     t[0, 2], t[1, 2], t[2, 2] = wx, wy, wz
     return t
+
+
+@njit(cache=True, nogil=True)
+def move_rows(rows, matrix, shift):
+    """rows (k, 3) moved rigidly in place: each row turned by `matrix` (3, 3), then `shift` (3,)
+    added. In place, so a frame's rigid move costs no array of its size (a fresh one costs its
+    page faults, which the other thread's walk waits behind on a large mesh)."""
+    for i in range(rows.shape[0]):
+        a, b, c = rows[i, 0], rows[i, 1], rows[i, 2]
+        for k in range(3):
+            rows[i, k] = matrix[k, 0] * a + matrix[k, 1] * b + matrix[k, 2] * c + shift[k]

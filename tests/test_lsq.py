@@ -100,9 +100,12 @@ def test_iterations_are_that_many_local_global_steps(iterations, still, monkeypa
     if held is None:
         x = solver.solve_prepared(prepared)
         step = solver.solve
-    else:
+    else:  # the walk moved onto the still vertices (tests below check the motion)
         line = m.decoder.held_at(t)
-        x = held.solve_prepared(prepared, line)
+        turn, shift = m.decoder._turn(prepared[1], line)
+        x = held.solve_prepared(prepared, (line - shift) @ turn)
+        kernels.move_rows(x, turn, shift)
+        normals = None if normals is None else normals @ turn.T
         step = lambda edges, anchor: held.solve(edges, anchor, line[None])  # noqa: E731
     valid = np.flatnonzero(space.valid)
     rest = rest_triangles(space.face_edges[valid], lengths[None])[0]
@@ -199,32 +202,30 @@ def test_several_first_edges_keep_exact_cases_exact(method):
 
 @pytest.mark.parametrize("first_edges", [1, 3])
 def test_with_still_vertices_each_walk_is_turned_onto_where_they_are_held(first_edges):
-    """The hand 0 -> 10's walk at t = 1/2 with its 128 still vertices held: each root face's walk
-    is the same walk without them (`held` off) turned and moved rigidly, by the rotation that best
-    takes its still vertices onto where they are held (Kabsch, by an SVD written here), and the
-    walks are averaged after that."""
+    """The hand 0 -> 10's frame at t = 1/2 with its 128 still vertices held is the held fit of the
+    walk without them (`held` off) turned and moved rigidly, each root face's walk by the rotation
+    that best takes its still vertices onto where they are held (Kabsch, by an SVD written here),
+    and the walks averaged after that."""
     v0, faces = load_mesh(DATA / "meshes/hand/0.off")
     v1, _ = load_mesh(DATA / "meshes/hand/10.off")
     m = MeshMorph(faces, v0, v1, first_edges=first_edges)
     decoder, t = m.decoder, 0.5
     assert m.diagnostics["still_vertices"] == 128
-    _, (rhs, anchors) = decoder.walk_one(t)
-    line, rows = decoder.held_at(t), decoder.held.held
-    held, decoder.held = decoder.held, None
-    expected_rhs, expected_anchors = np.zeros_like(rhs), np.zeros_like(anchors)
-    try:
-        roots = [None] if first_edges == 1 else oracles.farthest_faces(faces, v0, first_edges)
-        for root in roots:
-            one = MeshMorph(faces, v0, v1, roots=None if root is None else [root])
-            one.decoder.held = None
-            _, (raw_rhs, raw_anchors) = one.decoder.walk_one(t)
-            plain = raw_anchors[rows]
-            u, _, vt = np.linalg.svd((plain - plain.mean(axis=0)).T @ (line - line.mean(axis=0)))
-            turn = vt.T @ np.diag([1.0, 1.0, np.sign(np.linalg.det(vt.T @ u.T))]) @ u.T
-            expected_rhs += raw_rhs @ turn.T / len(roots)
-            expected_anchors += (raw_anchors @ turn.T + line.mean(axis=0) - turn @ plain.mean(axis=0)) / len(roots)
-    finally:
-        decoder.held = held
+    decoded = decoder.decode(t)[m.solver.used]
+    line, held = decoder.held_at(t), decoder.held
+    expected_rhs, expected_anchors = 0.0, 0.0
+    roots = [None] if first_edges == 1 else oracles.farthest_faces(faces, v0, first_edges)
+    for root in roots:
+        one = MeshMorph(faces, v0, v1, roots=None if root is None else [root])
+        one.decoder.held = None
+        _, (raw_rhs, raw_anchors) = one.decoder.walk_one(t)
+        plain = raw_anchors[held.held]
+        u, _, vt = np.linalg.svd((plain - plain.mean(axis=0)).T @ (line - line.mean(axis=0)))
+        turn = vt.T @ np.diag([1.0, 1.0, np.sign(np.linalg.det(vt.T @ u.T))]) @ u.T
+        expected_rhs = expected_rhs + raw_rhs @ turn.T / len(roots)
+        expected_anchors = expected_anchors + (raw_anchors @ turn.T + line.mean(axis=0) - turn @ plain.mean(axis=0)) / len(roots)
+    expected = held.solve_prepared((expected_rhs, expected_anchors), line)
     size = np.linalg.norm(np.ptp(v0, axis=0))
-    np.testing.assert_allclose(anchors, expected_anchors, rtol=0, atol=1e-12 * size)
-    np.testing.assert_allclose(rhs, expected_rhs, rtol=0, atol=1e-12 * np.abs(rhs).max())
+    np.testing.assert_allclose(decoded, expected, rtol=0, atol=1e-12 * size)
+    one.decoder.held = held  # and unturned the frame is another (a turn of 3e-4 of the size here)
+    assert np.abs(held.solve_prepared(one.decoder.walk_one(t)[1], line) - expected).max() > 1e-5 * size

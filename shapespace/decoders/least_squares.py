@@ -29,7 +29,7 @@ from typing import Any
 import numpy as np
 from scipy.spatial.transform import Rotation
 
-from .. import lsq, validation
+from .. import kernels, lsq, validation
 from ..alignment import RigidAlignment
 from ..lsq import HeldSolver, LeastSquaresSolver, rest_triangles
 from ..options import FIRST_EDGES, ITERATIONS
@@ -99,35 +99,38 @@ class LeastSquares(Decoder):
         if self.held is None:
             x = solver.solve_prepared(prepared)[None]
             solve = None
-        else:  # the walk is turned onto them already (`walk_one`)
+        else:
             held = self.held_at(t)
-            x = self.held.solve_prepared(prepared, held)[None]
+            turn, shift = self._turn(prepared[1], held)
+            # the fit of the walk turned onto the held vertices, solved unturned: with those turned back
+            # (held - shift) turn, then turned (a rigid motion leaves the fit's differences unchanged)
+            x = self.held.solve_prepared(prepared, (held - shift) @ turn)
+            kernels.move_rows(x, turn, shift)
+            x = x[None]
+            if normals is not None:
+                normals = normals @ turn.T
             solve = lambda edges, anchor: self.held.solve(edges, anchor, held[None])  # noqa: E731
         if self.iterations:
             rest = rest_triangles(self.morph.space.face_edges[valid], lengths[None])
             x = solver.refine(x, rest, normals[valid][None], self.iterations, solve)
         return self._with_linear(t, x[0])
 
-    def _turned(self, prepared: tuple[np.ndarray, np.ndarray], held: np.ndarray) -> tuple[np.ndarray, tuple]:
-        """The rotation (3, 3) that best turns the walk of one space, `prepared` (`LeastSquaresSolver.prepare`'s
-        right-hand side and anchors: each vertex at the mean of its copies the walk placed) so that
-        its still vertices lie on `held` (h, 3) (Kabsch; with the translation that goes with it), and
-        `prepared` turned and moved by it. The fit of the turned walk is the turned fit, with the same
+    def _turn(self, anchors: np.ndarray, held: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+        """The rigid motion (rotation (3, 3), shift (3,)) that best takes a walk's still vertices, at
+        its `anchors` (nu, 3: each vertex at the mean of its copies the walk placed), onto where they
+        are `held` (h, 3) (Kabsch). The fit of the walk moved so is the fit moved so, with the same
         edge lengths: the held solve then only reconciles the still part's own small non-rigid motion
         with the walk's, not the slight turn the shape-space path gives the still part as a whole
         (held in the walk's own orientation, the cactus pair's Q at t = 1/2 was 1.67 times its plain
         fit's; turned, 1.12). Fitted to the walk's vertices, not to a plain solve of it, which would
         cost a second back-substitution a frame (fitted to that, the tube-10k's Q at t = 1/2 is 2.88e-7
-        instead of 4.72e-7; the cactus's the same). The identity when the still vertices fix no
-        rotation (`_turns`)."""
-        rhs, anchor = prepared
+        instead of 4.72e-7; the cactus's the same). No motion when the still vertices fix no rotation
+        (`_turns`)."""
         if not self._turns:
-            return np.eye(3), prepared
-        plain = anchor[self.held.held]
-        turn, _ = Rotation.align_vectors(held - held.mean(axis=0), plain - plain.mean(axis=0))
-        matrix = turn.as_matrix()
-        shift = held.mean(axis=0) - plain.mean(axis=0) @ matrix.T
-        return matrix, (rhs @ matrix.T, anchor @ matrix.T + shift)
+            return np.eye(3), np.zeros(3)
+        plain = anchors[self.held.held]
+        turn = kabsch(plain, held)
+        return turn, held.mean(axis=0) - turn @ plain.mean(axis=0)
 
     def held_at(self, t: float) -> np.ndarray:
         """The still vertices (h, 3) at scalar t where the decoder must put them, in the frame decoding
@@ -174,29 +177,30 @@ class LeastSquares(Decoder):
         """The walk of every space at scalar t, straight into the fit's right-hand side and anchors
         (what `LeastSquaresSolver.prepare` returns): ((edge lengths (E,), the first space's face
         normals (m, 3) when the refinement needs them, else None), (right-hand side, anchors)).
-        With still vertices, each space's walk is turned onto where they are held (`_turned`)
-        before the walks are averaged, so the fit from several root faces stays the mean of the
-        fits from each."""
+        With still vertices and several root faces, each space's walk is moved onto them (`_turn`)
+        before the walks are averaged, so the fit from several root faces stays the mean of the fits
+        from each (one walk is moved by `decode`, where the move costs no arrays of its size)."""
         m, solver = self.morph, self.solver
-        held = None if self.held is None else self.held_at(t)
+        each = self.held is not None and len(m.spaces) > 1
+        held = self.held_at(t) if each else None
         rhs, sums = solver.accumulators()
         normals = None
         for i, (space, arc_local) in enumerate(zip(m.spaces, self.arc_local)):
             first, frame, lengths, angles = m.targets(t, i)
-            own = (rhs, sums) if held is None else solver.accumulators()
+            own = solver.accumulators() if each else (rhs, sums)
             _, walked = space.place_fit(first, frame[:, :, 0], frame[:, :, 2], lengths, angles, arc_local, *own)
-            if held is not None:
-                turn, (turned_rhs, anchors) = self._turned(solver.prepared(*own, 1), held)
+            if each:
+                one_rhs, anchors = solver.prepared(*own, 1)
+                turn, shift = self._turn(anchors, held)
                 walked = walked @ turn.T
-                rhs += turned_rhs
-                sums += anchors  # the anchors themselves: averaged below
+                rhs += one_rhs @ turn.T
+                sums += anchors @ turn.T + shift  # the anchors themselves: averaged below
             if i == 0 and self.iterations:
                 normals = np.zeros((space.faces.shape[0], 3))
                 normals[space.arc_face] = walked
-        if held is None:
+        if not each:
             return (lengths, normals), solver.prepared(rhs, sums, len(m.spaces))
-        count = len(m.spaces)
-        return (lengths, normals), ((rhs, sums) if count == 1 else (rhs / count, sums / count))
+        return (lengths, normals), (rhs / len(m.spaces), sums / len(m.spaces))
 
     @cached_property
     def arc_local(self) -> list[np.ndarray]:
@@ -318,3 +322,13 @@ def fixes_rotation(points: np.ndarray) -> bool:
         return False
     spread = np.linalg.svd(points - points.mean(axis=0), compute_uv=False)
     return bool(spread[1] > 1e-9 * max(spread[0], 1e-300))
+
+
+def kabsch(points: np.ndarray, targets: np.ndarray) -> np.ndarray:
+    """The rotation (3, 3) that best takes points (h, 3) onto targets (h, 3), both about their means
+    (Kabsch: least squares over rotations, reflections excluded)."""
+    cross = (points - points.mean(axis=0)).T @ (targets - targets.mean(axis=0))
+    u, _, vt = np.linalg.svd(cross)
+    flip = np.sign(np.linalg.det(u @ vt)) or 1.0
+    return vt.T @ np.diag([1.0, 1.0, flip]) @ u.T
+
