@@ -173,7 +173,8 @@ def write_obj(path: Path, vertices: np.ndarray, faces: np.ndarray) -> Path:
     return path
 
 
-def hand_frames_by_definition(times: np.ndarray, first_edges: int, iterations: int) -> np.ndarray:
+def hand_frames_by_definition(times: np.ndarray, first_edges: int, iterations: int,
+                              pose1: np.ndarray = HAND_POSE1) -> np.ndarray:
     """The hand's lsq frames (len(times), n, 3) with `first_edges` root faces and `iterations`
     refinements, built from what the two options mean rather than from their code: the plain fit
     from several root faces is the mean of the plain fits from each one (the fit is linear in the
@@ -182,11 +183,11 @@ def hand_frames_by_definition(times: np.ndarray, first_edges: int, iterations: i
     two poses, lerped, the still vertices (moving less than 1/1000 of pose0's diagonal between the
     poses) held where the plain fit put them, on their line. The ends are the poses themselves."""
     roots = oracles.farthest_faces(HAND_FACES, HAND_POSE0, first_edges)
-    frames = np.mean([shapespace.MeshMorph(HAND_FACES, HAND_POSE0, HAND_POSE1, roots=[root])(times)
+    frames = np.mean([shapespace.MeshMorph(HAND_FACES, HAND_POSE0, pose1, roots=[root])(times)
                       for root in roots], axis=0)
-    lengths0, lengths1 = (oracles.face_edge_lengths(HAND_FACES, pose) for pose in (HAND_POSE0, HAND_POSE1))
+    lengths0, lengths1 = (oracles.face_edge_lengths(HAND_FACES, pose) for pose in (HAND_POSE0, pose1))
     diagonal = np.linalg.norm(HAND_POSE0.max(axis=0) - HAND_POSE0.min(axis=0))
-    still = np.flatnonzero(np.linalg.norm(HAND_POSE1 - HAND_POSE0, axis=1) <= 1e-3 * diagonal)
+    still = np.flatnonzero(np.linalg.norm(pose1 - HAND_POSE0, axis=1) <= 1e-3 * diagonal)
     for frame, t in zip(frames, times):
         if 0.0 < t < 1.0:
             for _ in range(iterations):
@@ -195,15 +196,20 @@ def hand_frames_by_definition(times: np.ndarray, first_edges: int, iterations: i
 
 
 def test_options_reach_the_core_from_uploads_and_the_command_line(client, tmp_path):
+    """iterations and first_edges from mesh-file uploads and the command line, on the hand with pose1
+    moved away as a whole: with its still vertices held, the root faces would change nothing
+    (docs/api.md, Still vertices stay still)."""
+    moved = HAND_POSE1 + 0.05
     obj0 = write_obj(tmp_path / "hand0.obj", HAND_POSE0, HAND_FACES)
-    obj1 = write_obj(tmp_path / "hand1.obj", HAND_POSE1, HAND_FACES)
-    expected = shapespace.MeshMorph(HAND_FACES, HAND_POSE0, HAND_POSE1, iterations=3, first_edges=2, weld=True)(
-        np.linspace(0, 1, 3))
-    # the core's frames are the options' definitions: 1.6e-13 apart measured, while one step more or
-    # less, or one root face more or less, is at least 9e-4 away (the hand welds no vertex: weld=True
-    # leaves it as it is)
-    np.testing.assert_allclose(expected, hand_frames_by_definition(np.linspace(0, 1, 3), first_edges=2, iterations=3),
+    obj1 = write_obj(tmp_path / "hand1.obj", moved, HAND_FACES)
+    times = np.linspace(0, 1, 3)
+    expected = shapespace.MeshMorph(HAND_FACES, HAND_POSE0, moved, iterations=3, first_edges=2, weld=True)(times)
+    # the core's frames are the options' definitions (1.6e-13 apart measured), while one step less or
+    # one root face less is 1.1e-3 and 9.5e-4 away (the hand welds no vertex: weld=True leaves it as it is)
+    np.testing.assert_allclose(expected, hand_frames_by_definition(times, first_edges=2, iterations=3, pose1=moved),
                                rtol=0, atol=1e-11)
+    for other in ({"iterations": 2, "first_edges": 2}, {"iterations": 3, "first_edges": 1}):
+        assert np.abs(shapespace.MeshMorph(HAND_FACES, HAND_POSE0, moved, **other)(times) - expected).max() > 1e-4
     r = client.post("/v1/meshes/morph", files={"pose0": (obj0.name, obj0.read_bytes()),
                                                "pose1": (obj1.name, obj1.read_bytes())},
                     data={"frames": "3", "iterations": "3", "first_edges": "2", "format": "json"})
