@@ -233,10 +233,13 @@ class Avoidance:
     CHECKS = 2 + len(RINGS) + STEPS
     """the most checks of one frame: the frame's, linear interpolation's, a try per ring and the halvings"""
 
-    def __init__(self, faces: np.ndarray, pose0: np.ndarray, pose1: np.ndarray):
-        self.check = SelfIntersections(faces)
+    def __init__(self, faces: np.ndarray, pose0: np.ndarray, pose1: np.ndarray, report: ContactReport | None = None):
+        """`report`: the same morph's intersections report, whose check and poses' pairs are taken
+        instead of being found again."""
+        self.check = SelfIntersections(faces) if report is None else report.check
         self.pose0, self.pose1 = pose0, pose1
-        self._known = {tuple(p) for pose in (pose0, pose1) for p in self.check(pose).tolist()}
+        ends = (self.check(pose0), self.check(pose1)) if report is None else report.ends
+        self._known = {tuple(p) for end in ends for p in end.tolist()}
         n = len(pose0)
         edges = self.check.edges
         self._adjacency = coo_matrix((np.ones(2 * len(edges)), (np.r_[edges[:, 0], edges[:, 1]],

@@ -433,7 +433,7 @@ def mesh_job(spec: MeshSpec, timing: Timing, fmt: str, limits: Limits = Limits()
     if spec.intersections:
         job.contacts = ContactReport(spec.faces, spec.pose0, spec.pose1)
     if spec.avoid_intersections:
-        job.avoidance = Avoidance(spec.faces, spec.pose0, spec.pose1)
+        job.avoidance = Avoidance(spec.faces, spec.pose0, spec.pose1, report=job.contacts)
     built = job.morph.decoder  # what only the built decoder knows (the exponential walk's candidates)
     check_work(times.size, n, limits, what="vertices", weight=built.frame_work() / max(n, 1), options=named)
     _check_not_collapsed(job, spec.pose0, spec.pose1)

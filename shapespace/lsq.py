@@ -267,7 +267,6 @@ class HeldSolver:
         pinned[solver._free] = False  # the lowest vertex of each piece
         fixed = holds | (pinned & self._loose[solver._piece])
         self.free = np.flatnonzero(~fixed)
-        self._fixed_rows = np.flatnonzero(fixed)
         self._coupling = laplacian[self.free][:, self.held].tocsr()
         backend = solver._factor.backend if solver._factor is not None else None
         self._factor = Factor(sp.tril(laplacian[self.free][:, self.free]), backend, lower=True) \

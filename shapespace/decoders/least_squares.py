@@ -69,8 +69,11 @@ class LeastSquares(Decoder):
         self.still = still_vertices(morph, self.solver)
         self.held = HeldSolver(self.solver, self.solver._index[self.still]) if self.still.size else None
         if self.held is not None:
+            self._still_start, self._still_end = morph.start_pose[self.still], morph.end_pose[self.still]
             self._still_motion, self._still_rest = still_motion(morph, self.still)
-            self._turns = fixes_rotation(morph.start_pose[self.still])
+            self._turns = fixes_rotation(self._still_start)
+        self._turns_each = self.held is not None and len(morph.spaces) > 1
+        """the walk of each root face is moved onto the still vertices in `walk_one`, not the mean in `decode`"""
 
     @property
     def diagnostics(self) -> dict[str, int]:
@@ -101,7 +104,7 @@ class LeastSquares(Decoder):
             solve = None
         else:
             held = self.held_at(t)
-            turn, shift = self._turn(prepared[1], held)
+            turn, shift = (np.eye(3), np.zeros(3)) if self._turns_each else self._turn(prepared[1], held)
             # the fit of the walk turned onto the held vertices, solved unturned: with those turned back
             # (held - shift) turn, then turned (a rigid motion leaves the fit's differences unchanged)
             x = self.held.solve_prepared(prepared, (held - shift) @ turn)
@@ -128,18 +131,18 @@ class LeastSquares(Decoder):
         (`_turns`)."""
         if not self._turns:
             return np.eye(3), np.zeros(3)
-        plain = anchors[self.held.held]
-        turn = kabsch(plain, held)
-        return turn, held.mean(axis=0) - turn @ plain.mean(axis=0)
+        fit = RigidAlignment.fit(held, anchors[self.held.held])
+        turn = fit.rotation.as_matrix()
+        return turn, fit.center0 - turn @ fit.center1
 
     def held_at(self, t: float) -> np.ndarray:
         """The still vertices (h, 3) at scalar t where the decoder must put them, in the frame decoding
         works in (the alignment's motion at t undone), along `still_motion`'s path."""
         m = self.morph
         times = np.array([t], dtype=np.float64)
-        start = m.start_pose[self.still]
+        start = self._still_start
         if self._still_motion is None:  # they move with the whole: on their line where the rest is decoded
-            return (1.0 - t) * start + t * m.end_pose[self.still]
+            return (1.0 - t) * start + t * self._still_end
         carried = self._still_motion.unalign(start[None], times)[0] + t * self._still_rest
         mats, shift = m.alignment.motions(times)
         return (carried - shift[0]) @ mats[0] + m.alignment.center0
@@ -181,7 +184,7 @@ class LeastSquares(Decoder):
         before the walks are averaged, so the fit from several root faces stays the mean of the fits
         from each (one walk is moved by `decode`, where the move costs no arrays of its size)."""
         m, solver = self.morph, self.solver
-        each = self.held is not None and len(m.spaces) > 1
+        each = self._turns_each
         held = self.held_at(t) if each else None
         rhs, sums = solver.accumulators()
         normals = None
@@ -322,13 +325,4 @@ def fixes_rotation(points: np.ndarray) -> bool:
         return False
     spread = np.linalg.svd(points - points.mean(axis=0), compute_uv=False)
     return bool(spread[1] > 1e-9 * max(spread[0], 1e-300))
-
-
-def kabsch(points: np.ndarray, targets: np.ndarray) -> np.ndarray:
-    """The rotation (3, 3) that best takes points (h, 3) onto targets (h, 3), both about their means
-    (Kabsch: least squares over rotations, reflections excluded)."""
-    cross = (points - points.mean(axis=0)).T @ (targets - targets.mean(axis=0))
-    u, _, vt = np.linalg.svd(cross)
-    flip = np.sign(np.linalg.det(u @ vt)) or 1.0
-    return vt.T @ np.diag([1.0, 1.0, flip]) @ u.T
 
